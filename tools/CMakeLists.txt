@@ -1,0 +1,6 @@
+# Parts only tools use, each its own library, then the dynobs executable.
+foreach(part io eval render cli bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

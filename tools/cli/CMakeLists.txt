@@ -1,0 +1,12 @@
+# The dynobs executable: main + one cmd_<name>.cpp per subcommand (each registers itself).
+file(GLOB DYNOBS_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_library(dynobs_cli_args STATIC args.cpp)
+target_include_directories(dynobs_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(dynobs main.cpp ${DYNOBS_COMMANDS})
+target_link_libraries(dynobs PRIVATE dynobs_cli_args)
+foreach(lib dynobs_perception dynobs_sim dynobs_io dynobs_eval dynobs_render dynobs_app)
+  if(TARGET ${lib})
+    target_link_libraries(dynobs PRIVATE ${lib})
+  endif()
+endforeach()
+target_compile_definitions(dynobs PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
