@@ -1,0 +1,90 @@
+// Kinematic motion of an actor on the ground plane: every motion model (waypoints, bounded random walk,
+// constant velocity, standing still, timed pauses) compiles into one piecewise-linear Route.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dynobs::sim {
+
+/// The state of an actor on its route at one instant.
+struct RouteState {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double heading = 0.0;   ///< yaw (rad) the actor faces: its direction of travel
+  double distance = 0.0;  ///< path length walked so far (drives the gait phase)
+};
+
+/// A list of straight legs and waits, each with its start and end time.
+class Route {
+ public:
+  explicit Route(Eigen::Vector2d start = Eigen::Vector2d::Zero(), double heading = 0.0);
+  /// Appends a straight leg to `target` at `speed` (m/s, > 0).
+  void move_to(const Eigen::Vector2d& target, double speed);
+  /// Appends a wait of `duration` seconds at the current position.
+  void wait(double duration);
+  /// Adds a pause [t, t + duration) in absolute time: the actor freezes, then carries on.
+  void add_pause(double t, double duration);
+  /// State at absolute time t (clamped to the route's ends).
+  RouteState at(double t) const;
+  /// Time at which the last leg or wait ends (before pauses are added).
+  double end_time() const { return legs_.empty() ? 0.0 : legs_.back().t1; }
+  Eigen::Vector2d end_position() const { return end_; }
+
+ private:
+  struct Leg {
+    double t0, t1;
+    Eigen::Vector2d p0, p1;
+    double heading;
+    double distance0;
+  };
+  double motion_time(double t) const;
+  Eigen::Vector2d start_, end_;
+  double heading0_, heading_;
+  double distance_ = 0.0;
+  std::vector<Leg> legs_;
+  std::vector<std::pair<double, double>> pauses_;  // (start, duration), sorted
+};
+
+/// How an actor moves; which fields matter depends on `type`.
+struct MotionSpec {
+  enum class Type { Static, Waypoints, RandomWalk, ConstantVelocity };
+  Type type = Type::Static;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< static / constant velocity / random walk start
+  bool has_start = false;                           ///< random walk: start given (else random)
+  double yaw = 0.0;                                 ///< initial heading (rad)
+  // waypoints
+  std::vector<Eigen::Vector2d> points;
+  std::string mode = "loop";  ///< once | loop | back_and_forth
+  double speed = 1.0;         ///< m/s (waypoints)
+  double dwell = 0.0;         ///< s of standing at each waypoint (waypoints)
+  // random walk: legs to uniformly drawn points of `region`, speeds in [speed_min, speed_max]
+  Eigen::Vector2d region_min = Eigen::Vector2d::Zero(), region_max = Eigen::Vector2d::Zero();
+  double speed_min = 0.5, speed_max = 1.5;
+  double dwell_min = 0.0, dwell_max = 0.0;  ///< random wait at each reached point
+  double min_leg = 1.0;                     ///< shortest leg (m)
+  // constant velocity (bounces off `region` when one is given)
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  bool bounce = false;
+  // timed pauses (absolute time, any motion type): (start, duration)
+  std::vector<std::pair<double, double>> pauses;
+};
+
+/// Builds the route of `spec` covering at least [0, duration]; `seed` drives the random walk.
+Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed);
+
+/// A small, portable, seedable generator (splitmix64): the same numbers on every platform.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next();
+  /// Uniform in [lo, hi).
+  double uniform(double lo, double hi);
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace dynobs::sim

@@ -1,0 +1,61 @@
+// The simulation loop: the World stepped by MuJoCo, the LiDAR cast by Embree in time slices of one
+// physics step (each ray at its own time and sensor pose), cut into frames with their ground truth.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "dynobs/perception/types.hpp"
+#include "dynobs/sim/lidar.hpp"
+#include "dynobs/sim/lidar_config.hpp"
+#include "dynobs/sim/raycaster.hpp"
+#include "dynobs/sim/world.hpp"
+
+namespace dynobs::sim {
+
+/// One finished LiDAR frame and the ground truth at its end.
+struct SimFrame {
+  Scan scan;                   ///< points in the sensor frame, times since scan.stamp
+  double end_time = 0.0;       ///< the frame covers [scan.stamp, end_time)
+  std::vector<GtObject> gt;    ///< every actor at end_time, visible_points counted from the scan
+};
+
+/// The LiDAR configuration of a scenario: its preset with its overrides applied.
+LidarConfig scenario_lidar(const Scenario& scenario);
+
+class Simulation {
+ public:
+  /// `threads` > 0 overrides the sensor's thread count (results are identical for any count).
+  explicit Simulation(const Scenario& scenario, int threads = 0);
+  /// One physics step with the LiDAR slice it covers; true when this step completed a frame.
+  bool step();
+  /// The frame completed by the last step() that returned true.
+  SimFrame take_frame();
+  /// Steps until the next frame is complete; false once the scenario's duration is reached.
+  bool next_frame(SimFrame& out);
+  bool done() const;
+  double time() const { return world_->time(); }
+
+  const World& world() const { return *world_; }
+  const LidarConfig& lidar_config() const { return lidar_cfg_; }
+  /// The sensor pose at every physics step so far (including t = 0).
+  const std::vector<Pose>& sensor_poses() const { return poses_; }
+  /// Frames completed so far.
+  int frames() const { return frame_index_; }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<World> world_;
+  LidarConfig lidar_cfg_;
+  std::unique_ptr<Lidar> lidar_;
+  std::unique_ptr<RayCaster> caster_;
+  std::vector<Pose> poses_;
+  Scan current_;
+  SimFrame ready_;
+  int frame_index_ = 0;
+  int steps_per_frame_ = 1;
+  long step_count_ = 0;
+};
+
+}  // namespace dynobs::sim

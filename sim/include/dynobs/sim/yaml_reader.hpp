@@ -1,0 +1,68 @@
+// Strict YAML reading for scenario and parameter files: every error names the file, the line and
+// the key, and a key nobody asked for is an error (so a typo never silently falls back to a default).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dynobs::sim {
+
+/// A bad configuration file: the message starts with "FILE:LINE:".
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Loads a YAML file; a missing file or a syntax error becomes a ConfigError naming the file and line.
+YAML::Node load_yaml_file(const std::string& path);
+
+/// One YAML mapping, read key by key. `finish()` rejects the keys that were never read.
+class YamlMap {
+ public:
+  /// `path` names the mapping in messages, e.g. "actors[2].motion".
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  /// A number that must lie in [lo, hi] (inclusive) — "impossible values" are errors.
+  double number_in(const std::string& key, double fallback, double lo, double hi) const;
+  long integer(const std::string& key, long fallback) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string string(const std::string& key) const;
+  std::string string(const std::string& key, const std::string& fallback) const;
+  /// A flow sequence of numbers of the given length (0 = any length).
+  std::vector<double> numbers(const std::string& key, std::size_t length = 0) const;
+  /// A sequence of number sequences, each of `width` numbers (0 = any): e.g. waypoints.
+  std::vector<std::vector<double>> rows(const std::string& key, std::size_t width) const;
+  /// A nested mapping.
+  YamlMap map(const std::string& key) const;
+  /// The raw node (marked as read).
+  YAML::Node node(const std::string& key) const;
+  /// Every key of this mapping, in file order (all of them then count as read).
+  std::vector<std::string> keys() const;
+  /// Throws for the first key that no getter asked for, listing the ones that are known.
+  void finish() const;
+
+  /// "FILE:LINE: " for a node of this file.
+  std::string where(const YAML::Node& node) const;
+  /// Error for key `key`: "FILE:LINE: PATH.KEY: MESSAGE".
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  YAML::Node get(const std::string& key) const;
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  mutable std::set<std::string> read_;
+};
+
+/// Every scalar of a (nested) mapping as "a.b.c" = "value", in file order (nested maps use dots).
+std::vector<std::pair<std::string, std::string>> flatten(const YamlMap& map);
+
+}  // namespace dynobs::sim

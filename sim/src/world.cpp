@@ -1,0 +1,211 @@
+#include "dynobs/sim/world.hpp"
+
+#include <filesystem>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace dynobs::sim {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open scene file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+const char* shape_name(BodyPart::Shape s) {
+  switch (s) {
+    case BodyPart::Shape::Box: return "box";
+    case BodyPart::Shape::Sphere: return "sphere";
+    case BodyPart::Shape::Capsule: return "capsule";
+  }
+  return "box";
+}
+
+std::string part_body_name(int actor_id, const std::string& part) {
+  return "actor" + std::to_string(actor_id) + "_" + part;
+}
+
+}  // namespace
+
+std::string world_mjcf(const Scenario& sc, const std::vector<Actor>& actors) {
+  std::string xml = read_text(sc.scene);
+  const auto wb_end = xml.rfind("</worldbody>");
+  const auto mj_end = xml.rfind("</mujoco>");
+  if (wb_end == std::string::npos || mj_end == std::string::npos)
+    throw std::runtime_error(sc.scene + ": not an MJCF scene (expected <mujoco> with a <worldbody>)");
+  if (xml.find("<option") != std::string::npos)
+    throw std::runtime_error(sc.scene + ": scene files must not set <option>: the scenario sets the timestep");
+
+  std::ostringstream bodies, acts;
+  bodies.imbue(std::locale::classic());
+  for (const auto& actor : actors) {
+    const auto& rgb = actor.spec().rgb;
+    for (const auto& p : actor.parts(0.0)) {
+      const std::string name = part_body_name(actor.spec().id, p.name);
+      bodies << "<body name=\"" << name << "\" mocap=\"true\" pos=\"" << p.pos.x() << " " << p.pos.y() << " "
+             << p.pos.z() << "\">\n  <geom name=\"" << name << "\" type=\"" << shape_name(p.shape) << "\" size=\""
+             << p.size.x() << " " << p.size.y() << " " << p.size.z() << "\" rgba=\"" << rgb.x() << " "
+             << rgb.y() << " " << rgb.z() << " 1\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n</body>\n";
+    }
+  }
+  const FlightPath path(sc.drone);
+  const QuadrotorParams params = QuadrotorParams::from(sc.drone);
+  const QuadrotorMjcf drone = quadrotor_mjcf(sc.drone, params, path.at(0).position, path.initial_yaw());
+  bodies << drone.body;
+  acts << "<actuator>\n" << drone.actuators << "</actuator>\n";
+
+  std::ostringstream head;
+  head.imbue(std::locale::classic());
+  head.precision(17);
+  head << "<option timestep=\"" << sc.timestep << "\"/>\n";
+  if (xml.find("<compiler") == std::string::npos) {
+    const std::string dir = std::filesystem::path(sc.scene).parent_path().string();
+    head << "<compiler meshdir=\"" << dir << "\" texturedir=\"" << dir << "\"/>\n";
+  }
+  std::string out = xml.substr(0, wb_end) + bodies.str() + xml.substr(wb_end, mj_end - wb_end) + acts.str() +
+                    xml.substr(mj_end);
+  const auto open = out.find('>', out.find("<mujoco"));
+  out.insert(open + 1, "\n" + head.str());
+  return out;
+}
+
+mjModel* load_mjcf_string(const std::string& xml, const std::string& name) {
+  // The MJCF parser of MuJoCo 2.2 is not documented as reentrant: sweeps load worlds on several
+  // threads, so loading is serialised (stepping and ray casting are not).
+  static std::mutex load_mutex;
+  std::lock_guard<std::mutex> lock(load_mutex);
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  const std::string file = "dynobs_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error(name + ": cannot create MuJoCo VFS file");
+  const int idx = mj_findFileVFS(vfs.get(), file.c_str());
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(name + ": MuJoCo could not load the world: " + error);
+  return m;
+}
+
+World::World(const Scenario& scenario) : scenario_(scenario), path_(scenario.drone) {
+  for (std::size_t i = 0; i < scenario.actors.size(); ++i) {
+    // Each actor draws its random walk from its own stream: adding an actor leaves the others alone.
+    const std::uint64_t seed = scenario.seed * 1000003ULL + static_cast<std::uint64_t>(scenario.actors[i].id);
+    actors_.emplace_back(scenario.actors[i], scenario.duration + 1.0, seed);
+  }
+  model_ = load_mjcf_string(world_mjcf(scenario_, actors_), scenario.scene);
+  data_ = mj_makeData(model_);
+  params_ = QuadrotorParams::from(scenario.drone);
+  controller_ = std::make_unique<QuadController>(params_, path_.initial_yaw());
+
+  drone_body_ = mj_name2id(model_, mjOBJ_BODY, "drone");
+  lidar_site_ = mj_name2id(model_, mjOBJ_SITE, "lidar");
+  const int joint = mj_name2id(model_, mjOBJ_JOINT, "drone_root");
+  drone_qpos_ = model_->jnt_qposadr[joint];
+  drone_qvel_ = model_->jnt_dofadr[joint];
+  for (int i = 0; i < 4; ++i) motor_[i] = mj_name2id(model_, mjOBJ_ACTUATOR, ("motor" + std::to_string(i)).c_str());
+
+  for (const auto& actor : actors_) {
+    std::vector<int> ids;
+    for (const auto& p : actor.parts(0.0)) {
+      const int b = mj_name2id(model_, mjOBJ_BODY, part_body_name(actor.spec().id, p.name).c_str());
+      ids.push_back(model_->body_mocapid[b]);
+    }
+    actor_mocap_.push_back(std::move(ids));
+  }
+
+  geom_labels_.assign(model_->ngeom, kGtStatic);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const char* gname = mj_id2name(model_, mjOBJ_GEOM, g);
+    const std::string n = gname ? gname : "";
+    if (model_->geom_type[g] == mjGEOM_PLANE || n.rfind("ground", 0) == 0 || n.rfind("floor", 0) == 0)
+      geom_labels_[g] = kGtGround;
+    const char* bname = mj_id2name(model_, mjOBJ_BODY, model_->geom_bodyid[g]);
+    const std::string b = bname ? bname : "";
+    for (const auto& actor : actors_)
+      if (b.rfind("actor" + std::to_string(actor.spec().id) + "_", 0) == 0) geom_labels_[g] = actor.spec().id;
+  }
+
+  // Start hovering: rotors at hover thrust, actors at t = 0, kinematics consistent.
+  for (int i = 0; i < 4; ++i) {
+    data_->ctrl[motor_[i]] = params_.mass * 9.81 / 4.0;
+    // MuJoCo 2.2 keeps the activations of actuators with dynamics at the end, in actuator order.
+    const int act = motor_[i] - (model_->nu - model_->na);
+    if (act >= 0) data_->act[act] = data_->ctrl[motor_[i]];
+  }
+  place_actors(0.0);
+  mj_forward(model_, data_);
+}
+
+World::~World() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+void World::place_actors(double t) {
+  for (std::size_t a = 0; a < actors_.size(); ++a) {
+    const auto parts = actors_[a].parts(t);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const int id = actor_mocap_[a][k];
+      for (int j = 0; j < 3; ++j) data_->mocap_pos[3 * id + j] = parts[k].pos[j];
+      data_->mocap_quat[4 * id + 0] = parts[k].quat.w();
+      data_->mocap_quat[4 * id + 1] = parts[k].quat.x();
+      data_->mocap_quat[4 * id + 2] = parts[k].quat.y();
+      data_->mocap_quat[4 * id + 3] = parts[k].quat.z();
+    }
+  }
+}
+
+QuadState World::drone_state() const {
+  QuadState s;
+  const mjtNum* q = data_->qpos + drone_qpos_;
+  const mjtNum* v = data_->qvel + drone_qvel_;
+  s.position = {q[0], q[1], q[2]};
+  s.rotation = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  s.velocity = {v[0], v[1], v[2]};           // free joint: world-frame linear velocity
+  s.angular_velocity = {v[3], v[4], v[5]};   // free joint: body-frame angular velocity
+  return s;
+}
+
+void World::step() {
+  const double dt = model_->opt.timestep;
+  const QuadState s = drone_state();
+  const auto thrust = controller_->update(s, path_.at(data_->time), dt);
+  for (int i = 0; i < 4; ++i) data_->ctrl[motor_[i]] = thrust[i];
+  // Linear aerodynamic drag on the airframe.
+  for (int j = 0; j < 3; ++j) data_->xfrc_applied[6 * drone_body_ + j] = -params_.drag * s.velocity[j];
+  mj_step(model_, data_);
+  // mj_step leaves the kinematics at the start of the step: recompute them at the new time with
+  // the actors placed there, so poses read after step() all belong to time().
+  place_actors(data_->time);
+  mj_kinematics(model_, data_);
+}
+
+Pose World::sensor_pose() const {
+  Pose p;
+  p.t = data_->time;
+  const mjtNum* x = data_->site_xpos + 3 * lidar_site_;
+  const mjtNum* r = data_->site_xmat + 9 * lidar_site_;
+  Eigen::Matrix3d rot;
+  rot << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];  // row-major
+  p.q = Eigen::Quaterniond(rot).normalized();
+  p.p = {x[0], x[1], x[2]};
+  return p;
+}
+
+std::vector<GtObject> World::ground_truth() const {
+  std::vector<GtObject> out;
+  for (const auto& a : actors_) out.push_back(a.ground_truth(data_->time, scenario_.moving_threshold));
+  return out;
+}
+
+}  // namespace dynobs::sim

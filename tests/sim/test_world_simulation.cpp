@@ -1,0 +1,125 @@
+// The simulation loop: frames of the right length, labels that match the geometry hit, ground truth
+// that counts the points, and bit-identical output for the same seed.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "dynobs/perception/trajectory.hpp"
+#include "dynobs/sim/simulation.hpp"
+
+using namespace dynobs::sim;
+
+namespace {
+Scenario small_scene(std::uint64_t seed) {
+  Scenario s;
+  s.name = "small";
+  s.scene = std::string(DYNOBS_SOURCE_DIR) + "/scenes/table2_world.xml";
+  s.duration = 1.0;
+  s.seed = seed;
+  s.drone.path = {{-6, 0, 2}, {6, 0, 2}};
+  ActorSpec walker;
+  walker.id = 1;
+  walker.kind = "pedestrian";
+  walker.motion.type = MotionSpec::Type::Waypoints;
+  walker.motion.points = {{-1.5, -2}, {-1.5, 2}};
+  walker.motion.speed = 1.5;
+  s.actors.push_back(walker);
+  ActorSpec box;
+  box.id = 2;
+  box.kind = "cuboid";
+  box.size = {0.8, 0.8, 1.2};
+  box.motion.type = MotionSpec::Type::ConstantVelocity;
+  box.motion.start = {-3.5, 1.5};
+  box.motion.velocity = {0, -1};
+  s.actors.push_back(box);
+  return s;
+}
+
+std::vector<SimFrame> run(const Scenario& s, int threads = 0) {
+  Simulation sim(s, threads);
+  std::vector<SimFrame> frames;
+  SimFrame f;
+  while (sim.next_frame(f)) frames.push_back(f);
+  return frames;
+}
+}  // namespace
+
+TEST(WorldSimulation, FramesHaveTheSensorsRateAndTiming) {
+  Simulation sim(small_scene(1));
+  SimFrame f;
+  int n = 0;
+  while (sim.next_frame(f)) {
+    EXPECT_EQ(f.scan.index, n);
+    EXPECT_NEAR(f.scan.stamp, 0.1 * n, 1e-9);
+    EXPECT_NEAR(f.end_time, 0.1 * (n + 1), 1e-9);
+    ASSERT_EQ(f.scan.points.size(), f.scan.time.size());
+    ASSERT_EQ(f.scan.points.size(), f.scan.line.size());
+    ASSERT_EQ(f.scan.points.size(), f.scan.label.size());
+    EXPECT_GT(f.scan.points.size(), 3000u);  // ground and obstacles; rays above the 12 m walls find nothing
+    EXPECT_LE(f.scan.points.size(), 12000u);
+    for (float t : f.scan.time) {
+      ASSERT_GE(t, 0.0f);
+      ASSERT_LT(t, 0.1f + 1e-6f);
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, 10);
+  EXPECT_EQ(sim.sensor_poses().size(), 201u);  // t = 0 and every 5 ms step
+}
+
+TEST(WorldSimulation, LabelsMatchTheGeometryHit) {
+  const Scenario s = small_scene(1);
+  Simulation sim(s);
+  dynobs::Trajectory traj;
+  std::size_t fed = 0;
+  SimFrame f;
+  int actor_points = 0;
+  while (sim.next_frame(f)) {
+    for (; fed < sim.sensor_poses().size(); ++fed) traj.push(sim.sensor_poses()[fed]);
+    std::map<int, int> count;
+    for (std::size_t i = 0; i < f.scan.points.size(); ++i) {
+      const auto pose = traj.at(f.scan.stamp + f.scan.time[i]);
+      const Eigen::Vector3d w = pose.q * f.scan.points[i].cast<double>() + pose.p;
+      const int label = f.scan.label[i];
+      if (label == dynobs::kGtGround) {
+        ASSERT_NEAR(w.z(), 0.0, 0.1) << "ground point off the ground";
+      } else if (label >= 1) {
+        ++count[label];
+        ++actor_points;
+        // Inside the actor's true box at the frame end, grown by its motion within the frame and noise.
+        const GtObject* g = nullptr;
+        for (const auto& o : f.gt)
+          if (o.id == label) g = &o;
+        ASSERT_NE(g, nullptr);
+        const Eigen::Vector3d local = g->q.conjugate() * (w - g->center);
+        const Eigen::Vector3d half = 0.5 * g->size + Eigen::Vector3d::Constant(0.1 * 1.5 + 0.1);
+        ASSERT_TRUE((local.cwiseAbs().array() <= half.array()).all()) << "label " << label << " at " << w.transpose();
+      }
+    }
+    for (const auto& g : f.gt) EXPECT_EQ(g.visible_points, count[g.id]);
+  }
+  EXPECT_GT(actor_points, 200);
+}
+
+TEST(WorldSimulation, SameSeedSameBytesAnyThreadCount) {
+  const auto a = run(small_scene(3), 1), b = run(small_scene(3), 2), c = run(small_scene(4), 1);
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].scan.points.size(), b[k].scan.points.size());
+    EXPECT_EQ(0, std::memcmp(a[k].scan.points.data(), b[k].scan.points.data(),
+                             a[k].scan.points.size() * sizeof(Eigen::Vector3f)));
+    EXPECT_EQ(a[k].scan.time, b[k].scan.time);
+    EXPECT_EQ(a[k].scan.label, b[k].scan.label);
+    differs |= a[k].scan.points.size() != c[k].scan.points.size() ||
+               std::memcmp(a[k].scan.points.data(), c[k].scan.points.data(),
+                           a[k].scan.points.size() * sizeof(Eigen::Vector3f)) != 0;
+  }
+  EXPECT_TRUE(differs) << "another seed must give other noise";
+}
+
+TEST(WorldSimulation, RejectsPeriodNotAMultipleOfTheStep) {
+  Scenario s = small_scene(1);
+  s.timestep = 0.003;
+  EXPECT_THROW(Simulation{s}, std::invalid_argument);
+}

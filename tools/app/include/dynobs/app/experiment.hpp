@@ -1,0 +1,55 @@
+// The paper's experiments: every (scenario, method, seed) run, summarised as mean ± std over seeds
+// beside the paper's published numbers (Table 2: detection and MOTA; Table 3: motion errors).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dynobs/app/run.hpp"
+
+namespace dynobs::app {
+
+/// Which runs make up a table.
+struct ExperimentOptions {
+  std::string name = "table2";  ///< table2 | table3 (selects the published reference rows)
+  std::vector<std::string> scenarios;
+  std::vector<std::string> methods = {"paper", "baseline-nn", "baseline-centroid-kf"};
+  int seeds = 5;
+  int first_seed = 1;
+  int jobs = 0;          ///< parallel runs (0: one per core)
+  double duration = 0;   ///< > 0 overrides the scenarios' durations (s)
+  std::vector<std::string> sets;  ///< extra scenario overrides (key=value)
+  bool progress = true;
+};
+
+/// Mean and sample standard deviation.
+struct MeanStd {
+  double mean = 0, std = 0;
+  int n = 0;
+};
+MeanStd mean_std(const std::vector<double>& values);
+
+/// All runs of one (scenario, method) pair, one per seed.
+struct ExperimentCell {
+  std::string scenario, method;
+  std::vector<RunResult> runs;
+};
+
+struct ExperimentResult {
+  ExperimentOptions options;
+  std::vector<ExperimentCell> cells;  ///< scenario-major, then method in options order
+};
+
+/// Runs every (scenario, method, seed) job, `jobs` at a time, with one progress line.
+ExperimentResult run_experiment(const ExperimentOptions& options);
+
+/// The readable table (Markdown) with the paper's published rows.
+std::string experiment_markdown(const ExperimentResult& result);
+/// One CSV row per run (scenario, method, seed, every metric).
+std::string experiment_csv(const ExperimentResult& result);
+/// Every run and every cell's mean ± std as JSON.
+eval::Json experiment_json(const ExperimentResult& result);
+/// Writes DIR/NAME.md, .json, .csv atomically (creates DIR); returns the Markdown.
+std::string write_experiment(const ExperimentResult& result, const std::string& dir);
+
+}  // namespace dynobs::app

@@ -1,0 +1,75 @@
+// One scenario run in one process: simulate -> perceive -> score, with no disk round trip; with an
+// output directory it also keeps the recording, the tracks, the per-point labels and the metrics.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dynobs/eval/clear_mot.hpp"
+#include "dynobs/eval/json.hpp"
+#include "dynobs/eval/point_metrics.hpp"
+#include "dynobs/eval/report.hpp"
+#include "dynobs/perception/pipeline.hpp"
+#include "dynobs/sim/simulation.hpp"
+
+namespace dynobs::app {
+
+/// The state of a run after one physics step (for videos and live views).
+struct StepEvent {
+  const sim::Simulation& sim;
+  const sim::SimFrame* frame;    ///< the latest completed LiDAR frame (nullptr before the first)
+  const FrameResult* result;     ///< its perception output (nullptr before the first)
+  const eval::MotAccumulator& mot;
+  bool new_frame;                ///< this step completed `frame`
+};
+
+/// How to run.
+struct RunOptions {
+  std::string method;  ///< "" = the scenario's; else paper | baseline-nn | baseline-centroid-kf
+  std::vector<std::pair<std::string, std::string>> params;  ///< perception overrides (after the scenario's)
+  std::string out_dir;        ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
+  int threads = 0;            ///< ray-casting threads (0: the sensor config's)
+  bool progress = true;       ///< progress line on stderr
+  bool count_uncertain = false;  ///< score uncertain tracks as hypotheses too
+  std::function<void(const StepEvent&)> on_step;  ///< called after every physics step
+};
+
+/// Median and 95th percentile of the per-frame stage timings (ms).
+struct TimingSummary {
+  StageTimings median, p95;
+  double mean_total = 0;
+};
+
+/// What a run produced.
+struct RunResult {
+  std::string scenario, method;
+  std::uint64_t seed = 0;
+  eval::EvalReport report;
+  TimingSummary timings;
+  int frames = 0;
+  long points = 0;
+  double sim_time = 0;        ///< simulated seconds
+  double wall_sim = 0;        ///< wall seconds in the simulator (physics + ray casting)
+  double wall_perception = 0;  ///< wall seconds in the perception pipeline
+  long dynamic_track_frames = 0;  ///< (track, frame) pairs reported dynamic: the FP count of static_only
+};
+
+/// The perception configuration of a run: defaults, then the scenario's, then the options'.
+PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options);
+
+/// Runs `scenario` end to end.
+RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options);
+
+/// The run as JSON: scenario, method, seed, every metric of the report (deterministic).
+eval::Json run_json(const RunResult& result);
+
+/// Wall-clock figures of the run (median / p95 per stage, simulator and perception seconds).
+eval::Json timings_json(const RunResult& result);
+
+/// Summary of per-frame timings.
+TimingSummary summarize_timings(const std::vector<StageTimings>& frames);
+
+}  // namespace dynobs::app

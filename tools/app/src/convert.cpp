@@ -1,0 +1,69 @@
+#include "dynobs/app/convert.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <sstream>
+
+namespace dynobs::app {
+
+std::vector<io::GtRow> gt_rows(const sim::SimFrame& f) {
+  std::vector<io::GtRow> rows;
+  for (const auto& g : f.gt) {
+    io::GtRow r;
+    r.frame = f.scan.index;
+    r.time = f.end_time;
+    r.id = g.id;
+    r.cls = g.cls;
+    r.moving = g.moving;
+    r.visible_points = g.visible_points;
+    r.p = g.center;
+    r.v = g.velocity;
+    r.q = g.q;
+    r.size = g.size;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<io::TrackRow> track_rows(int frame, double time, const std::vector<Track>& tracks) {
+  std::vector<io::TrackRow> rows;
+  for (const auto& t : tracks) rows.push_back(io::TrackRow{frame, time, t});
+  return rows;
+}
+
+io::Meta recording_meta(const sim::Scenario& s, const sim::LidarConfig& l) {
+  auto num = [](double v) {
+    std::ostringstream os;
+    os.imbue(std::locale::classic());
+    os.precision(12);
+    os << v;
+    return os.str();
+  };
+  io::Meta m;
+  m["scenario"] = s.name;
+  m["scenario_file"] = s.file;
+  m["scene"] = s.scene;
+  m["seed"] = std::to_string(s.seed);
+  m["duration"] = num(s.duration);
+  m["timestep"] = num(s.timestep);
+  m["frame_period"] = num(l.frame_period);
+  m["start_time"] = "0";
+  m["moving_threshold"] = num(s.moving_threshold);
+  m["sensor_preset"] = l.preset;
+  m["sensor_points_per_frame"] = std::to_string(l.points_per_frame);
+  m["sensor_min_range"] = num(l.min_range);
+  m["sensor_max_range"] = num(l.max_range);
+  m["sensor_range_resolution"] = num(l.range_resolution);
+  m["sensor_range_noise_sigma"] = num(l.range_noise_sigma);
+  m["sensor_angle_noise_sigma_deg"] = num(l.angle_noise_sigma_deg);
+  m["sensor_fov_h_deg"] = num(l.fov_h_deg);
+  m["sensor_fov_v_deg"] = num(l.fov_v_deg);
+  m["sensor_frame"] = "x forward, y left, z up";
+  m["dynobs_version"] = DYNOBS_VERSION;
+  m["mujoco_version"] = std::to_string(mj_version());
+  m["point_labels"] = "-1 ground, 0 static world, k>=1 actor id k (gt.csv id)";
+  m["gt_time"] = "end of the frame: the time the perception output refers to";
+  return m;
+}
+
+}  // namespace dynobs::app

@@ -1,0 +1,199 @@
+#include "dynobs/app/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "dynobs/app/convert.hpp"
+#include "dynobs/app/progress.hpp"
+#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/io/pcd.hpp"
+#include "dynobs/io/recording.hpp"
+#include "dynobs/io/tracks_csv.hpp"
+
+namespace dynobs::app {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+}  // namespace
+
+TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
+  TimingSummary s;
+  auto field = [&](double StageTimings::*m, double q) {
+    std::vector<double> v;
+    v.reserve(frames.size());
+    for (const auto& f : frames) v.push_back(f.*m);
+    return quantile(v, q);
+  };
+  for (double StageTimings::*m : {&StageTimings::accumulate, &StageTimings::voxel, &StageTimings::ground,
+                                  &StageTimings::cluster, &StageTimings::motion, &StageTimings::obb,
+                                  &StageTimings::track, &StageTimings::total}) {
+    s.median.*m = field(m, 0.5);
+    s.p95.*m = field(m, 0.95);
+  }
+  for (const auto& f : frames) s.mean_total += f.total / static_cast<double>(frames.size());
+  return s;
+}
+
+PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options) {
+  PipelineConfig cfg;
+  // The sensor's geometry feeds the FOV validity check (check 1 of §3.2).
+  const sim::LidarConfig lidar = sim::scenario_lidar(scenario);
+  cfg.motion.fov_h_deg = lidar.fov_h_deg;
+  cfg.motion.fov_v_deg = lidar.fov_v_deg;
+  cfg.motion.min_range = lidar.min_range;
+  cfg.motion.max_range = lidar.max_range;
+  for (const auto& [k, v] : scenario.perception) set_param(cfg, k, v);
+  for (const auto& [k, v] : options.params) set_param(cfg, k, v);
+  if (!options.method.empty()) set_param(cfg, "method", options.method);
+  return cfg;
+}
+
+RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options) {
+  RunResult result;
+  result.scenario = scenario.name;
+  result.seed = scenario.seed;
+  const PipelineConfig cfg = pipeline_config(scenario, options);
+  result.method = to_string(cfg.method);
+
+  sim::Simulation simulation(scenario, options.threads);
+  Pipeline pipeline(cfg);
+  Trajectory trajectory;
+  std::size_t poses_fed = 0;
+
+  eval::MotOptions mot_options;
+  mot_options.max_dist = scenario.scoring.max_dist;
+  mot_options.min_visible_points = scenario.scoring.min_visible_points;
+  mot_options.count_uncertain = options.count_uncertain;
+  eval::MotAccumulator mot(mot_options);
+  eval::PointMetricsAccumulator points;
+
+  std::unique_ptr<io::RecordingWriter> writer;
+  std::vector<io::GtRow> all_gt;
+  std::vector<io::TrackRow> all_tracks;
+  if (!options.out_dir.empty()) {
+    writer = std::make_unique<io::RecordingWriter>(options.out_dir);
+    std::filesystem::create_directories(options.out_dir + "/labels");
+  }
+
+  Progress progress(scenario.name + " [" + result.method + ", seed " + std::to_string(scenario.seed) + "]",
+                    scenario.duration, options.progress);
+  std::vector<StageTimings> timings;
+  sim::SimFrame frame;
+  FrameResult out;
+  bool have_frame = false;
+  while (!simulation.done()) {
+    const auto t_sim = Clock::now();
+    const bool ready = simulation.step();
+    result.wall_sim += seconds_since(t_sim);
+    if (ready) {
+      frame = simulation.take_frame();
+      have_frame = true;
+      const auto& poses = simulation.sensor_poses();
+      for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);
+      trajectory.trim_before(frame.scan.stamp - 2.0);
+
+      const auto t_per = Clock::now();
+      out = pipeline.process(frame.scan, trajectory);
+      result.wall_perception += seconds_since(t_per);
+      timings.push_back(out.timings);
+
+      const auto gt = gt_rows(frame);
+      mot.add_frame(frame.scan.index, out.time, gt, out.tracks);
+      if (!out.gt_label.empty())
+        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(gt, frame.scan.index));
+      for (const auto& t : out.tracks)
+        if (t.label == ObjectLabel::Dynamic) ++result.dynamic_track_frames;
+      result.points += static_cast<long>(frame.scan.points.size());
+      ++result.frames;
+      if (writer) {
+        writer->write_frame(frame.scan);
+        for (const auto& r : gt) all_gt.push_back(r);
+        for (auto& r : track_rows(frame.scan.index, out.time, out.tracks)) all_tracks.push_back(std::move(r));
+        std::vector<std::int32_t> label(out.point_label.begin(), out.point_label.end());
+        std::vector<std::int32_t> cluster(out.cluster_id.begin(), out.cluster_id.end());
+        std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label},
+                                                                                 {"cluster", cluster}};
+        if (!out.gt_label.empty()) fields.emplace_back("gt_label", out.gt_label);
+        char name[64];
+        std::snprintf(name, sizeof name, "/labels/%06d.pcd", frame.scan.index);
+        io::write_pcd_labels(options.out_dir + name, out.cloud, fields);
+      }
+      const auto m = mot.metrics();
+      char detail[128];
+      std::snprintf(detail, sizeof detail, "t=%.1fs  MOTA %.1f%%  %.1f ms/frame", frame.end_time,
+                    100.0 * (std::isfinite(m.mota) ? m.mota : 0.0), out.timings.total);
+      progress.update(frame.end_time, detail);
+    }
+    if (options.on_step)
+      options.on_step(StepEvent{simulation, have_frame ? &frame : nullptr, have_frame ? &out : nullptr, mot, ready});
+  }
+  result.sim_time = simulation.time();
+  result.report = eval::make_report(mot);
+  result.report.points = points.metrics();
+  result.timings = summarize_timings(timings);
+
+  if (writer) {
+    writer->write_poses(simulation.sensor_poses());
+    writer->write_gt(all_gt);
+    io::Meta meta = recording_meta(scenario, simulation.lidar_config());
+    meta["method"] = result.method;
+    writer->write_meta(meta);
+    writer->finish();
+    io::write_tracks(options.out_dir + "/tracks.csv", all_tracks);
+    eval::write_metrics_json(options.out_dir + "/metrics.json", result.report);
+    eval::write_speed_series_csv(options.out_dir + "/speed.csv", result.report.motion.series);
+    io::write_file_atomic(options.out_dir + "/run.json", run_json(result).dump(2) + "\n");
+    // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
+    io::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
+  }
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time", 100.0 * result.report.mot.mota,
+                result.frames, result.sim_time / std::max(1e-9, progress.elapsed()));
+  progress.finish(summary);
+  return result;
+}
+
+eval::Json run_json(const RunResult& r) {
+  eval::Json j = eval::Json::object();
+  j.set("scenario", r.scenario);
+  j.set("method", r.method);
+  j.set("seed", static_cast<long long>(r.seed));
+  j.set("frames", r.frames);
+  j.set("points", r.points);
+  j.set("sim_time", eval::Json(r.sim_time, 3));
+  j.set("dynamic_track_frames", r.dynamic_track_frames);
+  j.set("metrics", eval::to_json(r.report));
+  return j;
+}
+
+eval::Json timings_json(const RunResult& r) {
+  eval::Json t = eval::Json::object();
+  t.set("scenario", r.scenario);
+  t.set("method", r.method);
+  t.set("seed", static_cast<long long>(r.seed));
+  t.set("wall_sim_s", eval::Json(r.wall_sim, 3));
+  t.set("wall_perception_s", eval::Json(r.wall_perception, 3));
+  t.set("median_total_ms", eval::Json(r.timings.median.total, 3));
+  t.set("p95_total_ms", eval::Json(r.timings.p95.total, 3));
+  t.set("median_accumulate_ms", eval::Json(r.timings.median.accumulate, 3));
+  t.set("median_voxel_ms", eval::Json(r.timings.median.voxel, 3));
+  t.set("median_ground_ms", eval::Json(r.timings.median.ground, 3));
+  t.set("median_cluster_ms", eval::Json(r.timings.median.cluster, 3));
+  t.set("median_motion_ms", eval::Json(r.timings.median.motion, 3));
+  t.set("median_obb_ms", eval::Json(r.timings.median.obb, 3));
+  t.set("median_track_ms", eval::Json(r.timings.median.track, 3));
+  return t;
+}
+
+}  // namespace dynobs::app
