@@ -115,7 +115,8 @@ int run_perceive(const std::vector<std::string>& argv) {
     timings.push_back(r.timings);
     for (const auto& t : r.tracks) rows.push_back(io::TrackRow{scan.index, r.time, t});
     if (args.has("labels")) {
-      std::vector<std::int32_t> label(r.point_label.begin(), r.point_label.end());
+      std::vector<std::int32_t> label;
+        for (PointLabel l : r.point_label) label.push_back(static_cast<std::int32_t>(l));
       std::vector<std::int32_t> cluster(r.cluster_id.begin(), r.cluster_id.end());
       std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label}, {"cluster", cluster}};
       if (!r.gt_label.empty()) fields.emplace_back("gt_label", r.gt_label);

@@ -120,7 +120,8 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
         writer->write_frame(frame.scan);
         for (const auto& r : gt) all_gt.push_back(r);
         for (auto& r : track_rows(frame.scan.index, out.time, out.tracks)) all_tracks.push_back(std::move(r));
-        std::vector<std::int32_t> label(out.point_label.begin(), out.point_label.end());
+        std::vector<std::int32_t> label;
+        for (PointLabel l : out.point_label) label.push_back(static_cast<std::int32_t>(l));
         std::vector<std::int32_t> cluster(out.cluster_id.begin(), out.cluster_id.end());
         std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label},
                                                                                  {"cluster", cluster}};

@@ -1,0 +1,199 @@
+// The dynobs executable end to end, as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result sh(const std::string& args) {
+  const std::string cmd = std::string(DYNOBS_BIN) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "dynobs_cli_tests" / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+/// A 1.5 s recording of the Table 2 scenario, made once.
+const fs::path& recording() {
+  static const fs::path dir = [] {
+    const fs::path d = tmp("rec");
+    const auto r = sh("sim table2_pedestrians --duration 1.5 --quiet --out " + d.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST(Cli, EveryCommandHasHelp) {
+  const auto top = sh("--help");
+  EXPECT_EQ(top.code, 0);
+  for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view", "scan-pattern",
+                          "sweep"}) {
+    SCOPED_TRACE(cmd);
+    EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
+    const auto r = sh(std::string(cmd) + " --help");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("usage: dynobs " + std::string(cmd)), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(sh("frobnicate").code, 2);
+  EXPECT_EQ(sh("sim --no-such-option x").code, 2);
+}
+
+TEST(Cli, SimWritesTheRecordingLayout) {
+  const fs::path& d = recording();
+  for (const char* f : {"frames.csv", "poses.txt", "gt.csv", "meta.yaml", "frames/000000.pcd", "frames/000014.pcd"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  EXPECT_FALSE(fs::exists(d / "frames/000015.pcd"));
+  const std::string pcd = read_all(d / "frames/000000.pcd");
+  EXPECT_EQ(pcd.rfind("# .PCD v0.7", 0), 0u);
+  EXPECT_NE(pcd.find("FIELDS x y z t line label"), std::string::npos);
+  EXPECT_NE(pcd.find("DATA binary"), std::string::npos);
+  EXPECT_EQ(read_all(d / "gt.csv").rfind("frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0), 0u);
+  // TUM poses at every physics step: 1.5 s / 5 ms + the pose at t = 0.
+  std::ifstream poses(d / "poses.txt");
+  int n = 0;
+  for (std::string line; std::getline(poses, line);)
+    if (!line.empty() && line[0] != '#') ++n;
+  EXPECT_EQ(n, 301);
+}
+
+TEST(Cli, SameSeedSameBytes) {
+  const fs::path d2 = tmp("rec2");
+  ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --threads 2 --out " + d2.string()).code, 0);
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(recording())) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), recording());
+    EXPECT_EQ(read_all(e.path()), read_all(d2 / rel)) << rel;
+    ++files;
+  }
+  EXPECT_GT(files, 15);
+  const fs::path d3 = tmp("rec3");
+  ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --seed 9 --out " + d3.string()).code, 0);
+  EXPECT_NE(read_all(recording() / "frames/000003.pcd"), read_all(d3 / "frames/000003.pcd"));
+}
+
+TEST(Cli, PerceiveAndScoreARecording) {
+  const fs::path out = tmp("perceive");
+  fs::create_directories(out);
+  const auto p = sh("perceive " + recording().string() + " --quiet --out " + (out / "tracks.csv").string() +
+                    " --labels " + (out / "labels").string() + " --dump-stages " + (out / "stages").string());
+  ASSERT_EQ(p.code, 0) << p.out;
+  EXPECT_EQ(read_all(out / "tracks.csv").rfind("frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0), 0u);
+  EXPECT_TRUE(fs::exists(out / "labels/000010.pcd"));
+  for (const char* s : {"filtered", "ground", "clusters", "dynamic"})
+    EXPECT_TRUE(fs::exists(out / "stages" / (std::string("000010_") + s + ".pcd"))) << s;
+  const auto s = sh("score --gt " + (recording() / "gt.csv").string() + " --tracks " + (out / "tracks.csv").string() +
+                    " --json " + (out / "m.json").string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("MOTA"), std::string::npos) << s.out;
+  const std::string json = read_all(out / "m.json");
+  for (const char* k : {"\"mota\"", "\"motp\"", "\"miss_rate\"", "\"fp_rate\"", "\"mismatch_rate\"", "\"num_gt\"",
+                        "\"num_matches\"", "\"num_misses\"", "\"num_fp\"", "\"num_switches\""})
+    EXPECT_NE(json.find(k), std::string::npos) << k;
+  // The same tracks from the in-process run: perceive on a recording equals run.
+  const fs::path run = tmp("run");
+  ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
+  EXPECT_EQ(read_all(run / "tracks.csv"), read_all(out / "tracks.csv"));
+}
+
+TEST(Cli, BadRecordingsGiveClearErrors) {
+  // A truncated frame.
+  const fs::path bad = tmp("bad_rec");
+  fs::copy(recording(), bad, fs::copy_options::recursive);
+  {
+    const std::string pcd = read_all(bad / "frames/000004.pcd");
+    std::ofstream(bad / "frames/000004.pcd", std::ios::binary) << pcd.substr(0, pcd.size() / 2);
+  }
+  auto r = sh("perceive " + bad.string() + " --quiet --out " + (bad / "t.csv").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("000004.pcd"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(bad / "t.csv"));  // nothing half-written
+  // Poses that stop before the frames do.
+  const fs::path short_poses = tmp("short_poses");
+  fs::copy(recording(), short_poses, fs::copy_options::recursive);
+  {
+    std::ifstream in(short_poses / "poses.txt");
+    std::string text, line;
+    for (int i = 0; i < 120 && std::getline(in, line); ++i) text += line + "\n";
+    in.close();
+    std::ofstream(short_poses / "poses.txt") << text;
+  }
+  r = sh("perceive " + short_poses.string() + " --quiet --out " + (short_poses / "t.csv").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("pose"), std::string::npos) << r.out;
+  // Missing directory, and a header of the wrong layout.
+  r = sh("perceive /nonexistent/rec --out /tmp/x.csv");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("/nonexistent/rec"), std::string::npos) << r.out;
+  const fs::path hdr = tmp("bad_header");
+  fs::copy(recording(), hdr, fs::copy_options::recursive);
+  std::ofstream(hdr / "frames.csv") << "index,when\n0,0.0\n";
+  r = sh("perceive " + hdr.string() + " --quiet --out " + (hdr / "t.csv").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("frames.csv"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadScenarioNamesFileLineAndKey) {
+  const fs::path d = tmp("bad_scenario");
+  fs::create_directories(d);
+  std::ofstream(d / "s.yaml") << "scene: " << DYNOBS_SOURCE_DIR << "/scenes/table2_world.xml\n"
+                              << "drone:\n  path: [[0, 0], [1, 0]]\n  sped: 2\n";
+  const auto r = sh("sim " + (d / "s.yaml").string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("s.yaml:4:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("drone.sped"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(Cli, SweepRunsJobsAndResumes) {
+  const fs::path d = tmp("sweep");
+  const std::string cmd = "sweep table2_cuboid --duration 1 --seeds 1..2 --set perception.dbscan.eps=0.3,0.4 --quiet "
+                          "--jobs 2 --out " + d.string();
+  auto r = sh(cmd);
+  ASSERT_EQ(r.code, 0) << r.out;
+  int jobs = 0;
+  for (const auto& e : fs::directory_iterator(d / "jobs")) jobs += e.path().extension() == ".json";
+  EXPECT_EQ(jobs, 4);
+  const std::string csv = read_all(d / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  // Interrupted: one result missing (and a stale temporary) -> only that job runs again.
+  fs::remove(d / "jobs" / "seed-2__method-paper__perception.dbscan.eps-0.4.json");
+  r = sh(cmd);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("4 jobs, 3 already complete"), std::string::npos) << r.out;
+  EXPECT_EQ(read_all(d / "sweep.csv"), csv);  // deterministic jobs: the same merged result
+}
