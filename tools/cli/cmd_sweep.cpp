@@ -166,7 +166,8 @@ int run_sweep(const std::vector<std::string>& argv) {
     j.set("settings", settings);
     io::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
     std::lock_guard<std::mutex> lock(mutex);
-    progress.update(++done, std::to_string(done) + "/" + std::to_string(todo.size()) + " " + job_name(jobs[i]));
+    ++done;
+    progress.update(done, std::to_string(done) + "/" + std::to_string(todo.size()) + " " + job_name(jobs[i]));
   });
   progress.finish();
 
