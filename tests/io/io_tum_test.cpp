@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/io/tum.hpp"
+#include "temp_dir.hpp"
+
+using dynobs::Pose;
+using dynobs::test::error_of;
+using dynobs::test::TempDir;
+using dynobs::test::write_text;
+
+TEST(IoTum, RoundTripAtNineDecimals) {
+  TempDir d;
+  std::vector<Pose> poses;
+  for (int i = 0; i < 50; ++i) {
+    Pose p;
+    p.t = 1.0e3 + i * 0.001;  // 1 ms physics steps at t ~ 1000 s
+    p.p = Eigen::Vector3d(std::sin(i * 0.1), i * 0.01, -1.5);
+    p.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * i, Eigen::Vector3d(1, 2, 3).normalized()));
+    poses.push_back(p);
+  }
+  dynobs::io::write_tum(d.file("poses.txt"), poses);
+  const std::vector<Pose> back = dynobs::io::read_tum(d.file("poses.txt"));
+  ASSERT_EQ(back.size(), poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_NEAR(back[i].t, poses[i].t, 5e-10);
+    EXPECT_LT((back[i].p - poses[i].p).norm(), 1e-9);
+    EXPECT_LT(back[i].q.angularDistance(poses[i].q), 1e-8);
+  }
+  // Deterministic bytes, TUM order: timestamp tx ty tz qx qy qz qw.
+  dynobs::io::write_tum(d.file("again.txt"), back);
+  EXPECT_EQ(dynobs::io::read_file(d.file("poses.txt")), dynobs::io::read_file(d.file("again.txt")));
+  Pose one;
+  one.t = 0.5;
+  one.p = Eigen::Vector3d(1, 2, 3);
+  one.q = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);  // (w, x, y, z)
+  EXPECT_EQ(dynobs::io::format_tum({one}),
+            "# timestamp tx ty tz qx qy qz qw\n"
+            "0.500000000 1.000000000 2.000000000 3.000000000 0.500000000 -0.500000000 0.500000000 "
+            "0.500000000\n");
+}
+
+TEST(IoTum, CommentsBlankLinesAndUnnormalisedQuaternions) {
+  const auto poses =
+      dynobs::io::parse_tum("# header\n\n1 0 0 0 0 0 0 2\n  2\t1 1 1 0 0 2 0 \r\n", "p.txt");
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(poses[0].q.w(), 1.0);
+  EXPECT_DOUBLE_EQ(poses[1].q.z(), 1.0);
+  EXPECT_EQ(poses[1].p, Eigen::Vector3d(1, 1, 1));
+}
+
+TEST(IoTum, ErrorsNameFileLineAndField) {
+  EXPECT_EQ(error_of([] { dynobs::io::parse_tum("1 0 0 0 0 0 0 1\n2 0 0\n", "poses.txt"); }),
+            "poses.txt:2: expected 8 fields (timestamp tx ty tz qx qy qz qw), got 3");
+  EXPECT_EQ(error_of([] { dynobs::io::parse_tum("1 0 0 0 0 abc 0 1\n", "poses.txt"); }),
+            "poses.txt:1: field 'qy': expected a number, got 'abc'");
+  EXPECT_NE(error_of([] {
+              dynobs::io::parse_tum("1 0 0 0 0 0 0 0\n", "poses.txt");
+            }).find("poses.txt:1: field 'qw': quaternion (qx qy qz qw) has zero norm"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              dynobs::io::parse_tum("2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n", "p.txt");
+            }).find("p.txt:2: field 'timestamp'"),
+            std::string::npos);
+  TempDir d;
+  EXPECT_NE(error_of([&] { dynobs::io::read_tum(d.file("none.txt")); }).find("none.txt"),
+            std::string::npos);
+}

@@ -1,0 +1,43 @@
+// Ground truth per frame and actor (gt.csv): header
+// frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz
+// (world frame; box centre, velocity, orientation, full size).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace dynobs::io {
+
+/// One actor in one frame.
+struct GtRow {
+  int frame = 0;
+  double time = 0.0;  ///< s
+  int id = 0;         ///< actor id (>= 1, matches per-point GT labels)
+  std::string cls;    ///< e.g. "pedestrian", "cuboid"
+  bool moving = false;
+  int visible_points = 0;                       ///< LiDAR returns on this actor in this frame
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< box centre, world (m)
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();  ///< velocity, world (m/s)
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full edge lengths (m)
+};
+
+/// The exact header write_gt() writes.
+extern const char* const kGtHeader;
+
+/// Reads gt.csv by column name. Required: frame,id,moving,x,y,z; optional with defaults: time 0,
+/// class "", visible_points "unknown" (INT_MAX, i.e. visible), vx,vy,vz NaN (unknown), qw..qz
+/// identity, sx,sy,sz 0. Throws naming file:line:column; a repeated id within a frame is an error.
+std::vector<GtRow> read_gt(const std::string& path);
+/// Parses gt.csv text; `source` names the file in messages.
+std::vector<GtRow> parse_gt(const std::string& text, const std::string& source);
+
+/// Writes gt.csv atomically with fixed precision (time 9, lengths/velocities 6, quaternion 9).
+void write_gt(const std::string& path, const std::vector<GtRow>& rows);
+/// The exact bytes write_gt() writes.
+std::string format_gt(const std::vector<GtRow>& rows);
+
+}  // namespace dynobs::io

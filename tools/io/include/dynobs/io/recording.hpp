@@ -1,0 +1,104 @@
+// A recording directory (DESIGN.md "File formats"):
+//   frames/NNNNNN.pcd  one binary PCD per LiDAR frame (6-digit frame number)
+//   frames.csv         frame,stamp,points: the frame index (start time, point count per frame)
+//   poses.txt          TUM sensor poses in the world
+//   gt.csv             ground truth (optional: absent for real-sensor data)
+//   meta.yaml          flat key/value map (scenario, sensor preset, seed, versions, frame_period)
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dynobs/io/gt.hpp"
+#include "dynobs/perception/types.hpp"
+
+namespace dynobs::io {
+
+/// One line of frames.csv.
+struct FrameInfo {
+  int frame = 0;       ///< frame number (file frames/NNNNNN.pcd)
+  double stamp = 0.0;  ///< frame start time (s)
+  long points = -1;    ///< number of points; -1 if unknown (no frames.csv)
+};
+
+/// Flat key/value metadata (meta.yaml).
+using Meta = std::map<std::string, std::string>;
+
+/// Path of frame `frame` inside recording `dir`: DIR/frames/NNNNNN.pcd.
+std::string frame_path(const std::string& dir, int frame);
+
+/// Reads a flat YAML map of scalars (nested values are kept as flow-style YAML text).
+Meta read_meta(const std::string& path);
+/// Writes a flat YAML map atomically, keys sorted (deterministic).
+void write_meta(const std::string& path, const Meta& meta);
+
+/// Reads frames.csv (frame,stamp,points; frame numbers strictly increasing).
+std::vector<FrameInfo> read_frame_index(const std::string& path);
+/// Writes frames.csv atomically (stamp with 9 decimals).
+void write_frame_index(const std::string& path, const std::vector<FrameInfo>& frames);
+
+/// Writes a recording directory; every file is written atomically. frames.csv is (re)written by
+/// finish(), which the destructor calls if it was not called (errors there are swallowed).
+class RecordingWriter {
+ public:
+  /// Creates DIR and DIR/frames (parents too); throws naming DIR on failure.
+  explicit RecordingWriter(std::string dir);
+  ~RecordingWriter();
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  /// Writes frames/NNNNNN.pcd for scan.index (>= 0, increasing) and records it in the index.
+  void write_frame(const Scan& scan);
+  /// Writes poses.txt.
+  void write_poses(const std::vector<Pose>& poses);
+  /// Writes gt.csv.
+  void write_gt(const std::vector<GtRow>& rows);
+  /// Writes meta.yaml.
+  void write_meta(const Meta& meta);
+  /// Writes frames.csv from the frames written so far.
+  void finish();
+  /// The recording directory.
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::vector<FrameInfo> frames_;
+  bool finished_ = false;
+};
+
+/// Opens a recording directory and validates it: DIR, DIR/frames and poses.txt must exist; frames
+/// come from frames.csv, or (if absent) from the frames/ listing with stamp = frame *
+/// meta.yaml `frame_period` (+ optional `start_time`). gt.csv and meta.yaml are optional.
+class RecordingReader {
+ public:
+  /// Throws with a message naming the missing or bad file.
+  explicit RecordingReader(std::string dir);
+
+  /// The directory.
+  const std::string& dir() const { return dir_; }
+  /// Number of frames listed.
+  std::size_t size() const { return frames_.size(); }
+  /// The frame list, in increasing frame number.
+  const std::vector<FrameInfo>& frames() const { return frames_; }
+  /// Loads the i-th listed frame (index and stamp set; point count checked against frames.csv).
+  Scan frame(std::size_t i) const;
+  /// Frame numbers missing between the first and last listed frame (dropped frames).
+  std::vector<int> dropped_frames() const;
+  /// The sensor trajectory from poses.txt.
+  const std::vector<Pose>& poses() const { return poses_; }
+  /// True if gt.csv exists.
+  bool has_gt() const;
+  /// Reads gt.csv (throws naming it if absent).
+  std::vector<GtRow> gt() const;
+  /// meta.yaml contents (empty if absent).
+  const Meta& meta() const { return meta_; }
+
+ private:
+  std::string dir_;
+  std::vector<FrameInfo> frames_;
+  std::vector<Pose> poses_;
+  Meta meta_;
+};
+
+}  // namespace dynobs::io

@@ -1,0 +1,25 @@
+// Sensor trajectories in the TUM RGB-D format: `timestamp tx ty tz qx qy qz qw` per line,
+// whitespace separated, '#' starts a comment line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dynobs/perception/types.hpp"
+
+namespace dynobs::io {
+
+/// Reads poses.txt; quaternions are normalised; throws naming file:line and the field on bad
+/// input (wrong field count, non-numbers, zero quaternion, decreasing timestamps).
+std::vector<Pose> read_tum(const std::string& path);
+
+/// Parses TUM text; `source` names the file in messages.
+std::vector<Pose> parse_tum(const std::string& text, const std::string& source);
+
+/// Writes poses atomically, every number with 9 decimals ("%.9f"), one pose per line.
+void write_tum(const std::string& path, const std::vector<Pose>& poses);
+
+/// The exact bytes write_tum() writes.
+std::string format_tum(const std::vector<Pose>& poses);
+
+}  // namespace dynobs::io

@@ -1,0 +1,147 @@
+#include "dynobs/io/csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "dynobs/io/atomic_file.hpp"
+
+namespace dynobs::io {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
+  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  return s.substr(b, e - b);
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(
+        trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
+  CsvTable t;
+  t.source_ = source;
+  std::size_t pos = 0;
+  int line_no = 0;
+  bool have_header = false;
+  while (pos < text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) nl = text.size();
+    std::string line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty()) continue;
+    std::vector<std::string> fields = split_fields(line);
+    if (!have_header) {
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i].empty())
+          throw std::runtime_error(source + ":" + std::to_string(line_no) +
+                                   ": empty column name in header");
+        for (std::size_t j = 0; j < i; ++j)
+          if (fields[j] == fields[i])
+            throw std::runtime_error(source + ":" + std::to_string(line_no) +
+                                     ": duplicate column '" + fields[i] + "' in header");
+      }
+      t.header_ = std::move(fields);
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != t.header_.size())
+      throw std::runtime_error(source + ":" + std::to_string(line_no) + ": expected " +
+                               std::to_string(t.header_.size()) + " fields, got " +
+                               std::to_string(fields.size()));
+    t.rows_.push_back(std::move(fields));
+    t.lines_.push_back(line_no);
+  }
+  if (!have_header) throw std::runtime_error(source + ": empty file (expected a CSV header line)");
+  return t;
+}
+
+CsvTable CsvTable::read(const std::string& path) {
+  return parse(read_file(path), path);
+}
+
+bool CsvTable::has(const std::string& name) const {
+  for (const auto& h : header_)
+    if (h == name) return true;
+  return false;
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header_.size(); ++i)
+    if (header_[i] == name) return i;
+  throw std::runtime_error(source_ + ": missing column '" + name + "'");
+}
+
+void CsvTable::fail(std::size_t row, std::size_t col, const std::string& expected) const {
+  throw std::runtime_error(source_ + ":" + std::to_string(lines_[row]) + ": column '" +
+                           header_[col] + "': expected " + expected + ", got '" + rows_[row][col] +
+                           "'");
+}
+
+void CsvTable::fail_row(std::size_t row, const std::string& message) const {
+  throw std::runtime_error(source_ + ":" + std::to_string(lines_[row]) + ": " + message);
+}
+
+double CsvTable::get_double(std::size_t row, std::size_t col, bool allow_nonfinite) const {
+  const std::string& s = rows_[row][col];
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || errno == ERANGE) fail(row, col, "a number");
+  if (!allow_nonfinite && !std::isfinite(v)) fail(row, col, "a finite number");
+  return v;
+}
+
+long CsvTable::get_int(std::size_t row, std::size_t col) const {
+  const std::string& s = rows_[row][col];
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || errno == ERANGE) fail(row, col, "an integer");
+  return v;
+}
+
+bool CsvTable::get_bool(std::size_t row, std::size_t col) const {
+  const std::string& s = rows_[row][col];
+  if (s == "1" || s == "true") return true;
+  if (s == "0" || s == "false") return false;
+  fail(row, col, "0 or 1");
+}
+
+std::string format_fixed(double v, int digits) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  const int n = std::snprintf(nullptr, 0, "%.*f", digits, v);
+  std::string s(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(s.data(), s.size(), "%.*f", digits, v);
+  s.pop_back();
+  // "-0.000" -> "0.000": the same value must always print the same bytes.
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+void check_csv_text(const std::string& field, const std::string& what) {
+  if (field.find_first_of(",\"\r\n") != std::string::npos)
+    throw std::invalid_argument(what + ": '" + field +
+                                "' cannot be written to CSV (contains a comma, quote or newline)");
+}
+
+}  // namespace dynobs::io

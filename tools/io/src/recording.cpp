@@ -1,0 +1,227 @@
+#include "dynobs/io/recording.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/io/csv.hpp"
+#include "dynobs/io/pcd.hpp"
+#include "dynobs/io/tum.hpp"
+#include "rows_util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dynobs::io {
+
+std::string frame_path(const std::string& dir, int frame) {
+  if (frame < 0 || frame > 999999)
+    throw std::invalid_argument(dir + ": frame number " + std::to_string(frame) +
+                                " outside 0..999999");
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d.pcd", frame);
+  return (fs::path(dir) / "frames" / name).string();
+}
+
+Meta read_meta(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  Meta meta;
+  if (root.IsNull()) return meta;
+  if (!root.IsMap()) throw std::runtime_error(path + ": expected a YAML map of key: value");
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (!it->first.IsScalar())
+      throw std::runtime_error(path + ":" + std::to_string(it->first.Mark().line + 1) +
+                               ": expected a scalar key");
+    const std::string key = it->first.Scalar();
+    if (it->second.IsScalar()) {
+      meta[key] = it->second.Scalar();
+    } else if (it->second.IsNull()) {
+      meta[key] = "";
+    } else {
+      YAML::Emitter e;
+      e << YAML::Flow << it->second;
+      meta[key] = e.c_str();
+    }
+  }
+  return meta;
+}
+
+void write_meta(const std::string& path, const Meta& meta) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  for (const auto& [k, v] : meta) e << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
+  e << YAML::EndMap;
+  if (!e.good()) throw std::invalid_argument(path + ": cannot emit YAML: " + e.GetLastError());
+  write_file_atomic(path, std::string(e.c_str()) + "\n");
+}
+
+std::vector<FrameInfo> read_frame_index(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t c_frame = t.column("frame"), c_stamp = t.column("stamp");
+  const long c_points = detail::optional_column(t, "points");
+  std::vector<FrameInfo> out;
+  out.reserve(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    FrameInfo f;
+    f.frame = detail::get_int32(t, r, c_frame);
+    if (f.frame < 0 || f.frame > 999999) t.fail(r, c_frame, "a frame number 0..999999");
+    if (!out.empty() && f.frame <= out.back().frame)
+      t.fail(r, c_frame, "a frame number greater than " + std::to_string(out.back().frame));
+    f.stamp = t.get_double(r, c_stamp);
+    if (c_points >= 0) {
+      f.points = t.get_int(r, static_cast<std::size_t>(c_points));
+      if (f.points < 0) t.fail(r, static_cast<std::size_t>(c_points), "a count >= 0");
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+void write_frame_index(const std::string& path, const std::vector<FrameInfo>& frames) {
+  std::string out = "frame,stamp,points\n";
+  for (const FrameInfo& f : frames)
+    out += std::to_string(f.frame) + "," + format_fixed(f.stamp, 9) + "," +
+           std::to_string(f.points) + "\n";
+  write_file_atomic(path, out);
+}
+
+// ---------------------------------------------------------------- writer
+
+RecordingWriter::RecordingWriter(std::string dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir_) / "frames", ec);
+  if (ec)
+    throw std::runtime_error(dir_ + ": cannot create recording directory (" + ec.message() + ")");
+}
+
+RecordingWriter::~RecordingWriter() {
+  if (finished_) return;
+  try {
+    finish();
+  } catch (...) {
+    // A destructor must not throw; the frames are on disk and listable without frames.csv.
+  }
+}
+
+void RecordingWriter::write_frame(const Scan& scan) {
+  if (!frames_.empty() && scan.index <= frames_.back().frame)
+    throw std::invalid_argument(dir_ + ": frame " + std::to_string(scan.index) +
+                                " written after frame " + std::to_string(frames_.back().frame) +
+                                " (frame numbers must increase)");
+  write_pcd(frame_path(dir_, scan.index), scan);
+  frames_.push_back(FrameInfo{scan.index, scan.stamp, static_cast<long>(scan.points.size())});
+  finished_ = false;
+}
+
+void RecordingWriter::write_poses(const std::vector<Pose>& poses) {
+  write_tum((fs::path(dir_) / "poses.txt").string(), poses);
+}
+
+void RecordingWriter::write_gt(const std::vector<GtRow>& rows) {
+  io::write_gt((fs::path(dir_) / "gt.csv").string(), rows);
+}
+
+void RecordingWriter::write_meta(const Meta& meta) {
+  io::write_meta((fs::path(dir_) / "meta.yaml").string(), meta);
+}
+
+void RecordingWriter::finish() {
+  write_frame_index((fs::path(dir_) / "frames.csv").string(), frames_);
+  finished_ = true;
+}
+
+// ---------------------------------------------------------------- reader
+
+RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
+  const fs::path d(dir_);
+  if (!fs::is_directory(d))
+    throw std::runtime_error(dir_ + ": not a recording directory (missing)");
+  if (!fs::is_directory(d / "frames"))
+    throw std::runtime_error(dir_ + ": missing frames/ directory (frames/NNNNNN.pcd)");
+  const fs::path poses = d / "poses.txt";
+  if (!fs::exists(poses)) throw std::runtime_error(dir_ + ": missing poses.txt (TUM sensor poses)");
+  if (fs::exists(d / "meta.yaml")) meta_ = read_meta((d / "meta.yaml").string());
+  poses_ = read_tum(poses.string());
+
+  const fs::path index = d / "frames.csv";
+  if (fs::exists(index)) {
+    frames_ = read_frame_index(index.string());
+    for (const FrameInfo& f : frames_)
+      if (!fs::exists(frame_path(dir_, f.frame)))
+        throw std::runtime_error(index.string() + ": lists frame " + std::to_string(f.frame) +
+                                 " but " + frame_path(dir_, f.frame) + " is missing");
+    return;
+  }
+  auto it = meta_.find("frame_period");
+  if (it == meta_.end())
+    throw std::runtime_error(dir_ +
+                             ": no frames.csv, and meta.yaml has no frame_period to time the "
+                             "frames with");
+  auto number = [&](const std::string& key, const std::string& s) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(v))
+      throw std::runtime_error(dir_ + "/meta.yaml: " + key + ": expected a number, got '" + s +
+                               "'");
+    return v;
+  };
+  const double period = number("frame_period", it->second);
+  if (!(period > 0)) throw std::runtime_error(dir_ + "/meta.yaml: frame_period must be > 0");
+  const double start = meta_.count("start_time") ? number("start_time", meta_.at("start_time")) : 0;
+  for (const auto& entry : fs::directory_iterator(d / "frames")) {
+    if (entry.path().extension() != ".pcd") continue;
+    const std::string stem = entry.path().stem().string();
+    if (stem.empty() || stem.size() > 6 ||
+        stem.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const int frame = std::atoi(stem.c_str());
+    frames_.push_back(FrameInfo{frame, start + frame * period, -1});
+  }
+  std::sort(frames_.begin(), frames_.end(),
+            [](const FrameInfo& a, const FrameInfo& b) { return a.frame < b.frame; });
+}
+
+Scan RecordingReader::frame(std::size_t i) const {
+  if (i >= frames_.size())
+    throw std::out_of_range(dir_ + ": frame index " + std::to_string(i) +
+                            " >= " + std::to_string(frames_.size()) + " frames");
+  const FrameInfo& f = frames_[i];
+  const std::string path = frame_path(dir_, f.frame);
+  Scan s = read_pcd(path);
+  if (f.points >= 0 && static_cast<long>(s.points.size()) != f.points)
+    throw std::runtime_error(path + ": has " + std::to_string(s.points.size()) +
+                             " valid points but frames.csv says " + std::to_string(f.points));
+  s.index = f.frame;
+  s.stamp = f.stamp;
+  return s;
+}
+
+std::vector<int> RecordingReader::dropped_frames() const {
+  std::vector<int> out;
+  for (std::size_t i = 1; i < frames_.size(); ++i)
+    for (int k = frames_[i - 1].frame + 1; k < frames_[i].frame; ++k) out.push_back(k);
+  return out;
+}
+
+bool RecordingReader::has_gt() const {
+  return fs::exists(fs::path(dir_) / "gt.csv");
+}
+
+std::vector<GtRow> RecordingReader::gt() const {
+  const fs::path p = fs::path(dir_) / "gt.csv";
+  if (!fs::exists(p)) throw std::runtime_error(dir_ + ": missing gt.csv (ground truth)");
+  return read_gt(p.string());
+}
+
+}  // namespace dynobs::io

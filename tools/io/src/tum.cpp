@@ -1,0 +1,82 @@
+#include "dynobs/io/tum.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/io/csv.hpp"
+
+namespace dynobs::io {
+
+std::vector<Pose> parse_tum(const std::string& text, const std::string& source) {
+  static const char* kNames[8] = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+  std::vector<Pose> poses;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::vector<std::string> tok;
+    for (std::string t; ls >> t;) tok.push_back(t);
+    if (tok.empty() || tok[0][0] == '#') continue;
+    const std::string where = source + ":" + std::to_string(line_no) + ": ";
+    if (tok.size() != 8)
+      throw std::runtime_error(where + "expected 8 fields (timestamp tx ty tz qx qy qz qw), got " +
+                               std::to_string(tok.size()));
+    double v[8];
+    for (int k = 0; k < 8; ++k) {
+      char* end = nullptr;
+      errno = 0;
+      v[k] = std::strtod(tok[k].c_str(), &end);
+      if (*end != '\0' || errno == ERANGE || !std::isfinite(v[k]))
+        throw std::runtime_error(where + "field '" + kNames[k] + "': expected a number, got '" +
+                                 tok[k] + "'");
+    }
+    Pose p;
+    p.t = v[0];
+    p.p = Eigen::Vector3d(v[1], v[2], v[3]);
+    p.q = Eigen::Quaterniond(v[7], v[4], v[5], v[6]);  // (w, x, y, z)
+    const double norm = p.q.norm();
+    if (!(norm > 1e-9))
+      throw std::runtime_error(where + "field 'qw': quaternion (qx qy qz qw) has zero norm");
+    p.q.normalize();
+    if (!poses.empty() && p.t < poses.back().t)
+      throw std::runtime_error(where + "field 'timestamp': " + tok[0] +
+                               " is earlier than the previous pose (timestamps must not decrease)");
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+std::vector<Pose> read_tum(const std::string& path) {
+  return parse_tum(read_file(path), path);
+}
+
+std::string format_tum(const std::vector<Pose>& poses) {
+  std::string out = "# timestamp tx ty tz qx qy qz qw\n";
+  for (const Pose& p : poses) {
+    const double v[8] = {p.t, p.p.x(), p.p.y(), p.p.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()};
+    for (int k = 0; k < 8; ++k) {
+      if (k) out += ' ';
+      out += format_fixed(v[k], 9);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void write_tum(const std::string& path, const std::vector<Pose>& poses) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Pose& p = poses[i];
+    if (!std::isfinite(p.t) || !p.p.allFinite() || !p.q.coeffs().allFinite())
+      throw std::invalid_argument(path + ": pose " + std::to_string(i) + " is not finite");
+  }
+  write_file_atomic(path, format_tum(poses));
+}
+
+}  // namespace dynobs::io
