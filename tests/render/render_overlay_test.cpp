@@ -1,0 +1,81 @@
+// Overlay builders: sensor->world transform, label colours, tracks as boxes + arrows + ids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dynobs/render/overlay.hpp"
+
+namespace dynobs::render {
+namespace {
+
+bool same(Rgb a, Rgb b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+TEST(RenderOverlay, PaperColourScheme) {
+  EXPECT_TRUE(same(color_for(PointLabel::Static), Rgb{230, 40, 40}));
+  EXPECT_TRUE(same(color_for(PointLabel::Dynamic), Rgb{40, 220, 40}));
+  EXPECT_TRUE(same(color_for(PointLabel::Uncertain), Rgb{240, 220, 30}));
+  EXPECT_TRUE(same(color_for(ObjectLabel::Dynamic), color_for(PointLabel::Dynamic)));
+  EXPECT_TRUE(same(color_for(ObjectLabel::Static), color_for(PointLabel::Static)));
+  EXPECT_TRUE(same(color_for_gt(kGtGround), colors::kGround));
+  EXPECT_TRUE(same(color_for_gt(kGtStatic), colors::kStatic));
+  EXPECT_TRUE(same(color_for_gt(3), colors::kDynamic));
+  // Red is red-dominant, green green-dominant, yellow red+green: distinguishable at a glance.
+  EXPECT_GT(colors::kStatic.r, 2 * colors::kStatic.g);
+  EXPECT_GT(colors::kDynamic.g, 2 * colors::kDynamic.r);
+  EXPECT_GT(colors::kUncertain.g, 2 * colors::kUncertain.b);
+}
+
+TEST(RenderOverlay, SensorPointsAreTransformedToTheWorld) {
+  Pose sensor;  // yaw 90 deg, at (1, 2, 3): sensor +x is world +y
+  sensor.q = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  sensor.p = {1.0, 2.0, 3.0};
+  Overlay ov;
+  add_sensor_points(&ov, {{2.0f, 0.0f, 0.0f}, {0.0f, 1.0f, -1.0f}}, sensor,
+                    {PointLabel::Dynamic, PointLabel::Ground});
+  ASSERT_EQ(ov.points.size(), 2u);
+  ASSERT_EQ(ov.point_colors.size(), 2u);
+  EXPECT_TRUE(ov.points[0].isApprox(Eigen::Vector3f(1.0f, 4.0f, 3.0f), 1e-6f));
+  EXPECT_TRUE(ov.points[1].isApprox(Eigen::Vector3f(0.0f, 2.0f, 2.0f), 1e-6f));
+  EXPECT_TRUE(same(ov.point_colors[0], colors::kDynamic));
+  EXPECT_TRUE(same(ov.point_colors[1], colors::kGround));
+  add_world_points(&ov, {{5.0f, 5.0f, 5.0f}});
+  EXPECT_EQ(ov.points.size(), 3u);
+  EXPECT_TRUE(same(ov.point_colors[2], Rgb{255, 255, 255}));
+  EXPECT_THROW(add_world_points(&ov, {{0, 0, 0}, {1, 1, 1}}, {PointLabel::Static}),
+               std::invalid_argument);
+}
+
+TEST(RenderOverlay, TracksBecomeBoxesArrowsAndIds) {
+  Track moving;
+  moving.id = 4;
+  moving.label = ObjectLabel::Dynamic;
+  moving.box.center = {2.0, 0.0, 0.9};
+  moving.box.size = {0.5, 0.5, 1.8};
+  moving.velocity = {1.5, 0.0, 0.0};
+  Track still = moving;
+  still.id = 5;
+  still.label = ObjectLabel::Static;
+  still.velocity.setZero();
+  Track lost = moving;
+  lost.id = 6;
+  lost.lost = true;
+  Overlay ov;
+  add_tracks(&ov, {moving, still, lost}, /*arrow_seconds=*/2.0);
+  ASSERT_EQ(ov.boxes.size(), 2u);
+  ASSERT_EQ(ov.arrows.size(), 1u);  // a static track has no arrow, the lost one is skipped
+  EXPECT_TRUE(ov.arrows[0].to.isApprox(Eigen::Vector3f(5.0f, 0.0f, 0.9f), 1e-6f));
+  EXPECT_TRUE(same(ov.arrows[0].color, colors::kDynamic));
+  ASSERT_EQ(ov.labels.size(), 2u);
+  EXPECT_EQ(ov.labels[0].text, "id 4");
+  EXPECT_EQ(ov.labels[1].text, "id 5");
+  EXPECT_GT(ov.labels[0].position.z(), 1.8f);  // above the box top
+  EXPECT_TRUE(same(ov.boxes[0].color, colors::kBox));
+  add_tracks(&ov, {lost}, 1.0, /*include_lost=*/true);
+  EXPECT_EQ(ov.boxes.size(), 3u);
+}
+
+}  // namespace
+}  // namespace dynobs::render

@@ -1,0 +1,203 @@
+#include "dynobs/render/video_writer.hpp"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/log.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "atomic_file.hpp"
+#include "av_util.hpp"
+
+namespace dynobs::render {
+
+struct VideoWriter::Impl {
+  std::string path, temp, codec_name;
+  int width = 0, height = 0, fps = 0, frames = 0;
+  bool closed = false;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+
+  [[noreturn]] void fail(const std::string& what, int code) const {
+    throw std::runtime_error("VideoWriter: " + path + ": " + what +
+                             (code < 0 ? " (" + detail::av_error_text(code) + ")" : ""));
+  }
+
+  void release() {
+    sws_freeContext(sws);
+    sws = nullptr;
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format != nullptr) {
+      if (format->pb != nullptr) avio_closep(&format->pb);
+      avformat_free_context(format);
+      format = nullptr;
+    }
+  }
+
+  // Sends `f` (null: flush) and writes every packet the encoder has ready.
+  void encode(const AVFrame* f) {
+    int rc = avcodec_send_frame(codec, f);
+    if (rc < 0) fail("encoding a frame failed", rc);
+    while (true) {
+      rc = avcodec_receive_packet(codec, packet);
+      if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+      if (rc < 0) fail("receiving a packet failed", rc);
+      if (packet->duration <= 0) packet->duration = 1;  // one frame: keeps the last frame's time
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      rc = av_interleaved_write_frame(format, packet);  // takes ownership of the packet's data
+      if (rc < 0) fail("writing a packet failed", rc);
+    }
+  }
+};
+
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps,
+                         VideoConfig config)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.path = path;
+  s.width = width;
+  s.height = height;
+  s.fps = fps;
+  if (width < 16 || height < 16 || width > 8192 || height > 8192) {
+    throw std::invalid_argument("VideoWriter: " + path + ": size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is not in 16..8192");
+  }
+  if (width % 2 != 0 || height % 2 != 0) {
+    throw std::invalid_argument("VideoWriter: " + path + ": width and height must be even for " +
+                                "yuv420p video (got " + std::to_string(width) + "x" +
+                                std::to_string(height) + ")");
+  }
+  if (fps < 1 || fps > 240) {
+    throw std::invalid_argument("VideoWriter: " + path + ": fps " + std::to_string(fps) +
+                                " is not in 1..240");
+  }
+  detail::check_writable_target("VideoWriter", path);
+  if (config.quiet) av_log_set_level(AV_LOG_ERROR);
+  s.temp = detail::temp_name_for(path);
+
+  try {
+    const AVCodec* enc = config.prefer_h264 ? avcodec_find_encoder_by_name("libx264") : nullptr;
+    if (enc == nullptr) enc = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+    if (enc == nullptr) s.fail("neither libx264 nor the MPEG-4 encoder is available", 0);
+    s.codec_name = avcodec_get_name(enc->id);
+
+    int rc = avformat_alloc_output_context2(&s.format, nullptr, "mp4", s.temp.c_str());
+    if (rc < 0 || s.format == nullptr) s.fail("cannot create an MP4 muxer", rc);
+    s.stream = avformat_new_stream(s.format, nullptr);
+    s.codec = avcodec_alloc_context3(enc);
+    s.frame = av_frame_alloc();
+    s.packet = av_packet_alloc();
+    if (s.stream == nullptr || s.codec == nullptr || s.frame == nullptr || s.packet == nullptr) {
+      s.fail("out of memory", 0);
+    }
+    s.codec->width = width;
+    s.codec->height = height;
+    s.codec->time_base = AVRational{1, fps};
+    s.codec->framerate = AVRational{fps, 1};
+    s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+    s.codec->gop_size = 2 * fps;
+    s.codec->thread_count = config.threads;
+    if (s.format->oformat->flags & AVFMT_GLOBALHEADER) {
+      s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    }
+    AVDictionary* codec_opts = nullptr;
+    if (enc->id == AV_CODEC_ID_H264) {
+      av_dict_set(&codec_opts, "preset", config.preset.c_str(), 0);
+      av_dict_set(&codec_opts, "crf", std::to_string(config.crf).c_str(), 0);
+    } else {
+      s.codec->flags |= AV_CODEC_FLAG_QSCALE;
+      s.codec->global_quality = FF_QP2LAMBDA * config.mpeg4_qscale;
+    }
+    rc = avcodec_open2(s.codec, enc, &codec_opts);
+    av_dict_free(&codec_opts);
+    if (rc < 0) s.fail(std::string("cannot open encoder ") + enc->name, rc);
+    rc = avcodec_parameters_from_context(s.stream->codecpar, s.codec);
+    if (rc < 0) s.fail("cannot set stream parameters", rc);
+    s.stream->time_base = s.codec->time_base;
+
+    rc = avio_open(&s.format->pb, s.temp.c_str(), AVIO_FLAG_WRITE);
+    if (rc < 0) s.fail("cannot open " + s.temp + " for writing", rc);
+    AVDictionary* mux_opts = nullptr;
+    if (config.faststart) av_dict_set(&mux_opts, "movflags", "+faststart", 0);
+    rc = avformat_write_header(s.format, &mux_opts);
+    av_dict_free(&mux_opts);
+    if (rc < 0) s.fail("cannot write the MP4 header", rc);
+
+    s.frame->format = AV_PIX_FMT_YUV420P;
+    s.frame->width = width;
+    s.frame->height = height;
+    rc = av_frame_get_buffer(s.frame, 0);
+    if (rc < 0) s.fail("cannot allocate a frame", rc);
+    s.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
+                           SWS_BILINEAR, nullptr, nullptr, nullptr);
+    if (s.sws == nullptr) s.fail("cannot create the RGB to YUV converter", 0);
+  } catch (...) {
+    s.release();
+    std::remove(s.temp.c_str());
+    throw;
+  }
+}
+
+VideoWriter::~VideoWriter() {
+  if (!impl_) return;
+  const bool committed = impl_->closed;
+  impl_->release();
+  if (!committed) std::remove(impl_->temp.c_str());
+}
+
+void VideoWriter::write(const std::uint8_t* rgb) {
+  Impl& s = *impl_;
+  if (s.closed) s.fail("write() after close()", 0);
+  if (rgb == nullptr) throw std::invalid_argument("VideoWriter: " + s.path + ": null frame");
+  int rc = av_frame_make_writable(s.frame);
+  if (rc < 0) s.fail("frame not writable", rc);
+  const std::uint8_t* src[1] = {rgb};
+  const int src_stride[1] = {3 * s.width};
+  sws_scale(s.sws, src, src_stride, 0, s.height, s.frame->data, s.frame->linesize);
+  s.frame->pts = s.frames;
+  s.encode(s.frame);
+  ++s.frames;
+}
+
+void VideoWriter::close() {
+  Impl& s = *impl_;
+  if (s.closed) return;
+  try {
+    s.encode(nullptr);
+    const int rc = av_write_trailer(s.format);
+    if (rc < 0) s.fail("cannot finish the MP4", rc);
+    avio_closep(&s.format->pb);
+    s.release();
+    detail::commit_file("VideoWriter", s.temp, s.path);
+  } catch (...) {
+    s.release();
+    std::remove(s.temp.c_str());
+    s.closed = true;  // nothing left to write; the destructor must not retry
+    throw;
+  }
+  s.closed = true;
+}
+
+std::string VideoWriter::codec() const {
+  return impl_->codec_name;
+}
+
+int VideoWriter::frames() const {
+  return impl_->frames;
+}
+const std::string& VideoWriter::path() const {
+  return impl_->path;
+}
+
+}  // namespace dynobs::render
