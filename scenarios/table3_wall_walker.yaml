@@ -1,5 +1,7 @@
 # Table 3 / Figure 4b: one pedestrian walking back and forth along a wall at 1.5 m/s, with one
-# static obstacle; the drone approaches at 1 m/s and its position and velocity estimates are scored.
+# static obstacle. The drone approaches the wall slowly (0.4 m/s, so it is still flying when the run
+# ends) with the walker's whole beat inside its field of view; the position and velocity estimates
+# of the walker's track are scored against ground truth.
 name: table3_wall_walker
 scene: ../scenes/wall_world.xml
 duration: 20.0
@@ -8,9 +10,9 @@ seed: 1
 sensor:
   preset: paper
 drone:
-  speed: 1.0
+  speed: 0.4
   altitude: 1.8
-  path: [[-9, 0], [-1, 0]]
+  path: [[1, -8], [1, -1.5]]
 actors:
   - id: 1
     type: pedestrian

@@ -1,0 +1,144 @@
+// Every parameter of the pipeline, one struct per stage, with defaults and the paper's symbols.
+// Section numbers refer to Xia, Song, Peng, "Dynamic Obstacle Perception Technology for UAVs Based
+// on LiDAR", Drones 2025, 9(8), 540.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dynobs {
+
+/// Which variant of the pipeline runs (the baselines are ablations of the same code).
+enum class Method {
+  Paper,                 ///< local-plane point motion + validity checks + rigid-body OBB KF
+  BaselineNearestPoint,  ///< point motion = nearest-point distance, no validity checks (refs
+                         ///< [19,21])
+  BaselineCentroidKf,    ///< constant-velocity KF on the cluster centroid (ref [28])
+};
+
+/// §2.1, Eq. 1: accumulation of the last Δt seconds of points in the world frame.
+struct AccumulationConfig {
+  double window = 0.1;  ///< Δt (s): points with stamp + time[i] in (t - Δt, t] are kept
+  /// Sensor poses are evaluated on a grid of this step (s) inside each scan and each point uses the
+  /// nearest grid pose (error <= step/2: 0.25 ms is 3 mm at 12 m and 1 rad/s). 0 = exact per point.
+  double pose_step = 0.0005;
+};
+
+/// §2.2: voxel-centre filter. 0.1 m is about the AVIA rosette's point spacing at 10-12 m over 0.1 s
+/// (so far ranges keep their points while the dense centre is thinned), a quarter of a person's
+/// width and a third of DBSCAN's ε, so clusters stay connected.
+struct VoxelFilterConfig {
+  double voxel_size = 0.1;  ///< edge of the cubic voxel (m)
+};
+
+/// §2.2: RANSAC ground plane from 3-point hypotheses among the points near the ground.
+struct GroundConfig {
+  bool enabled = true;
+  double height_band = 0.3;  ///< points below this height above the ground estimate (paper: 0.3 m)
+  double inlier_threshold = 0.08;  ///< point-plane distance (m) of an inlier
+  int max_iterations = 60;         ///< RANSAC iteration limit
+  double max_tilt_deg = 15.0;      ///< reject hypotheses whose normal is further from vertical
+  int min_inliers = 30;            ///< fewer inliers: no ground in view, nothing removed
+  /// Local-normal check of the winning plane: of `normal_samples` inliers, at least half must have
+  /// a local surface (candidates within normal_radius) within max_tilt_deg of vertical. This
+  /// rejects "planes" through the bottom strips of walls when no ground is in view.
+  int normal_samples = 24;
+  double normal_radius = 0.3;
+  double percentile = 0.02;  ///< lowest-height percentile used as the ground height guess
+  std::uint32_t seed = 1;    ///< RNG seed (reseeded every frame: deterministic)
+};
+
+/// §3.1, Algorithm 1: DBSCAN. A neighbourhood N(p) = {q : |q - p| <= ε} includes p itself, so a
+/// point is core when |N(p)| >= minPts counting itself.
+struct DbscanConfig {
+  double eps = 0.3;  ///< ε (m)
+  int min_pts = 5;   ///< minPts (the point itself counts)
+};
+
+/// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.
+struct MotionConfig {
+  /// δ (s). 0.2 s: the reference window [t-δ-Δt, t-δ] does not overlap the current one (so a static
+  /// point is never compared with itself), a 1 m/s walker moves 0.2 m = 2 voxels (well above the
+  /// 2 cm range noise and the plane-fit residual), and a person still overlaps its old position,
+  /// which keeps the neighbour association local.
+  double delta = 0.2;
+  double delta_min_factor = 0.75;  ///< accept a reference with actual δ' in [f_min δ, f_max δ]
+  double delta_max_factor = 2.0;   ///< (dropped frames); v = d / δ' uses the actual δ'
+  double l_nn = 0.5;       ///< l_NN: point velocity threshold (m/s), dynamic if d/δ' > l_NN
+  int l_dyn_abs = 20;      ///< l_dyn_abs: cluster dynamic if dyn >= l_dyn_abs ...
+  double l_rel_abs = 0.3;  ///< l_rel_abs: ... or dyn >= l_rel_abs * total
+  int min_dyn = 5;         ///< guard: never dynamic with fewer dynamic points than this
+  int min_valid = 10;      ///< guard: never dynamic with fewer valid points than this
+  int k_neighbors = 8;     ///< neighbours for the local plane
+  /// Neighbours are searched within this radius (m). With none, the point counts as moved only if
+  /// the reference saw free space there: its ray in that direction ended at least
+  /// max(l_NN δ', occlusion_margin / 2) behind the point.
+  double search_radius = 0.3;
+  double degenerate_ratio =
+      0.05;                 ///< middle/largest eigenvalue below this: collinear, use point distance
+  bool check_fov = true;    ///< validity check 1: inside the FOV at t - δ
+  double fov_h_deg = 70.4;  ///< horizontal FOV (AVIA), ellipse half-angle fov_h/2
+  double fov_v_deg = 77.2;  ///< vertical FOV (AVIA), ellipse half-angle fov_v/2
+  double fov_margin_deg = 2.0;      ///< shrink the FOV ellipse by this (sparse rosette rim)
+  double min_range = 0.2;           ///< m
+  double max_range = 12.0;          ///< m
+  bool check_occlusion = true;      ///< validity check 2: not occluded at t - δ
+  double occlusion_radius = 0.012;  ///< 2-D NN search radius on the normalised image plane (~0.7°)
+  double occlusion_margin = 0.3;    ///< occluder must be this much closer (m) than the point
+  double track_box_margin = 0.2;  ///< occluder inside the matched track's box + this: not occluding
+  double consistency_window = 0.4;  ///< s: dynamic with any static decision in it -> uncertain
+  double consistency_gate = 0.6;    ///< m: cluster association across frames (predicted centroid)
+};
+
+/// §3.3: oriented bounding boxes.
+struct ObbConfig {
+  double min_size =
+      0.05;  ///< floor on every edge (m): 1-3 points or collinear points give a sane box
+};
+
+/// §3.3: Kalman tracking of the OBBs.
+struct TrackerConfig {
+  double gate = 1.0;            ///< m: max distance between a box centre and a predicted centre
+  double t_d = 1.0;             ///< t_d (s): a track lost for longer is deleted
+  double sigma_position = 0.1;  ///< measurement noise of the box centre (m)
+  double sigma_rotation = 0.2;  ///< measurement noise of the box orientation (rad)
+  double accel_noise = 2.0;     ///< white-acceleration spectral density q_a (m^2/s^3)
+  double angular_accel_noise = 1.0;      ///< white angular-acceleration density q_alpha (rad^2/s^3)
+  double init_sigma_velocity = 2.0;      ///< initial velocity std (m/s)
+  double init_sigma_angular = 1.0;       ///< initial angular velocity std (rad/s)
+  double max_rotation_innovation = 0.6;  ///< rad: larger orientation jumps update position only
+  bool center_correction = true;         ///< c~ = c - (s_k - s_c)/2 (away from the sensor)
+  double size_tolerance = 0.15;          ///< m: a size deficit larger than this is "significant"
+  double size_grow_rate = 0.3;           ///< filtered size: gain when the observation is larger
+  double size_shrink_rate = 0.03;  ///< ... and when it is smaller (partial views shrink boxes)
+};
+
+/// Every stage's configuration plus the method switch.
+struct PipelineConfig {
+  Method method = Method::Paper;
+  AccumulationConfig accumulation;
+  VoxelFilterConfig voxel;
+  GroundConfig ground;
+  DbscanConfig dbscan;
+  MotionConfig motion;
+  ObbConfig obb;
+  TrackerConfig tracker;
+};
+
+/// Name used in files and on the command line: "paper", "baseline-nn", "baseline-centroid-kf".
+const char* to_string(Method method);
+
+/// Sets one parameter by dotted key ("dbscan.eps", "method", ...); throws std::invalid_argument
+/// naming the key and the expected type/range for an unknown key or a bad value.
+void set_param(PipelineConfig& config, const std::string& key, const std::string& value);
+
+/// Every key with its current value, in a stable order (for echoing and documentation).
+std::vector<std::pair<std::string, std::string>> list_params(const PipelineConfig& config);
+
+/// Throws std::invalid_argument naming the first out-of-range field (used by Pipeline's
+/// constructor).
+void validate(const PipelineConfig& config);
+
+}  // namespace dynobs

@@ -1,0 +1,24 @@
+// §3.1, Algorithm 1: DBSCAN clustering with a hashed-grid range query (cell edge ε).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "dynobs/perception/config.hpp"
+
+namespace dynobs {
+
+/// Per-point DBSCAN output.
+struct DbscanResult {
+  std::vector<int> cluster_id;     ///< 0..num_clusters-1, or -1 for noise
+  std::vector<std::uint8_t> core;  ///< 1 for core points: |N_ε(p)| >= minPts, p counted in N
+  int num_clusters = 0;
+};
+
+/// DBSCAN as in Algorithm 1: points are visited in index order; N_ε(p) = {q : |q - p| <= ε}
+/// including p; a border point joins the first cluster that reaches it. Non-finite points are
+/// noise.
+DbscanResult dbscan(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config);
+
+}  // namespace dynobs

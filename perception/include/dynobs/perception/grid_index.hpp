@@ -1,0 +1,63 @@
+// Neighbour search behind a small interface: a hashed uniform grid whose cell edge is the search
+// radius, so every point within the radius of q lies in the 3x3x3 cells around q's cell.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "dynobs/perception/voxel_key.hpp"
+
+namespace dynobs {
+
+/// Uniform hashed grid over a point set; O(n) build, O(1) cell look-up.
+class GridIndex {
+ public:
+  /// Indexes `points` (kept by reference: they must outlive the index) with cells of edge `cell`.
+  void build(const std::vector<Eigen::Vector3f>& points, float cell);
+  /// Number of occupied cells.
+  int cell_count() const { return static_cast<int>(cell_begin_.size()) - 1; }
+  /// Cell of indexed point i.
+  int cell_of(std::size_t i) const { return point_cell_[i]; }
+  /// Cell containing an arbitrary position, or -1 when that cell is empty.
+  int find_cell(const Eigen::Vector3f& p) const {
+    return map_.find(voxel_key(voxel_coord(p, inv_)));
+  }
+  /// Occupied cells among the 27 around (and including) `cell`, written to `out`.
+  void neighbour_cells(int cell, std::vector<int>& out) const;
+  /// Occupied cells among the 27 around the cell containing p (p need not be indexed); with
+  /// `planar` only the 9 cells of p's z layer (for 2-D data stored with z = 0).
+  void neighbour_cells(const Eigen::Vector3f& p, std::vector<int>& out, bool planar = false) const;
+  /// Packed key of the cell containing p (equal keys: same neighbour cells).
+  std::uint64_t key_of(const Eigen::Vector3f& p) const { return voxel_key(voxel_coord(p, inv_)); }
+  /// Point indices of cell c are order()[cell_begin(c)] .. order()[cell_begin(c + 1) - 1].
+  int cell_begin(int c) const { return cell_begin_[c]; }
+  /// Indices of the points, grouped by cell.
+  const std::vector<int>& order() const { return order_; }
+  /// The points in the same order as order() (contiguous per cell, for cache-friendly scans).
+  const std::vector<Eigen::Vector3f>& sorted_points() const { return sorted_; }
+  /// Squared distance from p to the axis-aligned box of cell c (0 inside), for pruning.
+  float cell_distance2(int c, const Eigen::Vector3f& p) const {
+    const Eigen::Vector3f lo = cell_coord_[c].cast<float>() * cell_;
+    const Eigen::Vector3f d = (lo - p).cwiseMax(p - lo - Eigen::Vector3f::Constant(cell_));
+    return d.cwiseMax(0.0f).squaredNorm();
+  }
+  /// Edge of a cell.
+  float cell_size() const { return 1.0f / inv_; }
+  /// The indexed points.
+  const std::vector<Eigen::Vector3f>& points() const { return *points_; }
+
+ private:
+  void neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& out, int dz_max) const;
+  const std::vector<Eigen::Vector3f>* points_ = nullptr;
+  float inv_ = 1.0f;
+  float cell_ = 1.0f;
+  VoxelKeyMap map_;
+  std::vector<Eigen::Vector3i> cell_coord_;
+  std::vector<int> cell_begin_{0};
+  std::vector<int> order_;
+  std::vector<Eigen::Vector3f> sorted_;
+  std::vector<int> point_cell_;
+};
+
+}  // namespace dynobs

@@ -1,0 +1,27 @@
+// §3.3: oriented bounding boxes from the principal axes of a cluster.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "dynobs/perception/config.hpp"
+#include "dynobs/perception/types.hpp"
+
+namespace dynobs {
+
+/// OBB of points[idx]: axes = eigenvectors of the covariance (1/N) Σ (p - C)(p - C)^T sorted from
+/// the longest to the shortest principal axis, made right-handed; size = max - min of the
+/// projections on each axis (at least min_size). The centre is the middle of those extents, NOT the
+/// centroid C (a one-sided sample would shift the centroid towards the seen face). Degenerate
+/// inputs (1-3 or collinear points) give finite boxes; an empty index list gives a zero box of edge
+/// min_size.
+Obb fit_obb(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+            const ObbConfig& config = {});
+
+/// True if p lies inside `box` grown by `margin` on every side.
+bool contains(const Obb& box, const Eigen::Vector3d& p, double margin = 0.0);
+
+/// Centroid C = (1/N) Σ p_i of points[idx] (zero when idx is empty).
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx);
+
+}  // namespace dynobs

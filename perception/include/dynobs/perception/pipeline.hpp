@@ -1,0 +1,80 @@
+// The whole method of §2-3 composed: accumulate -> voxel-centre filter -> RANSAC ground -> DBSCAN
+// -> point-motion classification -> OBB -> Kalman tracks.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "dynobs/perception/accumulation.hpp"
+#include "dynobs/perception/config.hpp"
+#include "dynobs/perception/consistency.hpp"
+#include "dynobs/perception/ground.hpp"
+#include "dynobs/perception/motion.hpp"
+#include "dynobs/perception/tracker.hpp"
+#include "dynobs/perception/trajectory.hpp"
+#include "dynobs/perception/types.hpp"
+
+namespace dynobs {
+
+/// One DBSCAN cluster of the filtered cloud and its classification.
+struct Cluster {
+  std::vector<int> indices;  ///< into FrameResult::cloud
+  ObjectLabel label = ObjectLabel::Static;
+  Obb box;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  int dyn = 0;        ///< dynamic valid points (Algorithm 2)
+  int total = 0;      ///< valid points
+  int track_id = -1;  ///< track this cluster updated or started (-1: none)
+};
+
+/// Wall-clock milliseconds per stage (std::chrono::steady_clock).
+struct StageTimings {
+  double accumulate = 0, voxel = 0, ground = 0, cluster = 0, motion = 0, obb = 0, track = 0;
+  double total = 0;
+};
+
+/// Output of Pipeline::process for one scan.
+struct FrameResult {
+  int index = 0;                        ///< Scan::index
+  double time = 0.0;                    ///< end of the accumulation window (s)
+  std::vector<Eigen::Vector3f> cloud;   ///< filtered world cloud
+  std::vector<PointLabel> point_label;  ///< per cloud point
+  std::vector<std::int32_t> gt_label;   ///< Scan::label of each kept point (empty if none)
+  std::vector<int> cluster_id;          ///< per cloud point, -1 = none (ground or noise)
+  std::vector<Cluster> clusters;
+  std::vector<Track> tracks;  ///< all live tracks, including lost ones
+  bool ground_found = false;
+  GroundPlane ground;
+  bool has_reference = false;      ///< a cloud of about t - δ was available
+  std::size_t dropped_points = 0;  ///< non-finite points dropped from this scan
+  StageTimings timings;
+};
+
+/// Stateful per-sensor pipeline; feed scans in time order.
+class Pipeline {
+ public:
+  /// Validates the configuration (std::invalid_argument naming the field).
+  explicit Pipeline(PipelineConfig config = {});
+  /// Processes one scan. Throws std::invalid_argument if scan.stamp is before the previous stamp or
+  /// the per-point arrays have inconsistent lengths, std::out_of_range if `sensor_poses` does not
+  /// cover the scan's time span (message names the frame index and the times).
+  FrameResult process(const Scan& scan, const Trajectory& sensor_poses);
+  /// Forgets all state (accumulated points, ground estimate, history, tracks).
+  void reset();
+  /// The configuration in use.
+  const PipelineConfig& config() const { return config_; }
+
+ private:
+  PipelineConfig config_;
+  Accumulator accumulator_;
+  GroundSegmenter ground_;
+  MotionHistory history_;
+  ConsistencyFilter consistency_;
+  Tracker tracker_;
+  bool started_ = false;
+  double last_stamp_ = 0.0;
+  double last_time_ = 0.0;
+};
+
+}  // namespace dynobs

@@ -1,0 +1,234 @@
+#include "dynobs/perception/config.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace dynobs {
+namespace {
+
+enum class Kind { Real, Int, Bool, Seed, MethodName };
+
+/// One settable parameter: where it lives, its type and its admissible range [lo, hi].
+struct Spec {
+  const char* key;
+  Kind kind;
+  void* field;
+  double lo;
+  double hi;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Spec> specs(PipelineConfig& c) {
+  return {
+      {"method", Kind::MethodName, &c.method, 0, 0},
+      {"accumulation.window", Kind::Real, &c.accumulation.window, 1e-3, 10.0},
+      {"accumulation.pose_step", Kind::Real, &c.accumulation.pose_step, 0.0, 0.1},
+      {"voxel.size", Kind::Real, &c.voxel.voxel_size, 1e-3, 10.0},
+      {"ground.enabled", Kind::Bool, &c.ground.enabled, 0, 1},
+      {"ground.height_band", Kind::Real, &c.ground.height_band, 1e-3, 100.0},
+      {"ground.inlier_threshold", Kind::Real, &c.ground.inlier_threshold, 1e-4, 10.0},
+      {"ground.max_iterations", Kind::Int, &c.ground.max_iterations, 1, 100000},
+      {"ground.max_tilt_deg", Kind::Real, &c.ground.max_tilt_deg, 0.0, 90.0},
+      {"ground.min_inliers", Kind::Int, &c.ground.min_inliers, 3, 1e9},
+      {"ground.normal_samples", Kind::Int, &c.ground.normal_samples, 0, 10000},
+      {"ground.normal_radius", Kind::Real, &c.ground.normal_radius, 1e-3, 10.0},
+      {"ground.percentile", Kind::Real, &c.ground.percentile, 0.0, 1.0},
+      {"ground.seed", Kind::Seed, &c.ground.seed, 0, 4294967295.0},
+      {"dbscan.eps", Kind::Real, &c.dbscan.eps, 1e-3, 100.0},
+      {"dbscan.min_pts", Kind::Int, &c.dbscan.min_pts, 1, 1e6},
+      {"motion.delta", Kind::Real, &c.motion.delta, 1e-3, 10.0},
+      {"motion.delta_min_factor", Kind::Real, &c.motion.delta_min_factor, 0.0, 1.0},
+      {"motion.delta_max_factor", Kind::Real, &c.motion.delta_max_factor, 1.0, 100.0},
+      {"motion.l_nn", Kind::Real, &c.motion.l_nn, 0.0, 1000.0},
+      {"motion.l_dyn_abs", Kind::Int, &c.motion.l_dyn_abs, 1, 1e9},
+      {"motion.l_rel_abs", Kind::Real, &c.motion.l_rel_abs, 0.0, 1.0},
+      {"motion.min_dyn", Kind::Int, &c.motion.min_dyn, 1, 1e9},
+      {"motion.min_valid", Kind::Int, &c.motion.min_valid, 1, 1e9},
+      {"motion.k_neighbors", Kind::Int, &c.motion.k_neighbors, 3, 64},
+      {"motion.search_radius", Kind::Real, &c.motion.search_radius, 1e-3, 100.0},
+      {"motion.degenerate_ratio", Kind::Real, &c.motion.degenerate_ratio, 0.0, 1.0},
+      {"motion.check_fov", Kind::Bool, &c.motion.check_fov, 0, 1},
+      {"motion.fov_h_deg", Kind::Real, &c.motion.fov_h_deg, 1.0, 179.0},
+      {"motion.fov_v_deg", Kind::Real, &c.motion.fov_v_deg, 1.0, 179.0},
+      {"motion.fov_margin_deg", Kind::Real, &c.motion.fov_margin_deg, 0.0, 45.0},
+      {"motion.min_range", Kind::Real, &c.motion.min_range, 0.0, 1000.0},
+      {"motion.max_range", Kind::Real, &c.motion.max_range, 0.0, 10000.0},
+      {"motion.check_occlusion", Kind::Bool, &c.motion.check_occlusion, 0, 1},
+      {"motion.occlusion_radius", Kind::Real, &c.motion.occlusion_radius, 1e-5, 1.0},
+      {"motion.occlusion_margin", Kind::Real, &c.motion.occlusion_margin, 0.0, 100.0},
+      {"motion.track_box_margin", Kind::Real, &c.motion.track_box_margin, 0.0, 100.0},
+      {"motion.consistency_window", Kind::Real, &c.motion.consistency_window, 0.0, 100.0},
+      {"motion.consistency_gate", Kind::Real, &c.motion.consistency_gate, 0.0, 100.0},
+      {"obb.min_size", Kind::Real, &c.obb.min_size, 1e-4, 10.0},
+      {"tracker.gate", Kind::Real, &c.tracker.gate, 1e-3, 100.0},
+      {"tracker.t_d", Kind::Real, &c.tracker.t_d, 0.0, 1000.0},
+      {"tracker.sigma_position", Kind::Real, &c.tracker.sigma_position, 1e-4, 100.0},
+      {"tracker.sigma_rotation", Kind::Real, &c.tracker.sigma_rotation, 1e-4, 10.0},
+      {"tracker.accel_noise", Kind::Real, &c.tracker.accel_noise, 1e-6, 1e4},
+      {"tracker.angular_accel_noise", Kind::Real, &c.tracker.angular_accel_noise, 1e-6, 1e4},
+      {"tracker.init_sigma_velocity", Kind::Real, &c.tracker.init_sigma_velocity, 1e-4, 1e3},
+      {"tracker.init_sigma_angular", Kind::Real, &c.tracker.init_sigma_angular, 1e-4, 1e3},
+      {"tracker.max_rotation_innovation", Kind::Real, &c.tracker.max_rotation_innovation, 0.0, 3.2},
+      {"tracker.center_correction", Kind::Bool, &c.tracker.center_correction, 0, 1},
+      {"tracker.size_tolerance", Kind::Real, &c.tracker.size_tolerance, 0.0, 100.0},
+      {"tracker.size_grow_rate", Kind::Real, &c.tracker.size_grow_rate, 0.0, 1.0},
+      {"tracker.size_shrink_rate", Kind::Real, &c.tracker.size_shrink_rate, 0.0, 1.0},
+  };
+}
+
+const char* kind_text(Kind kind) {
+  switch (kind) {
+    case Kind::Real:
+      return "a real number";
+    case Kind::Int:
+      return "an integer";
+    case Kind::Bool:
+      return "true|false";
+    case Kind::Seed:
+      return "an unsigned 32-bit integer";
+    case Kind::MethodName:
+      return "paper|baseline-nn|baseline-centroid-kf";
+  }
+  return "?";
+}
+
+[[noreturn]] void bad_value(const Spec& s, const std::string& value) {
+  std::ostringstream msg;
+  msg << "parameter '" << s.key << "': bad value '" << value << "' (expected " << kind_text(s.kind);
+  if (s.kind == Kind::Real || s.kind == Kind::Int) msg << " in [" << s.lo << ", " << s.hi << "]";
+  msg << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+double parse_number(const Spec& s, const std::string& value) {
+  if (value.empty()) bad_value(s, value);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(value.c_str(), &end);
+  if (errno != 0 || end != value.c_str() + value.size() || !std::isfinite(v)) bad_value(s, value);
+  if (v < s.lo || v > s.hi) bad_value(s, value);
+  if ((s.kind == Kind::Int || s.kind == Kind::Seed) && v != std::floor(v)) bad_value(s, value);
+  return v;
+}
+
+std::string format_real(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::Paper:
+      return "paper";
+    case Method::BaselineNearestPoint:
+      return "baseline-nn";
+    case Method::BaselineCentroidKf:
+      return "baseline-centroid-kf";
+  }
+  return "?";
+}
+
+void set_param(PipelineConfig& config, const std::string& key, const std::string& value) {
+  for (const Spec& s : specs(config)) {
+    if (key != s.key) continue;
+    switch (s.kind) {
+      case Kind::Real:
+        *static_cast<double*>(s.field) = parse_number(s, value);
+        return;
+      case Kind::Int:
+        *static_cast<int*>(s.field) = static_cast<int>(parse_number(s, value));
+        return;
+      case Kind::Seed:
+        *static_cast<std::uint32_t*>(s.field) = static_cast<std::uint32_t>(parse_number(s, value));
+        return;
+      case Kind::Bool:
+        if (value == "true" || value == "1") {
+          *static_cast<bool*>(s.field) = true;
+        } else if (value == "false" || value == "0") {
+          *static_cast<bool*>(s.field) = false;
+        } else {
+          bad_value(s, value);
+        }
+        return;
+      case Kind::MethodName:
+        for (Method m : {Method::Paper, Method::BaselineNearestPoint, Method::BaselineCentroidKf}) {
+          if (value == to_string(m)) {
+            *static_cast<Method*>(s.field) = m;
+            return;
+          }
+        }
+        bad_value(s, value);
+    }
+  }
+  std::ostringstream msg;
+  msg << "unknown parameter '" << key << "' (expected one of:";
+  PipelineConfig scratch;
+  for (const Spec& s : specs(scratch)) msg << " " << s.key;
+  msg << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+std::vector<std::pair<std::string, std::string>> list_params(const PipelineConfig& config) {
+  PipelineConfig copy = config;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Spec& s : specs(copy)) {
+    std::string v;
+    switch (s.kind) {
+      case Kind::Real:
+        v = format_real(*static_cast<double*>(s.field));
+        break;
+      case Kind::Int:
+        v = std::to_string(*static_cast<int*>(s.field));
+        break;
+      case Kind::Seed:
+        v = std::to_string(*static_cast<std::uint32_t*>(s.field));
+        break;
+      case Kind::Bool:
+        v = *static_cast<bool*>(s.field) ? "true" : "false";
+        break;
+      case Kind::MethodName:
+        v = to_string(*static_cast<Method*>(s.field));
+        break;
+    }
+    out.emplace_back(s.key, v);
+  }
+  return out;
+}
+
+void validate(const PipelineConfig& config) {
+  PipelineConfig copy = config;
+  for (const Spec& s : specs(copy)) {
+    double v = 0.0;
+    switch (s.kind) {
+      case Kind::Real:
+        v = *static_cast<double*>(s.field);
+        break;
+      case Kind::Int:
+        v = *static_cast<int*>(s.field);
+        break;
+      default:
+        continue;
+    }
+    if (!(v >= s.lo && v <= s.hi)) {
+      std::ostringstream msg;
+      msg << "PipelineConfig: field '" << s.key << "' = " << v << " is out of range (expected "
+          << kind_text(s.kind) << " in [" << s.lo << ", " << s.hi << "])";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+  if (config.motion.max_range <= config.motion.min_range) {
+    throw std::invalid_argument(
+        "PipelineConfig: field 'motion.max_range' must be greater than 'motion.min_range'");
+  }
+}
+
+}  // namespace dynobs

@@ -1,0 +1,167 @@
+#include "dynobs/perception/ground.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace dynobs {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Least-squares plane through `idx` (normal = smallest-eigenvalue eigenvector, pointing up).
+bool refine(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+            Eigen::Vector3d& n, double& d) {
+  if (idx.size() < 3) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : idx) mean += points[i].cast<double>();
+  mean /= static_cast<double>(idx.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector3d q = points[i].cast<double>() - mean;
+    cov += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  if (es.info() != Eigen::Success) return false;
+  Eigen::Vector3d normal = es.eigenvectors().col(0);
+  if (normal.z() < 0) normal = -normal;
+  if (!normal.allFinite() || normal.norm() < 0.5) return false;
+  n = normal.normalized();
+  d = -n.dot(mean);
+  return true;
+}
+
+/// True unless most sampled inliers lie on locally non-horizontal surfaces (see GroundConfig).
+bool local_normals_vertical(const std::vector<Eigen::Vector3f>& points,
+                            const std::vector<int>& candidates, const std::vector<int>& inliers,
+                            const GroundConfig& config, double min_nz, std::mt19937& rng) {
+  if (config.normal_samples <= 0 || inliers.empty()) return true;
+  std::uniform_int_distribution<std::size_t> pick(0, inliers.size() - 1);
+  const float r2 = static_cast<float>(config.normal_radius * config.normal_radius);
+  int evaluated = 0, vertical = 0;
+  std::vector<int> nb;
+  for (int s = 0; s < config.normal_samples; ++s) {
+    const Eigen::Vector3f p = points[inliers[pick(rng)]];
+    nb.clear();
+    for (int i : candidates) {
+      if ((points[i] - p).squaredNorm() <= r2) nb.push_back(i);
+    }
+    Eigen::Vector3d n;
+    double d = 0.0;
+    if (nb.size() < 5 || !refine(points, nb, n, d)) continue;
+    ++evaluated;
+    if (n.z() >= min_nz) ++vertical;
+  }
+  return evaluated < 3 || 2 * vertical >= evaluated;
+}
+
+}  // namespace
+
+GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
+                             const std::vector<int>& candidates, const GroundConfig& config) {
+  GroundPlane best;
+  const int m = static_cast<int>(candidates.size());
+  if (m < 3 || m < config.min_inliers) return best;
+  const double min_nz = std::cos(config.max_tilt_deg * kPi / 180.0);
+  const double thr = config.inlier_threshold;
+  std::mt19937 rng(config.seed);
+  std::uniform_int_distribution<int> pick(0, m - 1);
+  int best_count = 0;
+  Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
+  double best_d = 0.0;
+  for (int it = 0; it < config.max_iterations; ++it) {
+    const int a = pick(rng), b = pick(rng), c = pick(rng);
+    if (a == b || b == c || a == c) continue;
+    const Eigen::Vector3d pa = points[candidates[a]].cast<double>();
+    const Eigen::Vector3d pb = points[candidates[b]].cast<double>();
+    const Eigen::Vector3d pc = points[candidates[c]].cast<double>();
+    Eigen::Vector3d n = (pb - pa).cross(pc - pa);
+    const double len = n.norm();
+    if (!(len > 1e-9)) continue;  // collinear sample
+    n /= len;
+    if (n.z() < 0) n = -n;
+    if (n.z() < min_nz) continue;  // too far from vertical
+    const double d = -n.dot(pa);
+    int count = 0;
+    for (int i : candidates) {
+      if (std::abs(n.dot(points[i].cast<double>()) + d) < thr) ++count;
+    }
+    if (count > best_count) {
+      best_count = count;
+      best_n = n;
+      best_d = d;
+    }
+  }
+  if (best_count < config.min_inliers) return best;
+  // Least-squares refinement on the hypothesis' inliers, kept only if it is still near vertical.
+  std::vector<int> inl;
+  inl.reserve(best_count);
+  for (int i : candidates) {
+    if (std::abs(best_n.dot(points[i].cast<double>()) + best_d) < thr) inl.push_back(i);
+  }
+  Eigen::Vector3d n = best_n;
+  double d = best_d;
+  if (refine(points, inl, n, d) && n.z() >= min_nz) {
+    best_n = n;
+    best_d = d;
+  }
+  if (!local_normals_vertical(points, candidates, inl, config, min_nz, rng)) return best;
+  best.found = true;
+  best.normal = best_n;
+  best.d = best_d;
+  best.inliers = best_count;
+  return best;
+}
+
+GroundSegmenter::GroundSegmenter(GroundConfig config) : config_(config) {}
+
+GroundPlane GroundSegmenter::segment(const std::vector<Eigen::Vector3f>& points,
+                                     std::vector<std::uint8_t>& is_ground) {
+  is_ground.assign(points.size(), 0);
+  if (!config_.enabled || points.size() < 3) return GroundPlane{};
+  std::vector<int> candidates;
+  auto collect_from_plane = [&](const GroundPlane& plane) {
+    candidates.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (plane.height(points[i]) < config_.height_band) candidates.push_back(static_cast<int>(i));
+    }
+  };
+  auto collect_from_percentile = [&]() {
+    std::vector<float> z(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) z[i] = points[i].z();
+    const std::size_t k = std::min(
+        z.size() - 1, static_cast<std::size_t>(config_.percentile * static_cast<double>(z.size())));
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(k), z.end());
+    const float limit = z[k] + static_cast<float>(config_.height_band);
+    candidates.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (points[i].z() < limit) candidates.push_back(static_cast<int>(i));
+    }
+  };
+  GroundPlane plane;
+  if (last_.found) {
+    collect_from_plane(last_);
+    plane = fit_ground_plane(points, candidates, config_);
+  }
+  if (!plane.found) {
+    collect_from_percentile();
+    plane = fit_ground_plane(points, candidates, config_);
+  }
+  if (!plane.found) {
+    // Keep the previous estimate as the height reference for the next frame (ground may reappear).
+    return plane;
+  }
+  int inliers = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (std::abs(plane.height(points[i])) < config_.inlier_threshold) {
+      is_ground[i] = 1;
+      ++inliers;
+    }
+  }
+  plane.inliers = inliers;
+  last_ = plane;
+  return plane;
+}
+
+}  // namespace dynobs

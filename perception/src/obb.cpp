@@ -1,0 +1,63 @@
+#include "dynobs/perception/obb.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
+
+namespace dynobs {
+
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  if (idx.empty()) return c;
+  for (int i : idx) c += points[i].cast<double>();
+  return c / static_cast<double>(idx.size());
+}
+
+bool contains(const Obb& box, const Eigen::Vector3d& p, double margin) {
+  const Eigen::Vector3d q = box.axes.transpose() * (p - box.center);
+  return (q.cwiseAbs().array() <= (0.5 * box.size.array() + margin)).all();
+}
+
+Obb fit_obb(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+            const ObbConfig& config) {
+  Obb box;
+  box.size = Eigen::Vector3d::Constant(config.min_size);
+  if (idx.empty()) return box;
+  const Eigen::Vector3d c = centroid(points, idx);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector3d q = points[i].cast<double>() - c;
+    cov += q * q.transpose();
+  }
+  cov /= static_cast<double>(idx.size());
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  if (cov.norm() > 1e-12) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    if (es.info() == Eigen::Success && es.eigenvectors().allFinite()) {
+      // Eigen sorts eigenvalues ascending: reverse to long -> short.
+      const Eigen::Matrix3d v = es.eigenvectors();
+      axes.col(0) = v.col(2);
+      axes.col(1) = v.col(1);
+      // Repeated eigenvalues (1-2 points, collinear) leave the minor axes arbitrary but
+      // orthonormal; re-orthonormalise and force a right-handed frame.
+      axes.col(0).normalize();
+      axes.col(1) = (axes.col(1) - axes.col(0).dot(axes.col(1)) * axes.col(0)).normalized();
+      axes.col(2) = axes.col(0).cross(axes.col(1));
+      if (!axes.allFinite()) axes.setIdentity();
+    }
+  }
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int i : idx) {
+    const Eigen::Vector3d q = axes.transpose() * (points[i].cast<double>() - c);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const Eigen::Vector3d mid = 0.5 * (lo + hi);
+  box.axes = axes;
+  box.center = c + axes * mid;
+  box.size = (hi - lo).cwiseMax(config.min_size);
+  return box;
+}
+
+}  // namespace dynobs

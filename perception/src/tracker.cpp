@@ -1,0 +1,244 @@
+#include "dynobs/perception/tracker.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <tuple>
+
+#include "dynobs/perception/so3.hpp"
+
+namespace dynobs {
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& m) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+  if (r.determinant() < 0) {
+    Eigen::Matrix3d u = svd.matrixU();
+    u.col(2) = -u.col(2);
+    r = u * svd.matrixV().transpose();
+  }
+  return r;
+}
+
+Obb align_box(const Obb& box, const Eigen::Matrix3d& reference) {
+  static const std::array<std::array<int, 3>, 6> perms = {
+      {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+  Obb best = box;
+  double best_score = -1e300;
+  for (const auto& perm : perms) {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d a;
+      Eigen::Vector3d s;
+      for (int j = 0; j < 3; ++j) {
+        const double sign = (signs >> j) & 1 ? -1.0 : 1.0;
+        a.col(j) = sign * box.axes.col(perm[j]);
+        s(j) = box.size(perm[j]);
+      }
+      if (a.determinant() < 0) continue;
+      const double score = (reference.transpose() * a).trace();  // 1 + 2 cos(angle)
+      if (score > best_score + 1e-12) {
+        best_score = score;
+        best.axes = a;
+        best.size = s;
+      }
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d corrected_center(const Obb& observed, const Eigen::Vector3d& filtered_size,
+                                 const Eigen::Vector3d& sensor, double tolerance) {
+  Eigen::Vector3d c = observed.center;
+  const Eigen::Vector3d away = observed.center - sensor;
+  for (int j = 0; j < 3; ++j) {
+    const double deficit = filtered_size(j) - observed.size(j);
+    if (!(deficit > tolerance)) continue;
+    const Eigen::Vector3d a = observed.axes.col(j);
+    const double side = a.dot(away) >= 0.0 ? 1.0 : -1.0;
+    c += side * 0.5 * deficit * a;
+  }
+  return c;
+}
+
+Tracker::Tracker(TrackerConfig config, Model model) : config_(config), model_(model) {}
+
+void Tracker::reset() {
+  filters_.clear();
+  next_id_ = 1;
+}
+
+Obb Tracker::box_of(const KalmanTrack& k) {
+  Obb b;
+  b.center = k.p;
+  b.axes = k.R;
+  b.size = k.size;
+  return b;
+}
+
+void Tracker::predict(double t) {
+  for (KalmanTrack& k : filters_) {
+    const double dt = t - k.t_state;
+    if (!(dt > 0.0)) continue;
+    k.p += k.v * dt;
+    k.R = orthonormalize(so3_exp(k.w * dt) * k.R);
+    Mat12 F = Mat12::Identity();
+    F.block<3, 3>(0, 6) = Eigen::Matrix3d::Identity() * dt;
+    F.block<3, 3>(3, 9) = Eigen::Matrix3d::Identity() * dt;
+    Mat12 Q = Mat12::Zero();
+    const double q3 = dt * dt * dt / 3.0, q2 = dt * dt / 2.0;
+    const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+    const double qa = config_.accel_noise, qw = config_.angular_accel_noise;
+    Q.block<3, 3>(0, 0) = I * qa * q3;
+    Q.block<3, 3>(0, 6) = I * qa * q2;
+    Q.block<3, 3>(6, 0) = I * qa * q2;
+    Q.block<3, 3>(6, 6) = I * qa * dt;
+    Q.block<3, 3>(3, 3) = I * qw * q3;
+    Q.block<3, 3>(3, 9) = I * qw * q2;
+    Q.block<3, 3>(9, 3) = I * qw * q2;
+    Q.block<3, 3>(9, 9) = I * qw * dt;
+    k.P = F * k.P * F.transpose() + Q;
+    k.t_state = t;
+  }
+}
+
+KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
+  KalmanTrack k;
+  k.id = next_id_++;
+  k.p = model_ == Model::CentroidCv ? m.centroid : m.box.center;
+  k.R = m.box.axes;
+  k.size = m.box.size;
+  k.label = m.label;
+  k.t_state = k.t_birth = k.t_last_update = k.t_last_moving = t;
+  k.P.setZero();
+  const double sp = config_.sigma_position, sr = config_.sigma_rotation;
+  const double sv = config_.init_sigma_velocity, sw = config_.init_sigma_angular;
+  k.P.diagonal() << Eigen::Vector3d::Constant(sp * sp), Eigen::Vector3d::Constant(sr * sr),
+      Eigen::Vector3d::Constant(sv * sv), Eigen::Vector3d::Constant(sw * sw);
+  if (model_ == Model::CentroidCv) k.P.block<3, 3>(9, 9).setZero();  // no rotation state
+  return k;
+}
+
+void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor,
+                      double t) {
+  if (model_ == Model::CentroidCv) {
+    // Constant-velocity KF on the centroid: z = p, H = [I 0 0 0].
+    const Eigen::Matrix3d S = k.P.block<3, 3>(0, 0) + Eigen::Matrix3d::Identity() *
+                                                          config_.sigma_position *
+                                                          config_.sigma_position;
+    const Eigen::Matrix<double, 12, 3> K = k.P.block<12, 3>(0, 0) * S.inverse();
+    const Eigen::Matrix<double, 12, 1> dx = K * (m.centroid - k.p);
+    k.p += dx.segment<3>(0);
+    k.v += dx.segment<3>(6);
+    Eigen::Matrix<double, 3, 12> H = Eigen::Matrix<double, 3, 12>::Zero();
+    H.block<3, 3>(0, 0).setIdentity();
+    const Mat12 IKH = Mat12::Identity() - K * H;
+    k.P = IKH * k.P * IKH.transpose() +
+          K * (config_.sigma_position * config_.sigma_position) * K.transpose();
+    k.R = m.box.axes;
+    k.size = m.box.size;
+    k.w.setZero();
+  } else {
+    const Obb box = align_box(m.box, k.R);
+    const Eigen::Vector3d c = config_.center_correction
+                                  ? corrected_center(box, k.size, sensor, config_.size_tolerance)
+                                  : box.center;
+    const Eigen::Vector3d r_rot = so3_log(box.axes * k.R.transpose());
+    const bool use_rot = r_rot.norm() <= config_.max_rotation_innovation;
+    const int dim = use_rot ? 6 : 3;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, 12);
+    H.block(0, 0, dim, dim).setIdentity();
+    Eigen::VectorXd r(dim);
+    r.head<3>() = c - k.p;
+    Eigen::MatrixXd Rm = Eigen::MatrixXd::Identity(dim, dim);
+    Rm.topLeftCorner(3, 3) *= config_.sigma_position * config_.sigma_position;
+    if (use_rot) {
+      r.tail<3>() = r_rot;
+      Rm.bottomRightCorner(3, 3) *= config_.sigma_rotation * config_.sigma_rotation;
+    }
+    const Eigen::MatrixXd S = H * k.P * H.transpose() + Rm;
+    const Eigen::MatrixXd K =
+        k.P * H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(dim, dim));
+    const Eigen::VectorXd dx = K * r;
+    k.p += dx.segment<3>(0);
+    k.R = orthonormalize(so3_exp(dx.segment<3>(3)) * k.R);
+    k.v += dx.segment<3>(6);
+    k.w += dx.segment<3>(9);
+    const Mat12 IKH = Mat12::Identity() - K * H;
+    k.P = IKH * k.P * IKH.transpose() + K * Rm * K.transpose();
+    // Filtered size: grows quickly, shrinks slowly (partial views make boxes look smaller).
+    for (int j = 0; j < 3; ++j) {
+      const double rate =
+          box.size(j) > k.size(j) ? config_.size_grow_rate : config_.size_shrink_rate;
+      k.size(j) += rate * (box.size(j) - k.size(j));
+    }
+  }
+  k.label = m.label;
+  k.t_last_update = t;
+  if (m.label != ObjectLabel::Static) k.t_last_moving = t;
+  k.lost = false;
+}
+
+std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,
+                                 const Eigen::Vector3d& sensor) {
+  const std::size_t n = measurements.size();
+  std::vector<int> result(n, -1);
+  const double gate2 = config_.gate * config_.gate;
+  // Candidate pairs within the gate; moving (dynamic/uncertain) boxes are served first, then
+  // static ones, each closest pair first.
+  std::vector<std::tuple<int, double, std::size_t, std::size_t>> pairs;
+  for (std::size_t f = 0; f < filters_.size(); ++f) {
+    for (std::size_t m = 0; m < n; ++m) {
+      const Eigen::Vector3d z =
+          model_ == Model::CentroidCv ? measurements[m].centroid : measurements[m].box.center;
+      const double d2 = (z - filters_[f].p).squaredNorm();
+      const int tier = measurements[m].label == ObjectLabel::Static ? 1 : 0;
+      if (d2 <= gate2) pairs.emplace_back(tier, d2, f, m);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> used(filters_.size(), false);
+  for (const auto& [tier, d2, f, m] : pairs) {
+    if (used[f] || result[m] >= 0) continue;
+    used[f] = true;
+    correct(filters_[f], measurements[m], sensor, t);
+    result[m] = filters_[f].id;
+  }
+  for (std::size_t f = 0; f < filters_.size(); ++f) {
+    if (!used[f]) filters_[f].lost = true;
+  }
+  for (std::size_t m = 0; m < n; ++m) {
+    if (result[m] >= 0 || measurements[m].label == ObjectLabel::Static) continue;
+    filters_.push_back(spawn(measurements[m], t));
+    result[m] = filters_.back().id;
+  }
+  filters_.erase(std::remove_if(filters_.begin(), filters_.end(),
+                                [&](const KalmanTrack& k) {
+                                  return t - k.t_last_update > config_.t_d ||
+                                         t - k.t_last_moving > config_.t_d;
+                                }),
+                 filters_.end());
+  return result;
+}
+
+std::vector<Track> Tracker::tracks(double t) const {
+  std::vector<Track> out;
+  out.reserve(filters_.size());
+  for (const KalmanTrack& k : filters_) {
+    Track tr;
+    tr.id = k.id;
+    tr.label = k.label;
+    tr.box = box_of(k);
+    tr.velocity = k.v;
+    tr.angular_velocity = k.w;
+    tr.age = t - k.t_birth;
+    tr.lost = k.lost;
+    out.push_back(tr);
+  }
+  return out;
+}
+
+}  // namespace dynobs
