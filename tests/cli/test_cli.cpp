@@ -37,8 +37,11 @@ std::string read_all(const fs::path& p) {
   return os.str();
 }
 
+/// A fresh directory for this test: ctest runs the tests in parallel processes, so the name
+/// carries the test's name.
 fs::path tmp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "dynobs_cli_tests" / name;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path d = fs::temp_directory_path() / "dynobs_cli_tests" / (test + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;

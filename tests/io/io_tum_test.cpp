@@ -11,7 +11,7 @@ using dynobs::test::error_of;
 using dynobs::test::TempDir;
 using dynobs::test::write_text;
 
-TEST(IoTum, RoundTripAtNineDecimals) {
+TEST(IoTum, RoundTripsPosesExactly) {
   TempDir d;
   std::vector<Pose> poses;
   for (int i = 0; i < 50; ++i) {
@@ -25,9 +25,9 @@ TEST(IoTum, RoundTripAtNineDecimals) {
   const std::vector<Pose> back = dynobs::io::read_tum(d.file("poses.txt"));
   ASSERT_EQ(back.size(), poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    EXPECT_NEAR(back[i].t, poses[i].t, 5e-10);
-    EXPECT_LT((back[i].p - poses[i].p).norm(), 1e-9);
-    EXPECT_LT(back[i].q.angularDistance(poses[i].q), 1e-8);
+    EXPECT_NEAR(back[i].t, poses[i].t, 5e-10);  // time: 9 decimals (ns)
+    EXPECT_EQ(back[i].p, poses[i].p);           // pose: 17 significant digits, exact
+    EXPECT_EQ(back[i].q.coeffs(), poses[i].q.coeffs());
   }
   // Deterministic bytes, TUM order: timestamp tx ty tz qx qy qz qw.
   dynobs::io::write_tum(d.file("again.txt"), back);
@@ -38,8 +38,7 @@ TEST(IoTum, RoundTripAtNineDecimals) {
   one.q = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);  // (w, x, y, z)
   EXPECT_EQ(dynobs::io::format_tum({one}),
             "# timestamp tx ty tz qx qy qz qw\n"
-            "0.500000000 1.000000000 2.000000000 3.000000000 0.500000000 -0.500000000 0.500000000 "
-            "0.500000000\n");
+            "0.500000000 1 2 3 0.5 -0.5 0.5 0.5\n");
 }
 
 TEST(IoTum, CommentsBlankLinesAndUnnormalisedQuaternions) {

@@ -45,14 +45,27 @@ TEST_P(Regression, StaysAboveItsThresholds) {
   std::printf("%s: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic reports %ld\n",
               s.name.c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
               e.velocity.mean, res.dynamic_track_frames);
-  if (r.count("mota_min")) EXPECT_GE(mot.mota, r.at("mota_min"));
-  if (r.count("miss_rate_max")) EXPECT_LE(mot.miss_rate, r.at("miss_rate_max"));
-  if (r.count("fp_rate_max")) EXPECT_LE(mot.fp_rate, r.at("fp_rate_max"));
-  if (r.count("position_error_max")) EXPECT_LE(e.position.mean, r.at("position_error_max"));
-  if (r.count("velocity_error_max")) EXPECT_LE(e.velocity.mean, r.at("velocity_error_max"));
-  if (r.count("dynamic_reports_max"))
+  if (r.count("mota_min")) {
+    EXPECT_GE(mot.mota, r.at("mota_min"));
+  }
+  if (r.count("miss_rate_max")) {
+    EXPECT_LE(mot.miss_rate, r.at("miss_rate_max"));
+  }
+  if (r.count("fp_rate_max")) {
+    EXPECT_LE(mot.fp_rate, r.at("fp_rate_max"));
+  }
+  if (r.count("position_error_max")) {
+    EXPECT_LE(e.position.mean, r.at("position_error_max"));
+  }
+  if (r.count("velocity_error_max")) {
+    EXPECT_LE(e.velocity.mean, r.at("velocity_error_max"));
+  }
+  if (r.count("dynamic_reports_max")) {
     EXPECT_LE(static_cast<double>(res.dynamic_track_frames), r.at("dynamic_reports_max"));
-  if (r.count("min_matches")) EXPECT_GE(static_cast<double>(mot.num_matches), r.at("min_matches"));
+  }
+  if (r.count("min_matches")) {
+    EXPECT_GE(static_cast<double>(mot.num_matches), r.at("min_matches"));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, Regression, ::testing::ValuesIn(scenario_files()),

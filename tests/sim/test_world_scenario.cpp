@@ -35,7 +35,9 @@ const std::string kGood =
     "    motion: {type: waypoints, points: [[0, 2], [3, 2]], speed: 1.5}\n";
 
 std::string error_of(const std::string& text) {
-  const std::string path = write_scenario("bad.yaml", text);
+  // One file per test: ctest runs the tests of this suite in parallel processes.
+  const std::string path =
+      write_scenario(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_bad.yaml", text);
   try {
     load_scenario(path);
   } catch (const ConfigError& e) {
@@ -60,7 +62,7 @@ TEST(WorldScenario, ShippedScenariosLoad) {
 }
 
 TEST(WorldScenario, GoodFileParsesValues) {
-  const auto s = load_scenario(write_scenario("good.yaml", kGood));
+  const auto s = load_scenario(write_scenario("good1.yaml", kGood));
   EXPECT_EQ(s.name, "t");
   EXPECT_DOUBLE_EQ(s.duration, 3.0);
   ASSERT_EQ(s.actors.size(), 1u);
@@ -74,7 +76,7 @@ TEST(WorldScenario, UnknownKeyNamesFileLineAndKey) {
   std::string text = kGood;
   text.replace(text.find("speed: 1.5"), 10, "spead: 1.5");
   const std::string err = error_of(text);
-  EXPECT_NE(err.find("bad.yaml:8:"), std::string::npos) << err;
+  EXPECT_NE(err.find("_bad.yaml:8:"), std::string::npos) << err;
   EXPECT_NE(err.find("actors[0].motion.spead"), std::string::npos) << err;
 }
 
@@ -82,7 +84,7 @@ TEST(WorldScenario, WrongTypeIsAnError) {
   std::string text = kGood;
   text.replace(text.find("duration: 3"), 11, "duration: long");
   const std::string err = error_of(text);
-  EXPECT_NE(err.find("bad.yaml:3:"), std::string::npos) << err;
+  EXPECT_NE(err.find("_bad.yaml:3:"), std::string::npos) << err;
   EXPECT_NE(err.find("duration"), std::string::npos) << err;
   EXPECT_NE(err.find("expected a number"), std::string::npos) << err;
 }
@@ -105,12 +107,12 @@ TEST(WorldScenario, MissingFilesAreErrors) {
 
 TEST(WorldScenario, SyntaxErrorNamesLine) {
   const std::string err = error_of("name: x\nduration: [1, 2\n");
-  EXPECT_NE(err.find("bad.yaml:"), std::string::npos) << err;
+  EXPECT_NE(err.find("_bad.yaml:"), std::string::npos) << err;
   EXPECT_NE(err.find("syntax"), std::string::npos) << err;
 }
 
 TEST(WorldScenario, SetValueOverrides) {
-  auto s = load_scenario(write_scenario("good.yaml", kGood));
+  auto s = load_scenario(write_scenario("good2.yaml", kGood));
   dynobs::sim::set_scenario_value(s, "seed", "7");
   dynobs::sim::set_scenario_value(s, "drone.speed", "2");
   EXPECT_EQ(s.seed, 7u);

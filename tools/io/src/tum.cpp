@@ -1,6 +1,7 @@
 #include "dynobs/io/tum.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -44,7 +45,9 @@ std::vector<Pose> parse_tum(const std::string& text, const std::string& source) 
     const double norm = p.q.norm();
     if (!(norm > 1e-9))
       throw std::runtime_error(where + "field 'qw': quaternion (qx qy qz qw) has zero norm");
-    p.q.normalize();
+    // Files of other tools round to a few decimals: normalise those. A quaternion that is unit to
+    // 1e-12 is kept bit for bit, so our own files round-trip exactly.
+    if (std::abs(p.q.norm() - 1.0) > 1e-12) p.q.normalize();
     if (!poses.empty() && p.t < poses.back().t)
       throw std::runtime_error(where + "field 'timestamp': " + tok[0] +
                                " is earlier than the previous pose (timestamps must not decrease)");
@@ -61,9 +64,13 @@ std::string format_tum(const std::vector<Pose>& poses) {
   std::string out = "# timestamp tx ty tz qx qy qz qw\n";
   for (const Pose& p : poses) {
     const double v[8] = {p.t, p.p.x(), p.p.y(), p.p.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()};
-    for (int k = 0; k < 8; ++k) {
-      if (k) out += ' ';
-      out += format_fixed(v[k], 9);
+    // Time with 9 decimals (ns); the pose with 17 significant digits, which round-trips a double
+    // exactly, so `dynobs perceive` on a recording gives the same tracks as `dynobs run` in-process.
+    out += format_fixed(v[0], 9);
+    for (int k = 1; k < 8; ++k) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, " %.17g", v[k]);
+      out += buf;
     }
     out += '\n';
   }
