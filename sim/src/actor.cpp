@@ -14,14 +14,16 @@ constexpr double kHipY = 0.09, kShoulderY = 0.21;
 constexpr double kThigh = 0.45, kShin = 0.44, kUpperArm = 0.30, kForearm = 0.27;
 constexpr double kThighR = 0.075, kShinR = 0.055, kUpperArmR = 0.045, kForearmR = 0.04;
 constexpr double kTorsoHalf[3] = {0.11, 0.18, 0.26};  // depth, width, height half-extents
-constexpr double kStrideLength = 1.4;                  // m walked per full gait cycle
+constexpr double kStrideLength = 1.4;                 // m walked per full gait cycle
 constexpr double kHipAmp = 0.45, kKneeAmp = 0.9, kArmAmp = 0.35, kElbow = 0.35;  // rad
 
-Eigen::Quaterniond yaw_quat(double yaw) { return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yaw_quat(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
 
 /// A capsule hanging from `joint` (body frame) swung forward by `pitch` about the body y axis.
-BodyPart limb(const std::string& name, const Eigen::Vector3d& joint, double pitch, double length, double radius,
-              Eigen::Vector3d* end) {
+BodyPart limb(const std::string& name, const Eigen::Vector3d& joint, double pitch, double length,
+              double radius, Eigen::Vector3d* end) {
   const Eigen::Vector3d dir(std::sin(pitch), 0.0, -std::cos(pitch));
   BodyPart p;
   p.name = name;
@@ -66,13 +68,14 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
     const double knee = kKneeAmp * a * std::max(0.0, rising) * 0.8 + 0.05 * a;
     Eigen::Vector3d knee_pos, elbow_pos;
     const std::string sname = side == 0 ? "_l" : "_r";
-    parts.push_back(limb("thigh" + sname, {0, sy * kHipY * k, kHipZ * k}, hip, kThigh * k, kThighR * k, &knee_pos));
+    parts.push_back(limb("thigh" + sname, {0, sy * kHipY * k, kHipZ * k}, hip, kThigh * k,
+                         kThighR * k, &knee_pos));
     parts.push_back(limb("shin" + sname, knee_pos, hip - knee, kShin * k, kShinR * k, nullptr));
     const double shoulder = -kArmAmp * a * swing;  // arms swing against the legs
-    parts.push_back(limb("upperarm" + sname, {0, sy * kShoulderY * k, kShoulderZ * k}, shoulder, kUpperArm * k,
-                         kUpperArmR * k, &elbow_pos));
-    parts.push_back(limb("forearm" + sname, elbow_pos, shoulder + kElbow * (0.5 + 0.5 * a), kForearm * k,
-                         kForearmR * k, nullptr));
+    parts.push_back(limb("upperarm" + sname, {0, sy * kShoulderY * k, kShoulderZ * k}, shoulder,
+                         kUpperArm * k, kUpperArmR * k, &elbow_pos));
+    parts.push_back(limb("forearm" + sname, elbow_pos, shoulder + kElbow * (0.5 + 0.5 * a),
+                         kForearm * k, kForearmR * k, nullptr));
   }
 
   // Lift the body so the lowest point of the legs touches the ground, then place it in the world.
@@ -133,8 +136,12 @@ GtObject Actor::ground_truth(double t, double moving_threshold) const {
     const Eigen::Vector3d c = rt * p.pos;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
     switch (p.shape) {
-      case BodyPart::Shape::Box: half = r.cwiseAbs() * p.size; break;
-      case BodyPart::Shape::Sphere: half = Eigen::Vector3d::Constant(p.size.x()); break;
+      case BodyPart::Shape::Box:
+        half = r.cwiseAbs() * p.size;
+        break;
+      case BodyPart::Shape::Sphere:
+        half = Eigen::Vector3d::Constant(p.size.x());
+        break;
       case BodyPart::Shape::Capsule:
         half = r.col(2).cwiseAbs() * p.size.y() + Eigen::Vector3d::Constant(p.size.x());
         break;

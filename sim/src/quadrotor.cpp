@@ -9,9 +9,13 @@ namespace dynobs::sim {
 namespace {
 constexpr double kG = 9.81;
 
-double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap_angle(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& m) { return {m(2, 1), m(0, 2), m(1, 0)}; }
+Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
+  return {m(2, 1), m(0, 2), m(1, 0)};
+}
 }  // namespace
 
 QuadrotorParams QuadrotorParams::from(const DroneSpec& spec) {
@@ -28,31 +32,37 @@ QuadrotorParams QuadrotorParams::from(const DroneSpec& spec) {
 std::array<Eigen::Vector3d, 4> QuadController::rotor_positions(double arm) {
   const double c = arm / std::sqrt(2.0);
   // X layout: front-left, front-right, rear-right, rear-left (x forward, y left).
-  return {Eigen::Vector3d(c, c, 0), Eigen::Vector3d(c, -c, 0), Eigen::Vector3d(-c, -c, 0), Eigen::Vector3d(-c, c, 0)};
+  return {Eigen::Vector3d(c, c, 0), Eigen::Vector3d(c, -c, 0), Eigen::Vector3d(-c, -c, 0),
+          Eigen::Vector3d(-c, c, 0)};
 }
 
-std::array<int, 4> QuadController::rotor_spins() { return {1, -1, 1, -1}; }
+std::array<int, 4> QuadController::rotor_spins() {
+  return {1, -1, 1, -1};
+}
 
-QuadrotorMjcf quadrotor_mjcf(const DroneSpec& spec, const QuadrotorParams& p, const Eigen::Vector3d& start,
-                             double yaw) {
+QuadrotorMjcf quadrotor_mjcf(const DroneSpec& spec, const QuadrotorParams& p,
+                             const Eigen::Vector3d& start, double yaw) {
   std::ostringstream b, a;
   b.imbue(std::locale::classic());
   a.imbue(std::locale::classic());
   const Eigen::AngleAxisd mount_r(spec.mount_rpy_deg.z() * M_PI / 180, Eigen::Vector3d::UnitZ());
-  const Eigen::Quaterniond mq = Eigen::Quaterniond(mount_r) *
-                                Eigen::AngleAxisd(spec.mount_rpy_deg.y() * M_PI / 180, Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(spec.mount_rpy_deg.x() * M_PI / 180, Eigen::Vector3d::UnitX());
-  b << "<body name=\"drone\" pos=\"" << start.x() << " " << start.y() << " " << start.z() << "\" euler=\"0 0 "
-    << yaw << "\">\n"
+  const Eigen::Quaterniond mq =
+      Eigen::Quaterniond(mount_r) *
+      Eigen::AngleAxisd(spec.mount_rpy_deg.y() * M_PI / 180, Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(spec.mount_rpy_deg.x() * M_PI / 180, Eigen::Vector3d::UnitX());
+  b << "<body name=\"drone\" pos=\"" << start.x() << " " << start.y() << " " << start.z()
+    << "\" euler=\"0 0 " << yaw << "\">\n"
     << "  <freejoint name=\"drone_root\"/>\n"
     << "  <inertial pos=\"0 0 0\" mass=\"" << p.mass << "\" diaginertia=\"" << p.inertia.x() << " "
     << p.inertia.y() << " " << p.inertia.z() << "\"/>\n"
-    << "  <geom name=\"drone_frame\" type=\"box\" size=\"0.07 0.05 0.025\" rgba=\"0.15 0.15 0.18 1\" "
+    << "  <geom name=\"drone_frame\" type=\"box\" size=\"0.07 0.05 0.025\" rgba=\"0.15 0.15 0.18 "
+       "1\" "
        "contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n";
   const auto rotors = QuadController::rotor_positions(p.arm);
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector3d& r = rotors[i];
-    b << "  <geom name=\"drone_arm" << i << "\" type=\"capsule\" fromto=\"0 0 0 " << r.x() << " " << r.y()
+    b << "  <geom name=\"drone_arm" << i << "\" type=\"capsule\" fromto=\"0 0 0 " << r.x() << " "
+      << r.y()
       << " 0\" size=\"0.008\" rgba=\"0.2 0.2 0.2 1\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n"
       << "  <geom name=\"drone_prop" << i << "\" type=\"cylinder\" pos=\"" << r.x() << " " << r.y()
       << " 0.02\" size=\"0.064 0.004\" rgba=\"" << (i < 2 ? "0.9 0.3 0.2" : "0.3 0.3 0.3")
@@ -60,10 +70,11 @@ QuadrotorMjcf quadrotor_mjcf(const DroneSpec& spec, const QuadrotorParams& p, co
       << "  <site name=\"rotor" << i << "\" pos=\"" << r.x() << " " << r.y() << " 0\"/>\n";
   }
   b << "  <site name=\"lidar\" pos=\"" << spec.mount_xyz.x() << " " << spec.mount_xyz.y() << " "
-    << spec.mount_xyz.z() << "\" quat=\"" << mq.w() << " " << mq.x() << " " << mq.y() << " " << mq.z()
-    << "\" size=\"0.02\"/>\n"
-    << "  <geom name=\"drone_lidar\" type=\"box\" pos=\"" << spec.mount_xyz.x() << " " << spec.mount_xyz.y()
-    << " " << spec.mount_xyz.z() << "\" size=\"0.02 0.035 0.03\" rgba=\"0.1 0.1 0.1 1\" contype=\"0\" "
+    << spec.mount_xyz.z() << "\" quat=\"" << mq.w() << " " << mq.x() << " " << mq.y() << " "
+    << mq.z() << "\" size=\"0.02\"/>\n"
+    << "  <geom name=\"drone_lidar\" type=\"box\" pos=\"" << spec.mount_xyz.x() << " "
+    << spec.mount_xyz.y() << " " << spec.mount_xyz.z()
+    << "\" size=\"0.02 0.035 0.03\" rgba=\"0.1 0.1 0.1 1\" contype=\"0\" "
        "conaffinity=\"0\" mass=\"0\"/>\n"
     << "</body>\n";
   const auto spins = QuadController::rotor_spins();
@@ -79,7 +90,8 @@ FlightPath::FlightPath(const DroneSpec& spec)
     : points_(spec.path), speed_(spec.speed), delay_(spec.start_delay), loop_(spec.loop) {
   if (loop_ && points_.size() > 1) points_.push_back(points_.front());
   s_.push_back(0.0);
-  for (std::size_t i = 1; i < points_.size(); ++i) s_.push_back(s_.back() + (points_[i] - points_[i - 1]).norm());
+  for (std::size_t i = 1; i < points_.size(); ++i)
+    s_.push_back(s_.back() + (points_[i] - points_[i - 1]).norm());
   length_ = s_.back();
 }
 
@@ -108,7 +120,8 @@ FlightReference FlightPath::at(double t) const {
   i = std::clamp<std::size_t>(i, 1, points_.size() - 1);
   const double seg = s_[i] - s_[i - 1];
   const double a = seg > 0 ? (s - s_[i - 1]) / seg : 0.0;
-  const Eigen::Vector3d dir = seg > 0 ? Eigen::Vector3d((points_[i] - points_[i - 1]) / seg) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d dir =
+      seg > 0 ? Eigen::Vector3d((points_[i] - points_[i - 1]) / seg) : Eigen::Vector3d::Zero();
   r.position = points_[i - 1] + a * (points_[i] - points_[i - 1]);
   if (moving) r.velocity = speed_ * dir;
   if (dir.head<2>().norm() > 1e-6) r.yaw = std::atan2(dir.y(), dir.x());
@@ -131,7 +144,8 @@ QuadController::QuadController(const QuadrotorParams& params, double initial_yaw
   mix_inv_ = m.inverse();
 }
 
-std::array<double, 4> QuadController::update(const QuadState& x, const FlightReference& ref, double dt) {
+std::array<double, 4> QuadController::update(const QuadState& x, const FlightReference& ref,
+                                             double dt) {
   // Outer loops: position -> velocity -> acceleration (with the reference's feed-forward velocity).
   Eigen::Vector3d v_des = ref.velocity + g_.kp_pos * (ref.position - x.position);
   if (v_des.norm() > g_.max_vel) v_des *= g_.max_vel / v_des.norm();
@@ -162,7 +176,8 @@ std::array<double, 4> QuadController::update(const QuadState& x, const FlightRef
   const Eigen::Vector3d j = p_.inertia;
   const Eigen::Vector3d kr(j.x() * g_.att_freq * g_.att_freq, j.y() * g_.att_freq * g_.att_freq,
                            j.z() * g_.yaw_freq * g_.yaw_freq);
-  const Eigen::Vector3d kw(2 * g_.att_zeta * g_.att_freq * j.x(), 2 * g_.att_zeta * g_.att_freq * j.y(),
+  const Eigen::Vector3d kw(2 * g_.att_zeta * g_.att_freq * j.x(),
+                           2 * g_.att_zeta * g_.att_freq * j.y(),
                            2 * g_.yaw_zeta * g_.yaw_freq * j.z());
   const Eigen::Vector3d jw = j.cwiseProduct(w);
   const Eigen::Vector3d tau = -kr.cwiseProduct(e_r) - kw.cwiseProduct(w) + w.cross(jw);

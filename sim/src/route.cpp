@@ -26,7 +26,11 @@ void Route::move_to(const Eigen::Vector2d& target, double speed) {
   const double len = (target - end_).norm();
   if (len < 1e-9) return;
   const double t0 = end_time();
-  Leg leg{t0, t0 + len / speed, end_, target, std::atan2(target.y() - end_.y(), target.x() - end_.x()),
+  Leg leg{t0,
+          t0 + len / speed,
+          end_,
+          target,
+          std::atan2(target.y() - end_.y(), target.x() - end_.x()),
           distance_};
   legs_.push_back(leg);
   distance_ += len;
@@ -110,7 +114,9 @@ Route waypoints_route(const MotionSpec& m, double duration) {
 Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed) {
   SplitMix64 rng(seed);
   const Eigen::Vector2d lo = m.region_min, hi = m.region_max;
-  auto draw = [&]() { return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y())); };
+  auto draw = [&]() {
+    return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+  };
   Route r(m.has_start ? m.start : draw(), m.yaw);
   const double diag = (hi - lo).norm();
   const double min_leg = std::min(m.min_leg, 0.5 * diag);
@@ -138,8 +144,10 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
     int axis = -1;
     if (m.bounce) {
       for (int k = 0; k < 2; ++k) {
-        if (v[k] > 0 && (m.region_max[k] - p[k]) / v[k] < dt) dt = (m.region_max[k] - p[k]) / v[k], axis = k;
-        if (v[k] < 0 && (m.region_min[k] - p[k]) / v[k] < dt) dt = (m.region_min[k] - p[k]) / v[k], axis = k;
+        if (v[k] > 0 && (m.region_max[k] - p[k]) / v[k] < dt)
+          dt = (m.region_max[k] - p[k]) / v[k], axis = k;
+        if (v[k] < 0 && (m.region_min[k] - p[k]) / v[k] < dt)
+          dt = (m.region_min[k] - p[k]) / v[k], axis = k;
       }
       dt = std::max(dt, 1e-6);
     }
@@ -157,10 +165,18 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
 Route build_route(const MotionSpec& m, double duration, std::uint64_t seed) {
   Route r;
   switch (m.type) {
-    case MotionSpec::Type::Static: r = Route(m.start, m.yaw); break;
-    case MotionSpec::Type::Waypoints: r = waypoints_route(m, duration); break;
-    case MotionSpec::Type::RandomWalk: r = random_walk_route(m, duration, seed); break;
-    case MotionSpec::Type::ConstantVelocity: r = constant_velocity_route(m, duration); break;
+    case MotionSpec::Type::Static:
+      r = Route(m.start, m.yaw);
+      break;
+    case MotionSpec::Type::Waypoints:
+      r = waypoints_route(m, duration);
+      break;
+    case MotionSpec::Type::RandomWalk:
+      r = random_walk_route(m, duration, seed);
+      break;
+    case MotionSpec::Type::ConstantVelocity:
+      r = constant_velocity_route(m, duration);
+      break;
   }
   for (const auto& [t, d] : m.pauses) r.add_pause(t, d);
   return r;

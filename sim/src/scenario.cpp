@@ -52,7 +52,8 @@ MotionSpec read_motion(const YamlMap& m) {
     s.speed_max = speed[1];
     if (m.has("dwell")) {
       auto d = m.numbers("dwell", 2);
-      if (!(d[0] >= 0 && d[1] >= d[0])) m.fail("dwell", "expected [min, max] seconds with 0 <= min <= max");
+      if (!(d[0] >= 0 && d[1] >= d[0]))
+        m.fail("dwell", "expected [min, max] seconds with 0 <= min <= max");
       s.dwell_min = d[0];
       s.dwell_max = d[1];
     }
@@ -74,11 +75,13 @@ MotionSpec read_motion(const YamlMap& m) {
       s.bounce = true;
     }
   } else {
-    m.fail("type", "expected static, waypoints, random_walk or constant_velocity, got '" + type + "'");
+    m.fail("type",
+           "expected static, waypoints, random_walk or constant_velocity, got '" + type + "'");
   }
   if (m.has("pauses")) {
     for (const auto& r : m.rows("pauses", 2)) {
-      if (!(r[0] >= 0 && r[1] > 0)) m.fail("pauses", "expected [[start_s, duration_s], ...] with duration > 0");
+      if (!(r[0] >= 0 && r[1] > 0))
+        m.fail("pauses", "expected [[start_s, duration_s], ...] with duration > 0");
       s.pauses.emplace_back(r[0], r[1]);
     }
   }
@@ -157,9 +160,11 @@ Scenario load_scenario(const std::string& path) {
   s.file = path;
   s.name = m.string("name", fs::path(path).stem().string());
   const std::string scene = m.string("scene");
-  fs::path scene_path = fs::path(scene).is_absolute() ? fs::path(scene) : fs::path(path).parent_path() / scene;
+  fs::path scene_path =
+      fs::path(scene).is_absolute() ? fs::path(scene) : fs::path(path).parent_path() / scene;
   std::error_code ec;
-  if (!fs::is_regular_file(scene_path, ec)) m.fail("scene", "scene file '" + scene_path.string() + "' does not exist");
+  if (!fs::is_regular_file(scene_path, ec))
+    m.fail("scene", "scene file '" + scene_path.string() + "' does not exist");
   s.scene = fs::weakly_canonical(scene_path).string();
   s.duration = m.number_in("duration", s.duration, 0.1, 36000.0);
   s.timestep = m.number_in("timestep", s.timestep, 1e-4, 0.05);
@@ -200,8 +205,8 @@ Scenario load_scenario(const std::string& path) {
       YamlMap a(actors[i], path, "actors[" + std::to_string(i) + "]");
       s.actors.push_back(read_actor(a, static_cast<int>(i)));
       if (!ids.insert(s.actors.back().id).second)
-        throw ConfigError(a.where(actors[i]) + "actors[" + std::to_string(i) + "].id: duplicate id " +
-                          std::to_string(s.actors.back().id));
+        throw ConfigError(a.where(actors[i]) + "actors[" + std::to_string(i) +
+                          "].id: duplicate id " + std::to_string(s.actors.back().id));
     }
   }
   if (m.has("perception")) {
@@ -239,7 +244,8 @@ void set_scenario_value(Scenario& s, const std::string& key, const std::string& 
     is >> v;
     if (is.fail() || !is.eof() || !(v >= lo && v <= hi)) {
       std::ostringstream os;
-      os << "--set " << key << "=" << value << ": expected a number in [" << lo << ", " << hi << "]";
+      os << "--set " << key << "=" << value << ": expected a number in [" << lo << ", " << hi
+         << "]";
       throw ConfigError(os.str());
     }
     return v;
@@ -275,9 +281,11 @@ void set_scenario_value(Scenario& s, const std::string& key, const std::string& 
   } else if (key == "scoring.min_visible_points") {
     s.scoring.min_visible_points = static_cast<int>(num(0, 1e9));
   } else {
-    throw ConfigError("--set " + key + ": unknown key (known: duration, seed, timestep, moving_threshold, "
-                      "sensor.preset, sensor.<field>, drone.speed, drone.altitude, perception.<param>, "
-                      "scoring.max_dist, scoring.min_visible_points)");
+    throw ConfigError(
+        "--set " + key +
+        ": unknown key (known: duration, seed, timestep, moving_threshold, "
+        "sensor.preset, sensor.<field>, drone.speed, drone.altitude, perception.<param>, "
+        "scoring.max_dist, scoring.min_visible_points)");
   }
 }
 

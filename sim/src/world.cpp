@@ -1,7 +1,7 @@
 #include "dynobs/sim/world.hpp"
 
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -22,9 +22,12 @@ std::string read_text(const std::string& path) {
 
 const char* shape_name(BodyPart::Shape s) {
   switch (s) {
-    case BodyPart::Shape::Box: return "box";
-    case BodyPart::Shape::Sphere: return "sphere";
-    case BodyPart::Shape::Capsule: return "capsule";
+    case BodyPart::Shape::Box:
+      return "box";
+    case BodyPart::Shape::Sphere:
+      return "sphere";
+    case BodyPart::Shape::Capsule:
+      return "capsule";
   }
   return "box";
 }
@@ -40,9 +43,11 @@ std::string world_mjcf(const Scenario& sc, const std::vector<Actor>& actors) {
   const auto wb_end = xml.rfind("</worldbody>");
   const auto mj_end = xml.rfind("</mujoco>");
   if (wb_end == std::string::npos || mj_end == std::string::npos)
-    throw std::runtime_error(sc.scene + ": not an MJCF scene (expected <mujoco> with a <worldbody>)");
+    throw std::runtime_error(sc.scene +
+                             ": not an MJCF scene (expected <mujoco> with a <worldbody>)");
   if (xml.find("<option") != std::string::npos)
-    throw std::runtime_error(sc.scene + ": scene files must not set <option>: the scenario sets the timestep");
+    throw std::runtime_error(sc.scene +
+                             ": scene files must not set <option>: the scenario sets the timestep");
 
   std::ostringstream bodies, acts;
   bodies.imbue(std::locale::classic());
@@ -50,15 +55,17 @@ std::string world_mjcf(const Scenario& sc, const std::vector<Actor>& actors) {
     const auto& rgb = actor.spec().rgb;
     for (const auto& p : actor.parts(0.0)) {
       const std::string name = part_body_name(actor.spec().id, p.name);
-      bodies << "<body name=\"" << name << "\" mocap=\"true\" pos=\"" << p.pos.x() << " " << p.pos.y() << " "
-             << p.pos.z() << "\">\n  <geom name=\"" << name << "\" type=\"" << shape_name(p.shape) << "\" size=\""
-             << p.size.x() << " " << p.size.y() << " " << p.size.z() << "\" rgba=\"" << rgb.x() << " "
-             << rgb.y() << " " << rgb.z() << " 1\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n</body>\n";
+      bodies << "<body name=\"" << name << "\" mocap=\"true\" pos=\"" << p.pos.x() << " "
+             << p.pos.y() << " " << p.pos.z() << "\">\n  <geom name=\"" << name << "\" type=\""
+             << shape_name(p.shape) << "\" size=\"" << p.size.x() << " " << p.size.y() << " "
+             << p.size.z() << "\" rgba=\"" << rgb.x() << " " << rgb.y() << " " << rgb.z()
+             << " 1\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n</body>\n";
     }
   }
   const FlightPath path(sc.drone);
   const QuadrotorParams params = QuadrotorParams::from(sc.drone);
-  const QuadrotorMjcf drone = quadrotor_mjcf(sc.drone, params, path.at(0).position, path.initial_yaw());
+  const QuadrotorMjcf drone =
+      quadrotor_mjcf(sc.drone, params, path.at(0).position, path.initial_yaw());
   bodies << drone.body;
   acts << "<actuator>\n" << drone.actuators << "</actuator>\n";
 
@@ -70,8 +77,8 @@ std::string world_mjcf(const Scenario& sc, const std::vector<Actor>& actors) {
     const std::string dir = std::filesystem::path(sc.scene).parent_path().string();
     head << "<compiler meshdir=\"" << dir << "\" texturedir=\"" << dir << "\"/>\n";
   }
-  std::string out = xml.substr(0, wb_end) + bodies.str() + xml.substr(wb_end, mj_end - wb_end) + acts.str() +
-                    xml.substr(mj_end);
+  std::string out = xml.substr(0, wb_end) + bodies.str() + xml.substr(wb_end, mj_end - wb_end) +
+                    acts.str() + xml.substr(mj_end);
   const auto open = out.find('>', out.find("<mujoco"));
   out.insert(open + 1, "\n" + head.str());
   return out;
@@ -98,8 +105,10 @@ mjModel* load_mjcf_string(const std::string& xml, const std::string& name) {
 
 World::World(const Scenario& scenario) : scenario_(scenario), path_(scenario.drone) {
   for (std::size_t i = 0; i < scenario.actors.size(); ++i) {
-    // Each actor draws its random walk from its own stream: adding an actor leaves the others alone.
-    const std::uint64_t seed = scenario.seed * 1000003ULL + static_cast<std::uint64_t>(scenario.actors[i].id);
+    // Each actor draws its random walk from its own stream: adding an actor leaves the others
+    // alone.
+    const std::uint64_t seed =
+        scenario.seed * 1000003ULL + static_cast<std::uint64_t>(scenario.actors[i].id);
     actors_.emplace_back(scenario.actors[i], scenario.duration + 1.0, seed);
   }
   model_ = load_mjcf_string(world_mjcf(scenario_, actors_), scenario.scene);
@@ -112,7 +121,8 @@ World::World(const Scenario& scenario) : scenario_(scenario), path_(scenario.dro
   const int joint = mj_name2id(model_, mjOBJ_JOINT, "drone_root");
   drone_qpos_ = model_->jnt_qposadr[joint];
   drone_qvel_ = model_->jnt_dofadr[joint];
-  for (int i = 0; i < 4; ++i) motor_[i] = mj_name2id(model_, mjOBJ_ACTUATOR, ("motor" + std::to_string(i)).c_str());
+  for (int i = 0; i < 4; ++i)
+    motor_[i] = mj_name2id(model_, mjOBJ_ACTUATOR, ("motor" + std::to_string(i)).c_str());
 
   for (const auto& actor : actors_) {
     std::vector<int> ids;
@@ -127,12 +137,14 @@ World::World(const Scenario& scenario) : scenario_(scenario), path_(scenario.dro
   for (int g = 0; g < model_->ngeom; ++g) {
     const char* gname = mj_id2name(model_, mjOBJ_GEOM, g);
     const std::string n = gname ? gname : "";
-    if (model_->geom_type[g] == mjGEOM_PLANE || n.rfind("ground", 0) == 0 || n.rfind("floor", 0) == 0)
+    if (model_->geom_type[g] == mjGEOM_PLANE || n.rfind("ground", 0) == 0 ||
+        n.rfind("floor", 0) == 0)
       geom_labels_[g] = kGtGround;
     const char* bname = mj_id2name(model_, mjOBJ_BODY, model_->geom_bodyid[g]);
     const std::string b = bname ? bname : "";
     for (const auto& actor : actors_)
-      if (b.rfind("actor" + std::to_string(actor.spec().id) + "_", 0) == 0) geom_labels_[g] = actor.spec().id;
+      if (b.rfind("actor" + std::to_string(actor.spec().id) + "_", 0) == 0)
+        geom_labels_[g] = actor.spec().id;
   }
 
   // Start hovering: rotors at hover thrust, actors at t = 0, kinematics consistent.
@@ -171,8 +183,8 @@ QuadState World::drone_state() const {
   const mjtNum* v = data_->qvel + drone_qvel_;
   s.position = {q[0], q[1], q[2]};
   s.rotation = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-  s.velocity = {v[0], v[1], v[2]};           // free joint: world-frame linear velocity
-  s.angular_velocity = {v[3], v[4], v[5]};   // free joint: body-frame angular velocity
+  s.velocity = {v[0], v[1], v[2]};          // free joint: world-frame linear velocity
+  s.angular_velocity = {v[3], v[4], v[5]};  // free joint: body-frame angular velocity
   return s;
 }
 
@@ -182,7 +194,8 @@ void World::step() {
   const auto thrust = controller_->update(s, path_.at(data_->time), dt);
   for (int i = 0; i < 4; ++i) data_->ctrl[motor_[i]] = thrust[i];
   // Linear aerodynamic drag on the airframe.
-  for (int j = 0; j < 3; ++j) data_->xfrc_applied[6 * drone_body_ + j] = -params_.drag * s.velocity[j];
+  for (int j = 0; j < 3; ++j)
+    data_->xfrc_applied[6 * drone_body_ + j] = -params_.drag * s.velocity[j];
   mj_step(model_, data_);
   // mj_step leaves the kinematics at the start of the step: recompute them at the new time with
   // the actors placed there, so poses read after step() all belong to time().
@@ -204,7 +217,8 @@ Pose World::sensor_pose() const {
 
 std::vector<GtObject> World::ground_truth() const {
   std::vector<GtObject> out;
-  for (const auto& a : actors_) out.push_back(a.ground_truth(data_->time, scenario_.moving_threshold));
+  for (const auto& a : actors_)
+    out.push_back(a.ground_truth(data_->time, scenario_.moving_threshold));
   return out;
 }
 

@@ -14,7 +14,8 @@ YAML::Node load_yaml_file(const std::string& path) {
     if (!root.IsDefined() || root.IsNull()) throw ConfigError(path + ": file is empty");
     return root;
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
 }
 
@@ -60,7 +61,11 @@ static bool parse_double(const YAML::Node& n, double& out) {
 double YamlMap::number(const std::string& key) const {
   YAML::Node n = get(key);
   double v = 0;
-  if (!parse_double(n, v)) fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsSequence() ? "list" : "mapping")) + "'");
+  if (!parse_double(n, v))
+    fail(key, "expected a number, got '" +
+                  (n.IsScalar() ? n.Scalar()
+                                : std::string("a ") + (n.IsSequence() ? "list" : "mapping")) +
+                  "'");
   return v;
 }
 
@@ -110,7 +115,9 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t length)
   std::vector<double> out;
   for (const auto& item : n) {
     double v = 0;
-    if (!parse_double(item, v)) fail(key, "expected a list of numbers, found '" + (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
+    if (!parse_double(item, v))
+      fail(key, "expected a list of numbers, found '" +
+                    (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
     out.push_back(v);
   }
   if (length != 0 && out.size() != length)
@@ -127,11 +134,14 @@ std::vector<std::vector<double>> YamlMap::rows(const std::string& key, std::size
     std::vector<double> r;
     for (const auto& item : row) {
       double v = 0;
-      if (!parse_double(item, v)) fail(key, "expected numbers, found '" + (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
+      if (!parse_double(item, v))
+        fail(key, "expected numbers, found '" +
+                      (item.IsScalar() ? item.Scalar() : std::string("a nested value")) + "'");
       r.push_back(v);
     }
     if (width != 0 && r.size() != width)
-      fail(key, "expected entries of " + std::to_string(width) + " numbers, got one of " + std::to_string(r.size()));
+      fail(key, "expected entries of " + std::to_string(width) + " numbers, got one of " +
+                    std::to_string(r.size()));
     out.push_back(std::move(r));
   }
   return out;
@@ -143,7 +153,9 @@ YamlMap YamlMap::map(const std::string& key) const {
   return YamlMap(n, file_, path_.empty() ? key : path_ + "." + key);
 }
 
-YAML::Node YamlMap::node(const std::string& key) const { return get(key); }
+YAML::Node YamlMap::node(const std::string& key) const {
+  return get(key);
+}
 
 std::vector<std::string> YamlMap::keys() const {
   std::vector<std::string> out;
@@ -167,7 +179,8 @@ void YamlMap::finish() const {
 }
 
 namespace {
-void flatten_into(const YamlMap& m, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+void flatten_into(const YamlMap& m, const std::string& prefix,
+                  std::vector<std::pair<std::string, std::string>>& out) {
   for (const auto& key : m.keys()) {
     YAML::Node n = m.node(key);
     if (n.IsMap()) {

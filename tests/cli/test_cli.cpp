@@ -63,8 +63,8 @@ const fs::path& recording() {
 TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
-  for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view", "scan-pattern",
-                          "sweep"}) {
+  for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
+                          "scan-pattern", "sweep"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");
@@ -77,14 +77,19 @@ TEST(Cli, EveryCommandHasHelp) {
 
 TEST(Cli, SimWritesTheRecordingLayout) {
   const fs::path& d = recording();
-  for (const char* f : {"frames.csv", "poses.txt", "gt.csv", "meta.yaml", "frames/000000.pcd", "frames/000014.pcd"})
+  for (const char* f :
+       {"frames.csv", "poses.txt", "gt.csv", "meta.yaml", "frames/000000.pcd", "frames/000014.pcd"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   EXPECT_FALSE(fs::exists(d / "frames/000015.pcd"));
   const std::string pcd = read_all(d / "frames/000000.pcd");
   EXPECT_EQ(pcd.rfind("# .PCD v0.7", 0), 0u);
   EXPECT_NE(pcd.find("FIELDS x y z t line label"), std::string::npos);
   EXPECT_NE(pcd.find("DATA binary"), std::string::npos);
-  EXPECT_EQ(read_all(d / "gt.csv").rfind("frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0), 0u);
+  EXPECT_EQ(
+      read_all(d / "gt.csv")
+          .rfind("frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz",
+                 0),
+      0u);
   // TUM poses at every physics step: 1.5 s / 5 ms + the pose at t = 0.
   std::ifstream poses(d / "poses.txt");
   int n = 0;
@@ -95,7 +100,8 @@ TEST(Cli, SimWritesTheRecordingLayout) {
 
 TEST(Cli, SameSeedSameBytes) {
   const fs::path d2 = tmp("rec2");
-  ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --threads 2 --out " + d2.string()).code, 0);
+  ASSERT_EQ(
+      sh("sim table2_pedestrians --duration 1.5 --quiet --threads 2 --out " + d2.string()).code, 0);
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(recording())) {
     if (!e.is_regular_file()) continue;
@@ -105,27 +111,32 @@ TEST(Cli, SameSeedSameBytes) {
   }
   EXPECT_GT(files, 15);
   const fs::path d3 = tmp("rec3");
-  ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --seed 9 --out " + d3.string()).code, 0);
+  ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --seed 9 --out " + d3.string()).code,
+            0);
   EXPECT_NE(read_all(recording() / "frames/000003.pcd"), read_all(d3 / "frames/000003.pcd"));
 }
 
 TEST(Cli, PerceiveAndScoreARecording) {
   const fs::path out = tmp("perceive");
   fs::create_directories(out);
-  const auto p = sh("perceive " + recording().string() + " --quiet --out " + (out / "tracks.csv").string() +
-                    " --labels " + (out / "labels").string() + " --dump-stages " + (out / "stages").string());
+  const auto p =
+      sh("perceive " + recording().string() + " --quiet --out " + (out / "tracks.csv").string() +
+         " --labels " + (out / "labels").string() + " --dump-stages " + (out / "stages").string());
   ASSERT_EQ(p.code, 0) << p.out;
-  EXPECT_EQ(read_all(out / "tracks.csv").rfind("frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0), 0u);
+  EXPECT_EQ(read_all(out / "tracks.csv")
+                .rfind("frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0),
+            0u);
   EXPECT_TRUE(fs::exists(out / "labels/000010.pcd"));
   for (const char* s : {"filtered", "ground", "clusters", "dynamic"})
     EXPECT_TRUE(fs::exists(out / "stages" / (std::string("000010_") + s + ".pcd"))) << s;
-  const auto s = sh("score --gt " + (recording() / "gt.csv").string() + " --tracks " + (out / "tracks.csv").string() +
-                    " --json " + (out / "m.json").string());
+  const auto s = sh("score --gt " + (recording() / "gt.csv").string() + " --tracks " +
+                    (out / "tracks.csv").string() + " --json " + (out / "m.json").string());
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("MOTA"), std::string::npos) << s.out;
   const std::string json = read_all(out / "m.json");
-  for (const char* k : {"\"mota\"", "\"motp\"", "\"miss_rate\"", "\"fp_rate\"", "\"mismatch_rate\"", "\"num_gt\"",
-                        "\"num_matches\"", "\"num_misses\"", "\"num_fp\"", "\"num_switches\""})
+  for (const char* k :
+       {"\"mota\"", "\"motp\"", "\"miss_rate\"", "\"fp_rate\"", "\"mismatch_rate\"", "\"num_gt\"",
+        "\"num_matches\"", "\"num_misses\"", "\"num_fp\"", "\"num_switches\""})
     EXPECT_NE(json.find(k), std::string::npos) << k;
   // The same tracks from the in-process run: perceive on a recording equals run.
   const fs::path run = tmp("run");
@@ -184,8 +195,10 @@ TEST(Cli, BadScenarioNamesFileLineAndKey) {
 
 TEST(Cli, SweepRunsJobsAndResumes) {
   const fs::path d = tmp("sweep");
-  const std::string cmd = "sweep table2_cuboid --duration 1 --seeds 1..2 --set perception.dbscan.eps=0.3,0.4 --quiet "
-                          "--jobs 2 --out " + d.string();
+  const std::string cmd =
+      "sweep table2_cuboid --duration 1 --seeds 1..2 --set perception.dbscan.eps=0.3,0.4 --quiet "
+      "--jobs 2 --out " +
+      d.string();
   auto r = sh(cmd);
   ASSERT_EQ(r.code, 0) << r.out;
   int jobs = 0;

@@ -42,9 +42,11 @@ TEST_P(Regression, StaysAboveItsThresholds) {
   const auto& mot = res.report.mot;
   const auto& e = res.report.motion.overall;
   RecordProperty("mota", std::to_string(mot.mota));
-  std::printf("%s: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic reports %ld\n",
-              s.name.c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
-              e.velocity.mean, res.dynamic_track_frames);
+  std::printf(
+      "%s: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic reports "
+      "%ld\n",
+      s.name.c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
+      e.velocity.mean, res.dynamic_track_frames);
   if (r.count("mota_min")) {
     EXPECT_GE(mot.mota, r.at("mota_min"));
   }

@@ -19,7 +19,9 @@ Scenario flight(std::vector<Eigen::Vector3d> path, double duration) {
   return s;
 }
 
-double tilt_deg(const QuadState& s) { return std::acos(std::clamp(s.rotation(2, 2), -1.0, 1.0)) * 180 / M_PI; }
+double tilt_deg(const QuadState& s) {
+  return std::acos(std::clamp(s.rotation(2, 2), -1.0, 1.0)) * 180 / M_PI;
+}
 
 /// Distance from p to the polyline.
 double path_distance(const std::vector<Eigen::Vector3d>& path, const Eigen::Vector3d& p) {
@@ -57,7 +59,8 @@ TEST(WorldFlight, FollowsPathAtCommandedSpeedAndTiltsInTurns) {
       ++speed_n;
       max_tilt_cruise = std::max(max_tilt_cruise, tilt_deg(s));
     }
-    if (t > 5.5 && t < 7.5) max_tilt_turn = std::max(max_tilt_turn, tilt_deg(s));  // the corner at t = 6
+    if (t > 5.5 && t < 7.5)
+      max_tilt_turn = std::max(max_tilt_turn, tilt_deg(s));  // the corner at t = 6
   }
   EXPECT_LT(max_dev, 0.35) << "cross-track error (m)";
   EXPECT_NEAR(speed_sum / speed_n, 1.0, 0.05) << "mean cruise speed (m/s)";

@@ -26,7 +26,9 @@ std::string write_scenario(const std::string& name, const std::string& text) {
 
 const std::string kGood =
     "name: t\n"
-    "scene: " + kRoot + "/scenes/table2_world.xml\n"
+    "scene: " +
+    kRoot +
+    "/scenes/table2_world.xml\n"
     "duration: 3\n"
     "drone:\n"
     "  path: [[0, 0], [5, 0]]\n"
@@ -36,8 +38,9 @@ const std::string kGood =
 
 std::string error_of(const std::string& text) {
   // One file per test: ctest runs the tests of this suite in parallel processes.
-  const std::string path =
-      write_scenario(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_bad.yaml", text);
+  const std::string path = write_scenario(
+      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_bad.yaml",
+      text);
   try {
     load_scenario(path);
   } catch (const ConfigError& e) {
@@ -100,8 +103,8 @@ TEST(WorldScenario, ImpossibleValuesAreErrors) {
 TEST(WorldScenario, MissingFilesAreErrors) {
   EXPECT_THROW(load_scenario("/nonexistent/x.yaml"), ConfigError);
   std::string text = kGood;
-  text.replace(text.find(kRoot + "/scenes/table2_world.xml"), (kRoot + "/scenes/table2_world.xml").size(),
-               "nowhere.xml");
+  text.replace(text.find(kRoot + "/scenes/table2_world.xml"),
+               (kRoot + "/scenes/table2_world.xml").size(), "nowhere.xml");
   EXPECT_NE(error_of(text).find("does not exist"), std::string::npos) << error_of(text);
 }
 

@@ -55,7 +55,8 @@ TEST(WorldSimulation, FramesHaveTheSensorsRateAndTiming) {
     ASSERT_EQ(f.scan.points.size(), f.scan.time.size());
     ASSERT_EQ(f.scan.points.size(), f.scan.line.size());
     ASSERT_EQ(f.scan.points.size(), f.scan.label.size());
-    EXPECT_GT(f.scan.points.size(), 3000u);  // ground and obstacles; rays above the 12 m walls find nothing
+    EXPECT_GT(f.scan.points.size(),
+              3000u);  // ground and obstacles; rays above the 12 m walls find nothing
     EXPECT_LE(f.scan.points.size(), 12000u);
     for (float t : f.scan.time) {
       ASSERT_GE(t, 0.0f);
@@ -86,14 +87,16 @@ TEST(WorldSimulation, LabelsMatchTheGeometryHit) {
       } else if (label >= 1) {
         ++count[label];
         ++actor_points;
-        // Inside the actor's true box at the frame end, grown by its motion within the frame and noise.
+        // Inside the actor's true box at the frame end, grown by its motion within the frame and
+        // noise.
         const GtObject* g = nullptr;
         for (const auto& o : f.gt)
           if (o.id == label) g = &o;
         ASSERT_NE(g, nullptr);
         const Eigen::Vector3d local = g->q.conjugate() * (w - g->center);
         const Eigen::Vector3d half = 0.5 * g->size + Eigen::Vector3d::Constant(0.1 * 1.5 + 0.1);
-        ASSERT_TRUE((local.cwiseAbs().array() <= half.array()).all()) << "label " << label << " at " << w.transpose();
+        ASSERT_TRUE((local.cwiseAbs().array() <= half.array()).all())
+            << "label " << label << " at " << w.transpose();
       }
     }
     for (const auto& g : f.gt) EXPECT_EQ(g.visible_points, count[g.id]);

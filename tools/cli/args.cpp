@@ -50,7 +50,9 @@ bool Args::parse(const std::vector<std::string>& argv) {
   return true;
 }
 
-bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+bool Args::has(const std::string& name) const {
+  return values_.count(name) > 0;
+}
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
   auto it = values_.find(name);
@@ -82,6 +84,17 @@ long Args::get_int(const std::string& name, long fallback) const {
   if (s.empty() || *end != '\0' || errno != 0)
     throw UsageError("option --" + name + " expects an integer, got '" + s + "'");
   return v;
+}
+
+std::vector<std::pair<std::string, std::string>> Args::key_values(const std::string& name) const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& kv : all(name)) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--" + name + " " + kv + ": expected key=value");
+    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  return out;
 }
 
 const std::string& Args::positional(std::size_t i, const std::string& what) const {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dynobs::cli {
@@ -33,6 +34,8 @@ class Args {
   double get_double(const std::string& name, double fallback) const;
   long get_int(const std::string& name, long fallback) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
+  /// Every value of a repeatable `--name key=value` option, split at the first '='.
+  std::vector<std::pair<std::string, std::string>> key_values(const std::string& name) const;
   /// The i-th positional or a UsageError naming `what`.
   const std::string& positional(std::size_t i, const std::string& what) const;
   const std::string& usage() const { return usage_; }

@@ -51,31 +51,40 @@ void dump_stages(const std::string& dir, const FrameResult& r) {
 
 int run_perceive(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs perceive DIR --out tracks.csv [--params P.yaml] [--param key=value]... [--method M]\n"
-      "                       [--labels LABELDIR] [--dump-stages STAGEDIR] [--list-params] [--quiet]\n\n"
-      "Runs the perception pipeline on a recording directory (dynobs sim's layout, or one converted from a\n"
-      "real sensor: frames/NNNNNN.pcd with x y z [t line label], frames.csv or meta.yaml frame_period,\n"
+      "usage: dynobs perceive DIR --out tracks.csv [--params P.yaml] [--param key=value]... "
+      "[--method M]\n"
+      "                       [--labels LABELDIR] [--dump-stages STAGEDIR] [--list-params] "
+      "[--quiet]\n\n"
+      "Runs the perception pipeline on a recording directory (dynobs sim's layout, or one "
+      "converted from a\n"
+      "real sensor: frames/NNNNNN.pcd with x y z [t line label], frames.csv or meta.yaml "
+      "frame_period,\n"
       "poses.txt in TUM format) and writes the tracks.\n\n"
       "options:\n"
-      "  --out F            tracks.csv to write (frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz)\n"
-      "  --labels DIR       per-point labels per frame: DIR/NNNNNN.pcd (x y z label cluster [gt_label]);\n"
+      "  --out F            tracks.csv to write "
+      "(frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz)\n"
+      "  --labels DIR       per-point labels per frame: DIR/NNNNNN.pcd (x y z label cluster "
+      "[gt_label]);\n"
       "                     label 0 ground, 1 static, 2 dynamic, 3 uncertain, 4 noise\n"
-      "  --dump-stages DIR  each stage's cloud per frame: _filtered, _ground, _clusters, _dynamic .pcd\n"
+      "  --dump-stages DIR  each stage's cloud per frame: _filtered, _ground, _clusters, _dynamic "
+      ".pcd\n"
       "  --params F.yaml    perception parameters (e.g. dbscan: {eps: 0.3}); see --list-params\n"
       "  --param key=value  one parameter (applied after --params); repeatable\n"
       "  --method M         paper | baseline-nn | baseline-centroid-kf\n"
       "  --list-params      print every parameter with its value and exit\n"
       "  --quiet            no progress line\n");
-  args.option("out").option("labels").option("dump-stages").option("params").option("param").option("method")
-      .flag("list-params").flag("quiet");
+  args.option("out")
+      .option("labels")
+      .option("dump-stages")
+      .option("params")
+      .option("param")
+      .option("method")
+      .flag("list-params")
+      .flag("quiet");
   if (!args.parse(argv)) return 0;
   PipelineConfig cfg;
   if (args.has("params")) apply_params_file(cfg, args.get("params"));
-  for (const auto& kv : args.all("param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--param " + kv + ": expected key=value");
-    set_param(cfg, kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  for (const auto& [k, v] : args.key_values("param")) set_param(cfg, k, v);
   if (args.has("method")) set_param(cfg, "method", args.get("method"));
   if (args.has("list-params")) {
     for (const auto& [k, v] : list_params(cfg)) std::cout << k << " = " << v << "\n";
@@ -97,8 +106,8 @@ int run_perceive(const std::vector<std::string>& argv) {
     if (args.has(opt)) fs::create_directories(args.get(opt));
   const auto dropped = rec.dropped_frames();
   if (!dropped.empty())
-    std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir << " (first: "
-              << dropped.front() << "); the pipeline bridges the gaps\n";
+    std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir
+              << " (first: " << dropped.front() << "); the pipeline bridges the gaps\n";
 
   Pipeline pipeline(cfg);
   std::vector<io::TrackRow> rows;
@@ -114,29 +123,21 @@ int run_perceive(const std::vector<std::string>& argv) {
     }
     timings.push_back(r.timings);
     for (const auto& t : r.tracks) rows.push_back(io::TrackRow{scan.index, r.time, t});
-    if (args.has("labels")) {
-      std::vector<std::int32_t> label;
-        for (PointLabel l : r.point_label) label.push_back(static_cast<std::int32_t>(l));
-      std::vector<std::int32_t> cluster(r.cluster_id.begin(), r.cluster_id.end());
-      std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label}, {"cluster", cluster}};
-      if (!r.gt_label.empty()) fields.emplace_back("gt_label", r.gt_label);
-      char name[32];
-      std::snprintf(name, sizeof name, "/%06d.pcd", scan.index);
-      io::write_pcd_labels(args.get("labels") + name, r.cloud, fields);
-    }
+    if (args.has("labels")) app::write_point_labels(args.get("labels"), r);
     if (args.has("dump-stages")) dump_stages(args.get("dump-stages"), r);
     progress.update(static_cast<double>(i + 1), "frame " + std::to_string(scan.index));
   }
   io::write_tracks(args.get("out"), rows);
   const auto t = app::summarize_timings(timings);
   char summary[160];
-  std::snprintf(summary, sizeof summary, "%zu frames, %zu track rows, median %.2f ms/frame -> %s", rec.size(),
-                rows.size(), t.median.total, args.get("out").c_str());
+  std::snprintf(summary, sizeof summary, "%zu frames, %zu track rows, median %.2f ms/frame -> %s",
+                rec.size(), rows.size(), t.median.total, args.get("out").c_str());
   progress.finish(summary);
   return 0;
 }
 
-const Command kPerceive("perceive", "run the perception pipeline on a recording directory", run_perceive);
+const Command kPerceive("perceive", "run the perception pipeline on a recording directory",
+                        run_perceive);
 
 }  // namespace
 }  // namespace dynobs::cli

@@ -11,43 +11,59 @@ namespace {
 
 int run_render(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs render SCENARIO --out video.mp4 [--size 1280x720] [--fps 30] [--camera chase|top|fixed:...]\n"
-      "                     [--method M] [--gt] [--no-ground] [--still F.png --still-at T] [--seed N] ...\n\n"
-      "Runs SCENARIO and renders it off-screen (OSMesa, no display needed): MuJoCo draws the world, the actors\n"
-      "and the drone; over it the perception's output: static points red, dynamic green, uncertain yellow,\n"
-      "dynamic OBBs as white wireframes with track ids and velocity arrows, a LiDAR-view inset and a HUD with\n"
-      "sim time, per-stage latency and running MOTA. Encoded in-process (H.264 via libx264, else MPEG-4).\n\n"
+      "usage: dynobs render SCENARIO --out video.mp4 [--size 1280x720] [--fps 30] [--camera "
+      "chase|top|fixed:...]\n"
+      "                     [--method M] [--gt] [--no-ground] [--still F.png --still-at T] [--seed "
+      "N] ...\n\n"
+      "Runs SCENARIO and renders it off-screen (OSMesa, no display needed): MuJoCo draws the "
+      "world, the actors\n"
+      "and the drone; over it the perception's output: static points red, dynamic green, uncertain "
+      "yellow,\n"
+      "dynamic OBBs as white wireframes with track ids and velocity arrows, a LiDAR-view inset and "
+      "a HUD with\n"
+      "sim time, per-stage latency and running MOTA. Encoded in-process (H.264 via libx264, else "
+      "MPEG-4).\n\n"
       "options:\n"
       "  --out F.mp4        video file (written to a temporary name, renamed when complete)\n"
       "  --size WxH         frame size (default 1280x720; even numbers)\n"
       "  --fps N            video frames per simulated second (default 30)\n"
-      "  --camera C         chase[:BODY[,DIST,ELEV]] | top[:BODY[,DIST]] | fixed:X,Y,Z,DIST,AZIM,ELEV (default chase)\n"
+      "  --camera C         chase[:BODY[,DIST,ELEV]] | top[:BODY[,DIST]] | "
+      "fixed:X,Y,Z,DIST,AZIM,ELEV (default chase)\n"
       "  --method M         perception method (default paper)\n"
       "  --gt               also draw the ground-truth boxes of moving actors (blue)\n"
       "  --no-ground        do not draw ground points\n"
       "  --still F.png      also write one frame as PNG, at --still-at T seconds (default 5)\n"
       "  --seed N, --duration S, --set key=value, --param key=value   as for dynobs run\n"
       "  --quiet            no progress line\n");
-  args.option("out").option("size").option("fps").option("camera").option("method").flag("gt").flag("no-ground")
-      .option("still").option("still-at").option("seed").option("duration").option("set").option("param")
+  args.option("out")
+      .option("size")
+      .option("fps")
+      .option("camera")
+      .option("method")
+      .flag("gt")
+      .flag("no-ground")
+      .option("still")
+      .option("still-at")
+      .option("seed")
+      .option("duration")
+      .option("set")
+      .option("param")
       .flag("quiet");
   if (!args.parse(argv)) return 0;
-  const auto scenario =
-      app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"), args.get("duration"), args.all("set"));
-  if (!args.has("out") && !args.has("still")) throw UsageError("--out video.mp4 (or --still F.png) is required");
+  const auto scenario = app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"),
+                                                args.get("duration"), args.all("set"));
+  if (!args.has("out") && !args.has("still"))
+    throw UsageError("--out video.mp4 (or --still F.png) is required");
   OverlayOptions oo;
   oo.ground_truth = args.has("gt");
   oo.ground_points = !args.has("no-ground");
-  auto hook = make_video_hook(scenario, args.get("out"), args.get("camera", "chase"), args.get("size", "1280x720"),
-                              static_cast<int>(args.get_int("fps", 30)), oo, args.get("still"),
-                              args.get_double("still-at", 5.0));
+  auto hook =
+      make_video_hook(scenario, args.get("out"), args.get("camera", "chase"),
+                      args.get("size", "1280x720"), static_cast<int>(args.get_int("fps", 30)), oo,
+                      args.get("still"), args.get_double("still-at", 5.0));
   app::RunOptions ro;
   ro.method = args.get("method");
-  for (const auto& kv : args.all("param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--param " + kv + ": expected key=value");
-    ro.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  ro.params = args.key_values("param");
   ro.progress = !args.has("quiet");
   ro.on_step = [&](const app::StepEvent& e) { hook->step(e); };
   const auto r = app::run_scenario(scenario, ro);
@@ -59,7 +75,8 @@ int run_render(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const Command kRender("render", "render a run off-screen to MP4 with the perception overlay", run_render);
+const Command kRender("render", "render a run off-screen to MP4 with the perception overlay",
+                      run_render);
 
 }  // namespace
 }  // namespace dynobs::cli

@@ -14,12 +14,16 @@ namespace {
 
 int run_run(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out DIR] [--video F.mp4]\n"
-      "                  [--seed N] [--duration S] [--set key=value]... [--param key=value]... [--json F]\n\n"
-      "Runs sim -> perceive -> score in one process (no disk round trip) and prints the metrics.\n\n"
+      "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out DIR] "
+      "[--video F.mp4]\n"
+      "                  [--seed N] [--duration S] [--set key=value]... [--param key=value]... "
+      "[--json F]\n\n"
+      "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
+      "metrics.\n\n"
       "options:\n"
       "  --method M         perception method (default: the scenario's, else paper)\n"
-      "  --out DIR          keep everything: recording, tracks.csv, labels/, metrics.json, run.json\n"
+      "  --out DIR          keep everything: recording, tracks.csv, labels/, metrics.json, "
+      "run.json\n"
       "  --video F.mp4      render the run to an MP4 while it runs (see dynobs render)\n"
       "  --camera C         video camera: chase | top | fixed (default chase)\n"
       "  --size WxH         video size (default 1280x720)\n"
@@ -29,35 +33,43 @@ int run_run(const std::vector<std::string>& argv) {
       "  --json F           write the run's metrics as JSON\n"
       "  --threads N        ray-casting threads\n"
       "  --quiet            no progress line\n");
-  args.option("method").option("out").option("video").option("camera").option("size").option("seed")
-      .option("duration").option("set").option("param").option("json").option("threads").flag("count-uncertain")
+  args.option("method")
+      .option("out")
+      .option("video")
+      .option("camera")
+      .option("size")
+      .option("seed")
+      .option("duration")
+      .option("set")
+      .option("param")
+      .option("json")
+      .option("threads")
+      .flag("count-uncertain")
       .flag("quiet");
   if (!args.parse(argv)) return 0;
-  const auto scenario =
-      app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"), args.get("duration"), args.all("set"));
+  const auto scenario = app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"),
+                                                args.get("duration"), args.all("set"));
   app::RunOptions ro;
   ro.method = args.get("method");
-  for (const auto& kv : args.all("param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--param " + kv + ": expected key=value");
-    ro.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  ro.params = args.key_values("param");
   ro.out_dir = args.get("out");
   ro.threads = static_cast<int>(args.get_int("threads", 0));
   ro.progress = !args.has("quiet");
   ro.count_uncertain = args.has("count-uncertain");
   std::unique_ptr<VideoHook> video;
   if (args.has("video")) {
-    video = make_video_hook(scenario, args.get("video"), args.get("camera", "chase"), args.get("size", "1280x720"));
+    video = make_video_hook(scenario, args.get("video"), args.get("camera", "chase"),
+                            args.get("size", "1280x720"));
     ro.on_step = [&](const app::StepEvent& e) { video->step(e); };
   }
   const auto r = app::run_scenario(scenario, ro);
   if (video) video->close();
-  std::cout << "scenario " << r.scenario << ", method " << r.method << ", seed " << r.seed << ", " << r.frames
-            << " frames\n"
-            << eval::format_report(r.report) << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
-            << "perception latency per frame: median " << r.timings.median.total << " ms, p95 " << r.timings.p95.total
-            << " ms\n";
+  std::cout << "scenario " << r.scenario << ", method " << r.method << ", seed " << r.seed << ", "
+            << r.frames << " frames\n"
+            << eval::format_report(r.report)
+            << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
+            << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
+            << r.timings.p95.total << " ms\n";
   if (args.has("json")) io::write_file_atomic(args.get("json"), app::run_json(r).dump(2) + "\n");
   return 0;
 }

@@ -15,8 +15,10 @@ namespace {
 
 int run_sim(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs sim SCENARIO --out DIR [--seed N] [--duration S] [--set key=value]... [--threads N] [--quiet]\n\n"
-      "Simulates SCENARIO (a YAML file, or a name from scenarios/) and writes a recording directory:\n"
+      "usage: dynobs sim SCENARIO --out DIR [--seed N] [--duration S] [--set key=value]... "
+      "[--threads N] [--quiet]\n\n"
+      "Simulates SCENARIO (a YAML file, or a name from scenarios/) and writes a recording "
+      "directory:\n"
       "  frames/NNNNNN.pcd  binary PCD per 0.1 s frame (x y z t line label, sensor frame)\n"
       "  frames.csv         frame,stamp,points\n"
       "  poses.txt          TUM sensor poses at every physics step\n"
@@ -26,14 +28,21 @@ int run_sim(const std::vector<std::string>& argv) {
       "  --out DIR          recording directory (created)\n"
       "  --seed N           override the scenario's seed\n"
       "  --duration S       override the simulated duration (s)\n"
-      "  --set key=value    override a scenario value (sensor.<field>, drone.speed, ...); repeatable\n"
+      "  --set key=value    override a scenario value (sensor.<field>, drone.speed, ...); "
+      "repeatable\n"
       "  --threads N        ray-casting threads (output is identical for any N)\n"
       "  --quiet            no progress line\n");
-  args.option("out").option("seed").option("duration").option("set").option("threads").flag("quiet");
+  args.option("out")
+      .option("seed")
+      .option("duration")
+      .option("set")
+      .option("threads")
+      .flag("quiet");
   if (!args.parse(argv)) return 0;
   const std::string scenario_path = args.positional(0, "SCENARIO");
   if (!args.has("out")) throw UsageError("--out DIR is required");
-  const auto scenario = app::load_scenario_with(scenario_path, args.get("seed"), args.get("duration"), args.all("set"));
+  const auto scenario = app::load_scenario_with(scenario_path, args.get("seed"),
+                                                args.get("duration"), args.all("set"));
   sim::Simulation simulation(scenario, static_cast<int>(args.get_int("threads", 0)));
   io::RecordingWriter writer(args.get("out"));
   std::vector<io::GtRow> gt;
@@ -44,17 +53,19 @@ int run_sim(const std::vector<std::string>& argv) {
     writer.write_frame(frame.scan);
     points += static_cast<long>(frame.scan.points.size());
     for (auto& r : app::gt_rows(frame)) gt.push_back(std::move(r));
-    progress.update(frame.end_time, "frame " + std::to_string(frame.scan.index) + ", " +
-                                        std::to_string(static_cast<int>(frame.end_time / progress.elapsed())) +
-                                        "x real time");
+    progress.update(frame.end_time,
+                    "frame " + std::to_string(frame.scan.index) + ", " +
+                        std::to_string(static_cast<int>(frame.end_time / progress.elapsed())) +
+                        "x real time");
   }
   writer.write_poses(simulation.sensor_poses());
   writer.write_gt(gt);
   writer.write_meta(app::recording_meta(scenario, simulation.lidar_config()));
   writer.finish();
   char summary[160];
-  std::snprintf(summary, sizeof summary, "%d frames, %ld points, %.1fx real time -> %s", simulation.frames(), points,
-                scenario.duration / progress.elapsed(), args.get("out").c_str());
+  std::snprintf(summary, sizeof summary, "%d frames, %ld points, %.1fx real time -> %s",
+                simulation.frames(), points, scenario.duration / progress.elapsed(),
+                args.get("out").c_str());
   progress.finish(summary);
   return 0;
 }

@@ -81,19 +81,28 @@ std::string csv_row_from_json(const std::string& text, const std::vector<std::st
 
 int run_sweep(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs sweep SCENARIO --out DIR [--seeds A..B] [--set key=v1,v2]... [--methods m1,m2] [--jobs N]\n\n"
-      "Runs SCENARIO for every combination of the --set values and seeds (and methods), N jobs at a time on\n"
-      "local cores. Each job writes DIR/jobs/<name>.json atomically; jobs whose file exists are skipped, so\n"
+      "usage: dynobs sweep SCENARIO --out DIR [--seeds A..B] [--set key=v1,v2]... [--methods "
+      "m1,m2] [--jobs N]\n\n"
+      "Runs SCENARIO for every combination of the --set values and seeds (and methods), N jobs at "
+      "a time on\n"
+      "local cores. Each job writes DIR/jobs/<name>.json atomically; jobs whose file exists are "
+      "skipped, so\n"
       "an interrupted sweep resumes. All results are merged into DIR/sweep.csv.\n\n"
       "options:\n"
       "  --out DIR          sweep directory\n"
       "  --seeds A..B       seeds (default: the scenario's)\n"
-      "  --set key=v1,v2    a swept scenario value (perception.<param>, sensor.<field>, drone.speed, ...)\n"
+      "  --set key=v1,v2    a swept scenario value (perception.<param>, sensor.<field>, "
+      "drone.speed, ...)\n"
       "  --methods LIST     perception methods (default paper)\n"
       "  --duration S       override the duration\n"
       "  --jobs N           parallel jobs (default: one per core)\n"
       "  --quiet            no progress line\n");
-  args.option("out").option("seeds").option("set").option("methods").option("duration").option("jobs")
+  args.option("out")
+      .option("seeds")
+      .option("set")
+      .option("methods")
+      .option("duration")
+      .option("jobs")
       .flag("quiet");
   if (!args.parse(argv)) return 0;
   const std::string scenario_path = args.positional(0, "SCENARIO");
@@ -102,15 +111,17 @@ int run_sweep(const std::vector<std::string>& argv) {
   const sim::Scenario base = app::load_scenario_with(scenario_path, "", args.get("duration"), {});
 
   std::vector<Axis> axes;
-  const auto seeds = args.has("seeds") ? parse_seeds(args.get("seeds"))
-                                       : std::make_pair(static_cast<int>(base.seed), static_cast<int>(base.seed));
+  const auto seeds = args.has("seeds")
+                         ? parse_seeds(args.get("seeds"))
+                         : std::make_pair(static_cast<int>(base.seed), static_cast<int>(base.seed));
   Axis seed_axis{"seed", {}};
   for (int s = seeds.first; s <= seeds.second; ++s) seed_axis.values.push_back(std::to_string(s));
   axes.push_back(seed_axis);
   axes.push_back(Axis{"method", split_commas(args.get("methods", "paper"))});
   for (const auto& kv : args.all("set")) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + kv + ": expected key=v1,v2,...");
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--set " + kv + ": expected key=v1,v2,...");
     axes.push_back(Axis{kv.substr(0, eq), split_commas(kv.substr(eq + 1))});
     if (axes.back().values.empty()) throw UsageError("--set " + kv + ": no values");
   }
@@ -148,32 +159,37 @@ int run_sweep(const std::vector<std::string>& argv) {
   fs::create_directories(out + "/jobs");
   std::vector<int> todo;
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (!fs::exists(out + "/jobs/" + job_name(jobs[i]) + ".json")) todo.push_back(static_cast<int>(i));
-  std::cerr << "sweep: " << jobs.size() << " jobs, " << jobs.size() - todo.size() << " already complete\n";
+    if (!fs::exists(out + "/jobs/" + job_name(jobs[i]) + ".json"))
+      todo.push_back(static_cast<int>(i));
+  std::cerr << "sweep: " << jobs.size() << " jobs, " << jobs.size() - todo.size()
+            << " already complete\n";
   app::Progress progress("sweep", static_cast<double>(todo.size()), !args.has("quiet"));
   std::mutex mutex;
   int done = 0;
-  app::run_parallel(static_cast<int>(todo.size()), static_cast<int>(args.get_int("jobs", 0)), [&](int t) {
-    const std::size_t i = static_cast<std::size_t>(todo[static_cast<std::size_t>(t)]);
-    app::RunOptions ro;
-    ro.method = methods[i];
-    ro.threads = 1;
-    ro.progress = false;
-    const app::RunResult r = app::run_scenario(scenarios[i], ro);
-    eval::Json j = app::run_json(r);
-    eval::Json settings = eval::Json::object();
-    for (const auto& [k, v] : jobs[i]) settings.set(k, v);
-    j.set("settings", settings);
-    io::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
-    std::lock_guard<std::mutex> lock(mutex);
-    ++done;
-    progress.update(done, std::to_string(done) + "/" + std::to_string(todo.size()) + " " + job_name(jobs[i]));
-  });
+  app::run_parallel(
+      static_cast<int>(todo.size()), static_cast<int>(args.get_int("jobs", 0)), [&](int t) {
+        const std::size_t i = static_cast<std::size_t>(todo[static_cast<std::size_t>(t)]);
+        app::RunOptions ro;
+        ro.method = methods[i];
+        ro.threads = 1;
+        ro.progress = false;
+        const app::RunResult r = app::run_scenario(scenarios[i], ro);
+        eval::Json j = app::run_json(r);
+        eval::Json settings = eval::Json::object();
+        for (const auto& [k, v] : jobs[i]) settings.set(k, v);
+        j.set("settings", settings);
+        io::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
+        std::lock_guard<std::mutex> lock(mutex);
+        ++done;
+        progress.update(done, std::to_string(done) + "/" + std::to_string(todo.size()) + " " +
+                                  job_name(jobs[i]));
+      });
   progress.finish();
 
-  const std::vector<std::string> metric_keys = {"mota", "motp", "miss_rate", "fp_rate", "mismatch_rate",
-                                                "num_gt", "num_matches", "num_misses", "num_fp", "num_switches",
-                                                "position_error_mean", "velocity_error_mean"};
+  const std::vector<std::string> metric_keys = {
+      "mota",          "motp",         "miss_rate",           "fp_rate",
+      "mismatch_rate", "num_gt",       "num_matches",         "num_misses",
+      "num_fp",        "num_switches", "position_error_mean", "velocity_error_mean"};
   std::ostringstream csv;
   csv << "job";
   for (const auto& a : axes) csv << "," << a.key;
@@ -190,7 +206,8 @@ int run_sweep(const std::vector<std::string>& argv) {
   return 0;
 }
 
-const Command kSweep("sweep", "parameter sweep over seeds and values, jobs in parallel, resumable", run_sweep);
+const Command kSweep("sweep", "parameter sweep over seeds and values, jobs in parallel, resumable",
+                     run_sweep);
 
 }  // namespace
 }  // namespace dynobs::cli

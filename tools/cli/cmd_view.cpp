@@ -17,10 +17,12 @@ struct WindowClosed {};
 
 int run_view(const std::vector<std::string>& argv) {
   Args args(
-      "usage: dynobs view SCENARIO [--camera C] [--size WxH] [--method M] [--speed X] [--max-frames N] [--seed N] ...\n\n"
+      "usage: dynobs view SCENARIO [--camera C] [--size WxH] [--method M] [--speed X] "
+      "[--max-frames N] [--seed N] ...\n\n"
       "Shows the run live in a window, with the same overlay as dynobs render.\n"
       "controls: space pause, N or Right single step (while paused), + / - speed up / down,\n"
-      "          left drag orbit, scroll zoom, P points, B boxes, G ground truth, I LiDAR inset, H HUD, Esc quit\n\n"
+      "          left drag orbit, scroll zoom, P points, B boxes, G ground truth, I LiDAR inset, H "
+      "HUD, Esc quit\n\n"
       "options:\n"
       "  --camera C       as for dynobs render (default chase)\n"
       "  --size WxH       window size (default 1280x720)\n"
@@ -28,11 +30,17 @@ int run_view(const std::vector<std::string>& argv) {
       "  --speed X        initial playback speed (1 = real time)\n"
       "  --max-frames N   close after showing N frames (for scripted use)\n"
       "  --seed N, --duration S, --set key=value   scenario overrides\n");
-  args.option("camera").option("size").option("method").option("speed").option("max-frames").option("seed")
-      .option("duration").option("set");
+  args.option("camera")
+      .option("size")
+      .option("method")
+      .option("speed")
+      .option("max-frames")
+      .option("seed")
+      .option("duration")
+      .option("set");
   if (!args.parse(argv)) return 0;
-  const auto scenario =
-      app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"), args.get("duration"), args.all("set"));
+  const auto scenario = app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"),
+                                                args.get("duration"), args.all("set"));
   const auto camera = render::parse_camera(args.get("camera", "chase"));
   const auto size = render::parse_size(args.get("size", "1280x720"));
   const long max_frames = args.get_int("max-frames", 0);
@@ -55,7 +63,9 @@ int run_view(const std::vector<std::string>& argv) {
       viewer = std::make_unique<render::Viewer>(e.sim.world().model(), camera, vc);
       for (double s = 1.0; s < initial_speed * 0.99; s *= 2) viewer->press_key('=');
     }
-    auto wall = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+    auto wall = [&]() {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    };
     // While paused, keep drawing until a single step is requested or playback resumes.
     while (viewer->paused() && !viewer->take_step()) {
       if (!viewer->frame(e.sim.world().data(), make_overlay(e, oo))) throw WindowClosed{};

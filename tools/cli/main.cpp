@@ -17,14 +17,16 @@ std::vector<const Command*>& registry() {
 }
 }  // namespace
 
-Command::Command(std::string n, std::string s, std::function<int(const std::vector<std::string>&)> r)
+Command::Command(std::string n, std::string s,
+                 std::function<int(const std::vector<std::string>&)> r)
     : name(std::move(n)), summary(std::move(s)), run(std::move(r)) {
   registry().push_back(this);
 }
 
 std::vector<const Command*> commands() {
   auto r = registry();
-  std::sort(r.begin(), r.end(), [](const Command* a, const Command* b) { return a->name < b->name; });
+  std::sort(r.begin(), r.end(),
+            [](const Command* a, const Command* b) { return a->name < b->name; });
   return r;
 }
 

@@ -18,7 +18,8 @@ namespace dynobs::cli {
 render::Overlay make_overlay(const app::StepEvent& e, const OverlayOptions& options) {
   render::Overlay o;
   char line[256];
-  std::snprintf(line, sizeof line, "%s  t = %5.2f s", e.sim.world().scenario().name.c_str(), e.sim.time());
+  std::snprintf(line, sizeof line, "%s  t = %5.2f s", e.sim.world().scenario().name.c_str(),
+                e.sim.time());
   o.hud.push_back(line);
   if (e.result) {
     const FrameResult& r = *e.result;
@@ -36,21 +37,27 @@ render::Overlay make_overlay(const app::StepEvent& e, const OverlayOptions& opti
       if (t.lost) b.color = render::Rgb{150, 150, 150};
       o.boxes.push_back(b);
       const Eigen::Vector3f c = t.box.center.cast<float>();
-      o.arrows.push_back(render::OverlayArrow{c, c + t.velocity.cast<float>(), render::colors::kVelocity});
-      std::snprintf(line, sizeof line, "#%d %.1f m/s%s", t.id, t.velocity.norm(), t.lost ? " (lost)" : "");
-      o.labels.push_back(render::OverlayLabel{c + Eigen::Vector3f(0, 0, 0.6f * static_cast<float>(t.box.size.z()) + 0.2f),
-                                              line, render::Rgb{255, 255, 255}});
+      o.arrows.push_back(
+          render::OverlayArrow{c, c + t.velocity.cast<float>(), render::colors::kVelocity});
+      std::snprintf(line, sizeof line, "#%d %.1f m/s%s", t.id, t.velocity.norm(),
+                    t.lost ? " (lost)" : "");
+      o.labels.push_back(render::OverlayLabel{
+          c + Eigen::Vector3f(0, 0, 0.6f * static_cast<float>(t.box.size.z()) + 0.2f), line,
+          render::Rgb{255, 255, 255}});
     }
     const auto& tm = r.timings;
     std::snprintf(line, sizeof line,
-                  "perception %.1f ms: acc %.1f  voxel %.1f  ground %.1f  dbscan %.1f  motion %.1f  obb %.1f  "
+                  "perception %.1f ms: acc %.1f  voxel %.1f  ground %.1f  dbscan %.1f  motion %.1f "
+                  " obb %.1f  "
                   "track %.1f",
-                  tm.total, tm.accumulate, tm.voxel, tm.ground, tm.cluster, tm.motion, tm.obb, tm.track);
+                  tm.total, tm.accumulate, tm.voxel, tm.ground, tm.cluster, tm.motion, tm.obb,
+                  tm.track);
     o.hud.push_back(line);
   }
   const auto m = e.mot.metrics();
   if (m.num_gt > 0) {
-    std::snprintf(line, sizeof line, "running MOTA %.1f%%  (miss %.1f%%  FP %.1f%%  mismatch %.1f%%)", 100 * m.mota,
+    std::snprintf(line, sizeof line,
+                  "running MOTA %.1f%%  (miss %.1f%%  FP %.1f%%  mismatch %.1f%%)", 100 * m.mota,
                   100 * m.miss_rate, 100 * m.fp_rate, 100 * m.mismatch_rate);
     o.hud.push_back(line);
   }
@@ -73,8 +80,9 @@ namespace {
 
 class Mp4Hook : public VideoHook {
  public:
-  Mp4Hook(const sim::Scenario& s, const std::string& path, const std::string& camera, const std::string& size,
-          int fps, const OverlayOptions& options, std::string still, double still_at)
+  Mp4Hook(const sim::Scenario& s, const std::string& path, const std::string& camera,
+          const std::string& size, int fps, const OverlayOptions& options, std::string still,
+          double still_at)
       : camera_(render::parse_camera(camera)),
         size_(render::parse_size(size)),
         fps_(fps),
@@ -82,14 +90,18 @@ class Mp4Hook : public VideoHook {
         still_(std::move(still)),
         still_at_(still_at),
         duration_(s.duration) {
-    if (fps < 1 || fps > 240) throw std::invalid_argument("--fps " + std::to_string(fps) + ": expected 1..240");
-    if (!path.empty()) video_ = std::make_unique<render::VideoWriter>(path, size_.width, size_.height, fps);
+    if (fps < 1 || fps > 240)
+      throw std::invalid_argument("--fps " + std::to_string(fps) + ": expected 1..240");
+    if (!path.empty())
+      video_ = std::make_unique<render::VideoWriter>(path, size_.width, size_.height, fps);
   }
 
   void step(const app::StepEvent& e) override {
     if (!renderer_) {
-      renderer_ = std::make_unique<render::SceneRenderer>(e.sim.world().model(), size_.width, size_.height);
-      render::apply_camera(camera_, e.sim.world().model(), e.sim.world().data(), &probe_);  // validates the body
+      renderer_ =
+          std::make_unique<render::SceneRenderer>(e.sim.world().model(), size_.width, size_.height);
+      render::apply_camera(camera_, e.sim.world().model(), e.sim.world().data(),
+                           &probe_);  // validates the body
     }
     const double t = e.sim.time();
     const bool want_still = !still_.empty() && !still_done_ && t + 1e-9 >= still_at_;
@@ -106,7 +118,8 @@ class Mp4Hook : public VideoHook {
   void close() override {
     if (video_) video_->close();
     if (!still_.empty() && !still_done_)
-      throw std::runtime_error(still_ + ": the run ended before --still-at " + std::to_string(still_at_) + " s");
+      throw std::runtime_error(still_ + ": the run ended before --still-at " +
+                               std::to_string(still_at_) + " s");
   }
 
  private:
@@ -127,8 +140,9 @@ class Mp4Hook : public VideoHook {
 }  // namespace
 
 std::unique_ptr<VideoHook> make_video_hook(const sim::Scenario& scenario, const std::string& path,
-                                           const std::string& camera, const std::string& size, int fps,
-                                           const OverlayOptions& options, const std::string& still, double still_at) {
+                                           const std::string& camera, const std::string& size,
+                                           int fps, const OverlayOptions& options,
+                                           const std::string& still, double still_at) {
   return std::make_unique<Mp4Hook>(scenario, path, camera, size, fps, options, still, still_at);
 }
 

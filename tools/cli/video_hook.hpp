@@ -31,8 +31,8 @@ class VideoHook {
 
 /// Opens the renderer and the encoder. `still` (optional) is a PNG written at sim time `still_at`.
 std::unique_ptr<VideoHook> make_video_hook(const sim::Scenario& scenario, const std::string& path,
-                                           const std::string& camera, const std::string& size, int fps = 30,
-                                           const OverlayOptions& options = {}, const std::string& still = "",
-                                           double still_at = 0.0);
+                                           const std::string& camera, const std::string& size,
+                                           int fps = 30, const OverlayOptions& options = {},
+                                           const std::string& still = "", double still_at = 0.0);
 
 }  // namespace dynobs::cli

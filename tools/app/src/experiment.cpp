@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -35,8 +35,10 @@ std::vector<Published> published(const std::string& table) {
 
 std::string method_label(const std::string& m) {
   if (m == "paper") return "dynobs: paper's method";
-  if (m == "baseline-nn") return "dynobs: baseline (a) nearest-point motion, no validity checks (refs [19],[21] style)";
-  if (m == "baseline-centroid-kf") return "dynobs: baseline (b) centroid constant-velocity KF (ref [28] style)";
+  if (m == "baseline-nn")
+    return "dynobs: baseline (a) nearest-point motion, no validity checks (refs [19],[21] style)";
+  if (m == "baseline-centroid-kf")
+    return "dynobs: baseline (b) centroid constant-velocity KF (ref [28] style)";
   return "dynobs: " + m;
 }
 
@@ -63,7 +65,9 @@ MeanStd over_runs(const ExperimentCell& c, F f) {
   return mean_std(v);
 }
 
-double dyn_iou(const RunResult& r) { return r.report.points ? r.report.points->dynamic_iou : kNa; }
+double dyn_iou(const RunResult& r) {
+  return r.report.points ? r.report.points->dynamic_iou : kNa;
+}
 
 }  // namespace
 
@@ -93,11 +97,13 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   std::vector<Job> jobs;
   std::vector<sim::Scenario> scenarios;
   for (const auto& name : o.scenarios) {
-    sim::Scenario s = load_scenario_with(name, "", o.duration > 0 ? std::to_string(o.duration) : "", o.sets);
+    sim::Scenario s =
+        load_scenario_with(name, "", o.duration > 0 ? std::to_string(o.duration) : "", o.sets);
     for (const auto& m : o.methods) {
       result.cells.push_back(ExperimentCell{s.name, m, {}});
       result.cells.back().runs.resize(static_cast<std::size_t>(o.seeds));
-      for (int k = 0; k < o.seeds; ++k) jobs.push_back(Job{result.cells.size() - 1, o.first_seed + k});
+      for (int k = 0; k < o.seeds; ++k)
+        jobs.push_back(Job{result.cells.size() - 1, o.first_seed + k});
     }
     scenarios.push_back(std::move(s));
   }
@@ -118,8 +124,9 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     std::lock_guard<std::mutex> lock(mutex);
     cell.runs[static_cast<std::size_t>(job.seed - o.first_seed)] = std::move(r);
     ++done;
-    progress.update(done, std::to_string(done) + "/" + std::to_string(jobs.size()) + " runs (last: " + s.name +
-                              " " + cell.method + " seed " + std::to_string(job.seed) + ")");
+    progress.update(done, std::to_string(done) + "/" + std::to_string(jobs.size()) +
+                              " runs (last: " + s.name + " " + cell.method + " seed " +
+                              std::to_string(job.seed) + ")");
   });
   progress.finish(std::to_string(jobs.size()) + " runs");
   return result;
@@ -129,9 +136,11 @@ std::string experiment_markdown(const ExperimentResult& res) {
   const auto& o = res.options;
   std::ostringstream md;
   const bool t3 = o.name == "table3";
-  md << "# " << (t3 ? "Table 3: motion estimation errors" : "Table 2: dynamic obstacle detection") << "\n\n";
-  md << "Each dynobs row is the mean ± sample std over " << o.seeds << " seeds (" << o.first_seed << ".."
-     << o.first_seed + o.seeds - 1 << "); the published rows are the paper's (Xia, Song, Peng, Drones 2025), "
+  md << "# " << (t3 ? "Table 3: motion estimation errors" : "Table 2: dynamic obstacle detection")
+     << "\n\n";
+  md << "Each dynobs row is the mean ± sample std over " << o.seeds << " seeds (" << o.first_seed
+     << ".." << o.first_seed + o.seeds - 1
+     << "); the published rows are the paper's (Xia, Song, Peng, Drones 2025), "
      << "measured in their Gazebo world, not in this one.\n\n";
   std::vector<std::string> seen;
   for (const auto& cell : res.cells) {
@@ -139,66 +148,96 @@ std::string experiment_markdown(const ExperimentResult& res) {
     seen.push_back(cell.scenario);
     md << "## " << cell.scenario << "\n\n";
     if (!t3) {
-      md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | MOTP (m) | "
+      md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | "
+            "MOTP (m) | "
             "Dynamic-point IoU (%) | Detection latency (s) |\n|---|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))
-        md << "| " << p.label << " | " << fmt(p.miss, 1) << " | " << fmt(p.fp, 1) << " | " << fmt(p.mismatch, 1)
-           << " | " << fmt(p.mota, 1) << " | n/a | n/a | n/a |\n";
+        md << "| " << p.label << " | " << fmt(p.miss, 1) << " | " << fmt(p.fp, 1) << " | "
+           << fmt(p.mismatch, 1) << " | " << fmt(p.mota, 1) << " | n/a | n/a | n/a |\n";
     } else {
-      md << "| Method | Position error (m) | Velocity error (m/s) | Position RMSE (m) | Velocity RMSE (m/s) | "
+      md << "| Method | Position error (m) | Velocity error (m/s) | Position RMSE (m) | Velocity "
+            "RMSE (m/s) | "
             "MOTA (%) | Matched frames |\n|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))
-        md << "| " << p.label << " | " << fmt(p.pos, 2) << " | " << fmt(p.vel, 2) << " | n/a | n/a | n/a | n/a |\n";
+        md << "| " << p.label << " | " << fmt(p.pos, 2) << " | " << fmt(p.vel, 2)
+           << " | n/a | n/a | n/a | n/a |\n";
     }
     for (const auto& c : res.cells) {
       if (c.scenario != cell.scenario) continue;
       const auto mota = over_runs(c, [](const RunResult& r) { return r.report.mot.mota; });
       if (!t3) {
         md << "| " << method_label(c.method) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.miss_rate; }), 100, 1) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.fp_rate; }), 100, 1) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.mismatch_rate; }), 100, 1) << " | "
-           << fmt_ms(mota, 100, 1) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.motp; }), 1, 3) << " | "
-           << fmt_ms(over_runs(c, dyn_iou), 100, 1) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }), 1, 2) << " |\n";
+           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.miss_rate; }), 100,
+                     1)
+           << " | "
+           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.fp_rate; }), 100, 1)
+           << " | "
+           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.mismatch_rate; }),
+                     100, 1)
+           << " | " << fmt_ms(mota, 100, 1) << " | "
+           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.motp; }), 1, 3)
+           << " | " << fmt_ms(over_runs(c, dyn_iou), 100, 1) << " | "
+           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }), 1, 2)
+           << " |\n";
       } else {
         md << "| " << method_label(c.method) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.motion.overall.position.mean; }), 1, 3)
+           << fmt_ms(
+                  over_runs(
+                      c, [](const RunResult& r) { return r.report.motion.overall.position.mean; }),
+                  1, 3)
            << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.motion.overall.velocity.mean; }), 1, 3)
+           << fmt_ms(
+                  over_runs(
+                      c, [](const RunResult& r) { return r.report.motion.overall.velocity.mean; }),
+                  1, 3)
            << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.motion.overall.position.rmse; }), 1, 3)
+           << fmt_ms(
+                  over_runs(
+                      c, [](const RunResult& r) { return r.report.motion.overall.position.rmse; }),
+                  1, 3)
            << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.motion.overall.velocity.rmse; }), 1, 3)
+           << fmt_ms(
+                  over_runs(
+                      c, [](const RunResult& r) { return r.report.motion.overall.velocity.rmse; }),
+                  1, 3)
            << " | " << fmt_ms(mota, 100, 1) << " | "
-           << fmt_ms(over_runs(c, [](const RunResult& r) { return static_cast<double>(r.report.motion.overall.position.count); }), 1, 0)
+           << fmt_ms(over_runs(c,
+                               [](const RunResult& r) {
+                                 return static_cast<double>(r.report.motion.overall.position.count);
+                               }),
+                     1, 0)
            << " |\n";
       }
     }
     md << "\n";
   }
-  md << "Miss, false-positive and mismatch rates are CLEAR MOT's f_n, f_p, f_m (counts over the number of "
-        "visible moving obstacles summed over frames); MOTA = 1 − (f_n + f_p + f_m). Static-only scenarios have "
-        "no ground-truth objects, so their rates are n/a: see the dynamic track count in the JSON.\n";
+  md << "Miss, false-positive and mismatch rates are CLEAR MOT's f_n, f_p, f_m (counts over the "
+        "number of "
+        "visible moving obstacles summed over frames); MOTA = 1 − (f_n + f_p + f_m). Static-only "
+        "scenarios have "
+        "no ground-truth objects, so their rates are n/a: see the dynamic track count in the "
+        "JSON.\n";
   return md.str();
 }
 
 std::string experiment_csv(const ExperimentResult& res) {
   std::ostringstream os;
-  os << "scenario,method,seed,frames,num_gt,num_matches,num_misses,num_fp,num_switches,miss_rate,fp_rate,"
-        "mismatch_rate,mota,motp,position_error,velocity_error,position_rmse,velocity_rmse,dynamic_iou,"
+  os << "scenario,method,seed,frames,num_gt,num_matches,num_misses,num_fp,num_switches,miss_rate,"
+        "fp_rate,"
+        "mismatch_rate,mota,motp,position_error,velocity_error,position_rmse,velocity_rmse,dynamic_"
+        "iou,"
         "latency,dynamic_track_frames\n";
   for (const auto& c : res.cells)
     for (const auto& r : c.runs) {
       const auto& m = r.report.mot;
       const auto& e = r.report.motion.overall;
-      os << c.scenario << "," << c.method << "," << r.seed << "," << r.frames << "," << m.num_gt << ","
-         << m.num_matches << "," << m.num_misses << "," << m.num_fp << "," << m.num_switches << ","
-         << fmt(m.miss_rate, 6) << "," << fmt(m.fp_rate, 6) << "," << fmt(m.mismatch_rate, 6) << ","
-         << fmt(m.mota, 6) << "," << fmt(m.motp, 6) << "," << fmt(e.position.mean, 6) << ","
-         << fmt(e.velocity.mean, 6) << "," << fmt(e.position.rmse, 6) << "," << fmt(e.velocity.rmse, 6) << ","
-         << fmt(dyn_iou(r), 6) << "," << fmt(r.report.latency.mean, 6) << "," << r.dynamic_track_frames << "\n";
+      os << c.scenario << "," << c.method << "," << r.seed << "," << r.frames << "," << m.num_gt
+         << "," << m.num_matches << "," << m.num_misses << "," << m.num_fp << "," << m.num_switches
+         << "," << fmt(m.miss_rate, 6) << "," << fmt(m.fp_rate, 6) << "," << fmt(m.mismatch_rate, 6)
+         << "," << fmt(m.mota, 6) << "," << fmt(m.motp, 6) << "," << fmt(e.position.mean, 6) << ","
+         << fmt(e.velocity.mean, 6) << "," << fmt(e.position.rmse, 6) << ","
+         << fmt(e.velocity.rmse, 6) << "," << fmt(dyn_iou(r), 6) << ","
+         << fmt(r.report.latency.mean, 6) << "," << r.dynamic_track_frames << "\n";
     }
   return os.str();
 }
@@ -237,10 +276,13 @@ eval::Json experiment_json(const ExperimentResult& res) {
     add("mota", over_runs(c, [](const RunResult& r) { return r.report.mot.mota; }));
     add("miss_rate", over_runs(c, [](const RunResult& r) { return r.report.mot.miss_rate; }));
     add("fp_rate", over_runs(c, [](const RunResult& r) { return r.report.mot.fp_rate; }));
-    add("mismatch_rate", over_runs(c, [](const RunResult& r) { return r.report.mot.mismatch_rate; }));
+    add("mismatch_rate",
+        over_runs(c, [](const RunResult& r) { return r.report.mot.mismatch_rate; }));
     add("motp", over_runs(c, [](const RunResult& r) { return r.report.mot.motp; }));
-    add("position_error", over_runs(c, [](const RunResult& r) { return r.report.motion.overall.position.mean; }));
-    add("velocity_error", over_runs(c, [](const RunResult& r) { return r.report.motion.overall.velocity.mean; }));
+    add("position_error",
+        over_runs(c, [](const RunResult& r) { return r.report.motion.overall.position.mean; }));
+    add("velocity_error",
+        over_runs(c, [](const RunResult& r) { return r.report.motion.overall.velocity.mean; }));
     add("dynamic_iou", over_runs(c, dyn_iou));
     add("latency", over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }));
     Json runs = Json::array();

@@ -17,7 +17,9 @@ namespace dynobs::app {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -27,6 +29,18 @@ double quantile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+void write_point_labels(const std::string& dir, const FrameResult& r) {
+  std::vector<std::int32_t> label, cluster(r.cluster_id.begin(), r.cluster_id.end());
+  label.reserve(r.point_label.size());
+  for (PointLabel l : r.point_label) label.push_back(static_cast<std::int32_t>(l));
+  std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label},
+                                                                           {"cluster", cluster}};
+  if (!r.gt_label.empty()) fields.emplace_back("gt_label", r.gt_label);
+  char name[32];
+  std::snprintf(name, sizeof name, "/%06d.pcd", r.index);
+  io::write_pcd_labels(dir + name, r.cloud, fields);
+}
+
 TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
   TimingSummary s;
   auto field = [&](double StageTimings::*m, double q) {
@@ -35,9 +49,10 @@ TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
     for (const auto& f : frames) v.push_back(f.*m);
     return quantile(v, q);
   };
-  for (double StageTimings::*m : {&StageTimings::accumulate, &StageTimings::voxel, &StageTimings::ground,
-                                  &StageTimings::cluster, &StageTimings::motion, &StageTimings::obb,
-                                  &StageTimings::track, &StageTimings::total}) {
+  for (double StageTimings::*m :
+       {&StageTimings::accumulate, &StageTimings::voxel, &StageTimings::ground,
+        &StageTimings::cluster, &StageTimings::motion, &StageTimings::obb, &StageTimings::track,
+        &StageTimings::total}) {
     s.median.*m = field(m, 0.5);
     s.p95.*m = field(m, 0.95);
   }
@@ -86,8 +101,9 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
     std::filesystem::create_directories(options.out_dir + "/labels");
   }
 
-  Progress progress(scenario.name + " [" + result.method + ", seed " + std::to_string(scenario.seed) + "]",
-                    scenario.duration, options.progress);
+  Progress progress(
+      scenario.name + " [" + result.method + ", seed " + std::to_string(scenario.seed) + "]",
+      scenario.duration, options.progress);
   std::vector<StageTimings> timings;
   sim::SimFrame frame;
   FrameResult out;
@@ -119,16 +135,9 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
       if (writer) {
         writer->write_frame(frame.scan);
         for (const auto& r : gt) all_gt.push_back(r);
-        for (auto& r : track_rows(frame.scan.index, out.time, out.tracks)) all_tracks.push_back(std::move(r));
-        std::vector<std::int32_t> label;
-        for (PointLabel l : out.point_label) label.push_back(static_cast<std::int32_t>(l));
-        std::vector<std::int32_t> cluster(out.cluster_id.begin(), out.cluster_id.end());
-        std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label},
-                                                                                 {"cluster", cluster}};
-        if (!out.gt_label.empty()) fields.emplace_back("gt_label", out.gt_label);
-        char name[64];
-        std::snprintf(name, sizeof name, "/labels/%06d.pcd", frame.scan.index);
-        io::write_pcd_labels(options.out_dir + name, out.cloud, fields);
+        for (auto& r : track_rows(frame.scan.index, out.time, out.tracks))
+          all_tracks.push_back(std::move(r));
+        write_point_labels(options.out_dir + "/labels", out);
       }
       const auto m = mot.metrics();
       char detail[128];
@@ -137,7 +146,8 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
       progress.update(frame.end_time, detail);
     }
     if (options.on_step)
-      options.on_step(StepEvent{simulation, have_frame ? &frame : nullptr, have_frame ? &out : nullptr, mot, ready});
+      options.on_step(StepEvent{simulation, have_frame ? &frame : nullptr,
+                                have_frame ? &out : nullptr, mot, ready});
   }
   result.sim_time = simulation.time();
   result.report = eval::make_report(mot);
@@ -159,8 +169,9 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
     io::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
   }
   char summary[160];
-  std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time", 100.0 * result.report.mot.mota,
-                result.frames, result.sim_time / std::max(1e-9, progress.elapsed()));
+  std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
+                100.0 * result.report.mot.mota, result.frames,
+                result.sim_time / std::max(1e-9, progress.elapsed()));
   progress.finish(summary);
   return result;
 }

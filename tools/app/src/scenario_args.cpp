@@ -17,14 +17,16 @@ std::string find_scenario(const std::string& arg) {
   throw sim::ConfigError(arg + ": no such scenario file (nor scenarios/" + arg + ".yaml)");
 }
 
-sim::Scenario load_scenario_with(const std::string& path, const std::string& seed, const std::string& duration,
+sim::Scenario load_scenario_with(const std::string& path, const std::string& seed,
+                                 const std::string& duration,
                                  const std::vector<std::string>& sets) {
   sim::Scenario s = sim::load_scenario(find_scenario(path));
   if (!seed.empty()) sim::set_scenario_value(s, "seed", seed);
   if (!duration.empty()) sim::set_scenario_value(s, "duration", duration);
   for (const auto& kv : sets) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw sim::ConfigError("--set " + kv + ": expected key=value");
+    if (eq == std::string::npos || eq == 0)
+      throw sim::ConfigError("--set " + kv + ": expected key=value");
     sim::set_scenario_value(s, kv.substr(0, eq), kv.substr(eq + 1));
   }
   return s;

@@ -17,7 +17,8 @@ struct BodyPart {
   enum class Shape { Box, Sphere, Capsule };
   std::string name;
   Shape shape = Shape::Box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< MuJoCo size: box half-extents; sphere r; capsule r, half-length
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();  ///< MuJoCo size: box half-extents; sphere r; capsule r, half-length
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();
 };

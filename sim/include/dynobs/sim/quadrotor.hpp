@@ -60,7 +60,7 @@ class FlightPath {
 /// The drone's state as the controller sees it (world frame).
 struct QuadState {
   Eigen::Vector3d position, velocity;
-  Eigen::Matrix3d rotation;       ///< body to world
+  Eigen::Matrix3d rotation;          ///< body to world
   Eigen::Vector3d angular_velocity;  ///< body frame
 };
 
@@ -73,7 +73,8 @@ class QuadController {
     double kp_vel = 3.5;   ///< 1/s: velocity error to acceleration
     double max_vel = 4.0;  ///< m/s
     double max_acc = 6.0;  ///< m/s^2 horizontal
-    double att_freq = 14.0, att_zeta = 0.85;  ///< roll/pitch loop natural frequency (rad/s), damping
+    double att_freq = 14.0,
+           att_zeta = 0.85;  ///< roll/pitch loop natural frequency (rad/s), damping
     double yaw_freq = 5.0, yaw_zeta = 0.9;
     double max_yaw_rate = 1.2;  ///< rad/s of commanded heading change
   };

@@ -1,5 +1,5 @@
-// Kinematic motion of an actor on the ground plane: every motion model (waypoints, bounded random walk,
-// constant velocity, standing still, timed pauses) compiles into one piecewise-linear Route.
+// Kinematic motion of an actor on the ground plane: every motion model (waypoints, bounded random
+// walk, constant velocity, standing still, timed pauses) compiles into one piecewise-linear Route.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,9 +52,10 @@ class Route {
 struct MotionSpec {
   enum class Type { Static, Waypoints, RandomWalk, ConstantVelocity };
   Type type = Type::Static;
-  Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< static / constant velocity / random walk start
-  bool has_start = false;                           ///< random walk: start given (else random)
-  double yaw = 0.0;                                 ///< initial heading (rad)
+  Eigen::Vector2d start =
+      Eigen::Vector2d::Zero();  ///< static / constant velocity / random walk start
+  bool has_start = false;       ///< random walk: start given (else random)
+  double yaw = 0.0;             ///< initial heading (rad)
   // waypoints
   std::vector<Eigen::Vector2d> points;
   std::string mode = "loop";  ///< once | loop | back_and_forth

@@ -15,26 +15,26 @@ namespace dynobs::sim {
 
 /// One moving (or standing) obstacle.
 struct ActorSpec {
-  int id = 1;                     ///< ground-truth id (>= 1), also the point label of its hits
+  int id = 1;                       ///< ground-truth id (>= 1), also the point label of its hits
   std::string kind = "pedestrian";  ///< pedestrian | cuboid
-  double height = 1.75;           ///< pedestrian height (m)
+  double height = 1.75;             ///< pedestrian height (m)
   Eigen::Vector3d size{1.0, 1.0, 1.0};  ///< cuboid full size (m)
-  double elevation = 0.0;         ///< cuboid: height of its bottom face above the ground (m)
-  bool face_motion = true;        ///< turn to face the direction of travel
+  double elevation = 0.0;               ///< cuboid: height of its bottom face above the ground (m)
+  bool face_motion = true;              ///< turn to face the direction of travel
   Eigen::Vector3d rgb{0.8, 0.6, 0.4};
   MotionSpec motion;
 };
 
 /// The quadrotor, its flight and its LiDAR mount.
 struct DroneSpec {
-  double mass = 1.4;         ///< kg (330 mm class)
-  double arm = 0.165;        ///< m, centre to rotor (330 mm motor-to-motor diagonal)
-  double speed = 1.0;        ///< commanded cruise speed along the path (m/s)
-  double altitude = 1.5;     ///< m, used for waypoints given as [x, y]
+  double mass = 1.4;                  ///< kg (330 mm class)
+  double arm = 0.165;                 ///< m, centre to rotor (330 mm motor-to-motor diagonal)
+  double speed = 1.0;                 ///< commanded cruise speed along the path (m/s)
+  double altitude = 1.5;              ///< m, used for waypoints given as [x, y]
   std::vector<Eigen::Vector3d> path;  ///< waypoints (world, m)
-  bool loop = false;         ///< fly the path in a loop instead of hovering at its end
-  double start_delay = 0.0;  ///< s of hovering before the flight starts
-  Eigen::Vector3d mount_xyz{0.08, 0.0, 0.03};  ///< LiDAR position in the body frame (m)
+  bool loop = false;                  ///< fly the path in a loop instead of hovering at its end
+  double start_delay = 0.0;           ///< s of hovering before the flight starts
+  Eigen::Vector3d mount_xyz{0.08, 0.0, 0.03};    ///< LiDAR position in the body frame (m)
   Eigen::Vector3d mount_rpy_deg{0.0, 0.0, 0.0};  ///< LiDAR roll, pitch, yaw in the body frame
 };
 
@@ -46,10 +46,10 @@ struct ScoringSpec {
 
 /// A whole scenario.
 struct Scenario {
-  std::string file;        ///< the YAML file it was read from ("" if built in code)
+  std::string file;  ///< the YAML file it was read from ("" if built in code)
   std::string name;
-  std::string scene;       ///< MJCF scene file (absolute path)
-  double duration = 20.0;  ///< simulated seconds
+  std::string scene;        ///< MJCF scene file (absolute path)
+  double duration = 20.0;   ///< simulated seconds
   double timestep = 0.005;  ///< physics step (s); the LiDAR frame period must be a multiple
   std::uint64_t seed = 1;
   double moving_threshold = 0.2;  ///< m/s: an actor slower than this is not a moving obstacle

@@ -47,7 +47,8 @@ class World {
   QuadState drone_state() const;
   /// The flight reference at the current time.
   FlightReference reference() const { return path_.at(time()); }
-  /// Ground-truth label of every geom: actor id (>= 1), kGtStatic or kGtGround; the drone: kGtStatic.
+  /// Ground-truth label of every geom: actor id (>= 1), kGtStatic or kGtGround; the drone:
+  /// kGtStatic.
   const std::vector<std::int32_t>& geom_labels() const { return geom_labels_; }
   /// Body id of the drone (its subtree must not be hit by its own LiDAR).
   int drone_body() const { return drone_body_; }

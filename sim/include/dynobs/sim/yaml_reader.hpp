@@ -1,5 +1,6 @@
 // Strict YAML reading for scenario and parameter files: every error names the file, the line and
-// the key, and a key nobody asked for is an error (so a typo never silently falls back to a default).
+// the key, and a key nobody asked for is an error (so a typo never silently falls back to a
+// default).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -16,7 +17,8 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Loads a YAML file; a missing file or a syntax error becomes a ConfigError naming the file and line.
+/// Loads a YAML file; a missing file or a syntax error becomes a ConfigError naming the file and
+/// line.
 YAML::Node load_yaml_file(const std::string& path);
 
 /// One YAML mapping, read key by key. `finish()` rejects the keys that were never read.

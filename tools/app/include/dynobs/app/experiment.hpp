@@ -16,8 +16,8 @@ struct ExperimentOptions {
   std::vector<std::string> methods = {"paper", "baseline-nn", "baseline-centroid-kf"};
   int seeds = 5;
   int first_seed = 1;
-  int jobs = 0;          ///< parallel runs (0: one per core)
-  double duration = 0;   ///< > 0 overrides the scenarios' durations (s)
+  int jobs = 0;                   ///< parallel runs (0: one per core)
+  double duration = 0;            ///< > 0 overrides the scenarios' durations (s)
   std::vector<std::string> sets;  ///< extra scenario overrides (key=value)
   bool progress = true;
 };

@@ -20,20 +20,21 @@ namespace dynobs::app {
 /// The state of a run after one physics step (for videos and live views).
 struct StepEvent {
   const sim::Simulation& sim;
-  const sim::SimFrame* frame;    ///< the latest completed LiDAR frame (nullptr before the first)
-  const FrameResult* result;     ///< its perception output (nullptr before the first)
+  const sim::SimFrame* frame;  ///< the latest completed LiDAR frame (nullptr before the first)
+  const FrameResult* result;   ///< its perception output (nullptr before the first)
   const eval::MotAccumulator& mot;
-  bool new_frame;                ///< this step completed `frame`
+  bool new_frame;  ///< this step completed `frame`
 };
 
 /// How to run.
 struct RunOptions {
   std::string method;  ///< "" = the scenario's; else paper | baseline-nn | baseline-centroid-kf
-  std::vector<std::pair<std::string, std::string>> params;  ///< perception overrides (after the scenario's)
-  std::string out_dir;        ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
-  int threads = 0;            ///< ray-casting threads (0: the sensor config's)
-  bool progress = true;       ///< progress line on stderr
-  bool count_uncertain = false;  ///< score uncertain tracks as hypotheses too
+  std::vector<std::pair<std::string, std::string>>
+      params;            ///< perception overrides (after the scenario's)
+  std::string out_dir;   ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
+  int threads = 0;       ///< ray-casting threads (0: the sensor config's)
+  bool progress = true;  ///< progress line on stderr
+  bool count_uncertain = false;                   ///< score uncertain tracks as hypotheses too
   std::function<void(const StepEvent&)> on_step;  ///< called after every physics step
 };
 
@@ -51,10 +52,11 @@ struct RunResult {
   TimingSummary timings;
   int frames = 0;
   long points = 0;
-  double sim_time = 0;        ///< simulated seconds
-  double wall_sim = 0;        ///< wall seconds in the simulator (physics + ray casting)
+  double sim_time = 0;         ///< simulated seconds
+  double wall_sim = 0;         ///< wall seconds in the simulator (physics + ray casting)
   double wall_perception = 0;  ///< wall seconds in the perception pipeline
-  long dynamic_track_frames = 0;  ///< (track, frame) pairs reported dynamic: the FP count of static_only
+  long dynamic_track_frames =
+      0;  ///< (track, frame) pairs reported dynamic: the FP count of static_only
 };
 
 /// The perception configuration of a run: defaults, then the scenario's, then the options'.
@@ -68,6 +70,10 @@ eval::Json run_json(const RunResult& result);
 
 /// Wall-clock figures of the run (median / p95 per stage, simulator and perception seconds).
 eval::Json timings_json(const RunResult& result);
+
+/// Writes DIR/NNNNNN.pcd: the frame's filtered world cloud with per-point `label` (PointLabel:
+/// 0 ground, 1 static, 2 dynamic, 3 uncertain, 4 noise), `cluster` and, if known, `gt_label`.
+void write_point_labels(const std::string& dir, const FrameResult& result);
 
 /// Summary of per-frame timings.
 TimingSummary summarize_timings(const std::vector<StageTimings>& frames);
