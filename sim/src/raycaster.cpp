@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -181,22 +182,37 @@ void shape_occluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+/// One Embree device for the process (creating one costs about a millisecond, more than a small
+/// scene), retained for the caller: every RayCaster releases its reference.
+RTCDevice shared_device() {
+  static const RTCDevice device = rtcNewDevice(nullptr);
+  if (device) rtcRetainDevice(device);
+  return device;
+}
+
+using Transform = std::array<float, 12>;  // 3x4 row-major
+
 /// Static scene (body 0) or one moving rigid group rooted at `body`.
 struct Group {
   int body = 0;
   RTCScene scene = nullptr;
   RTCGeometry instance = nullptr;  // null if the group has no mirrored geom
   std::vector<int> geom_of;        // Embree geomID -> MuJoCo geom id
+  Transform last{};                // the pose given last (moving groups)
 };
 
-void set_transform(RTCGeometry instance, const double* xpos, const double* xmat) {
-  float xfm[12];
+Transform to_transform(const double* xpos, const double* xmat) {
+  Transform xfm;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) xfm[4 * r + c] = static_cast<float>(xmat[3 * r + c]);
     xfm[4 * r + 3] = static_cast<float>(xpos[r]);
   }
-  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
-  rtcCommitGeometry(instance);
+  return xfm;
+}
+
+void set_transform(RTCGeometry instance, int step, const Transform& xfm) {
+  rtcSetGeometryTransform(instance, static_cast<unsigned>(step), RTC_FORMAT_FLOAT3X4_ROW_MAJOR,
+                          xfm.data());
 }
 
 }  // namespace
@@ -212,6 +228,7 @@ struct RayCaster::Impl {
   std::vector<unsigned> geom_rtc;  // MuJoCo geom -> Embree geomID in its group
   std::vector<int> geom_body, body_parent;
   std::vector<int> skipped;
+  int steps = 1;  // motion time steps of every moving instance
   mutable std::mutex arena_mutex;
   mutable std::map<int, std::unique_ptr<tbb::task_arena>> arenas;  // by thread count
 
@@ -282,7 +299,7 @@ RayCaster::RayCaster(const mjModel* m, const RayCasterConfig& config)
     throw std::invalid_argument("RayCaster: plane_extent must be > 0");
   Impl& I = *impl_;
   I.config = config;
-  I.device = rtcNewDevice(nullptr);
+  I.device = shared_device();
   if (!I.device) throw std::runtime_error("RayCaster: cannot create the Embree device");
 
   // Rigid groups: a body with joints (weldid) or a mocap body roots one; the rest inherit.
@@ -309,6 +326,7 @@ RayCaster::RayCaster(const mjModel* m, const RayCasterConfig& config)
   for (auto& g : I.groups) {
     g.scene = rtcNewScene(I.device);
     rtcSetSceneFlags(g.scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(g.scene, RTC_BUILD_QUALITY_HIGH);  // built once: best traversal
   }
 
   // Geometry, in the frame of each group's root body at the model's reference configuration.
@@ -395,16 +413,16 @@ RayCaster::RayCaster(const mjModel* m, const RayCasterConfig& config)
 
   I.top = rtcNewScene(I.device);
   rtcSetSceneFlags(I.top, RTC_SCENE_FLAG_DYNAMIC);
-  rtcSetSceneBuildQuality(I.top, RTC_BUILD_QUALITY_LOW);
+  rtcSetSceneBuildQuality(I.top, RTC_BUILD_QUALITY_MEDIUM);
   for (std::size_t gi = 0; gi < I.groups.size(); ++gi) {
     Group& g = I.groups[gi];
     rtcCommitScene(g.scene);
     if (g.geom_of.empty()) continue;
     g.instance = rtcNewGeometry(I.device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(g.instance, g.scene);
-    const double* xpos = d->xpos + 3 * g.body;
-    const double* xmat = d->xmat + 9 * g.body;
-    set_transform(g.instance, xpos, xmat);
+    g.last = to_transform(d->xpos + 3 * g.body, d->xmat + 9 * g.body);
+    set_transform(g.instance, 0, g.last);
+    rtcCommitGeometry(g.instance);
     const unsigned id = rtcAttachGeometry(I.top, g.instance);
     rtcReleaseGeometry(g.instance);  // the scene keeps it alive
     if (I.group_of_inst.size() <= id) I.group_of_inst.resize(id + 1, -1);
@@ -421,11 +439,48 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 void RayCaster::update(const mjData* d) {
   if (!d) throw std::invalid_argument("RayCaster::update: null mjData");
   Impl& I = *impl_;
+  for (int step = 0; step < I.steps; ++step) record(d, step);
+  commit();
+}
+
+void RayCaster::set_time_steps(int steps) {
+  if (steps < 1) throw std::invalid_argument("RayCaster::set_time_steps: steps must be >= 1");
+  Impl& I = *impl_;
+  I.steps = steps;
+  for (std::size_t gi = 1; gi < I.groups.size(); ++gi) {
+    Group& g = I.groups[gi];
+    if (!g.instance) continue;
+    rtcSetGeometryTimeStepCount(g.instance, static_cast<unsigned>(steps));
+    for (int step = 0; step < steps; ++step) set_transform(g.instance, step, g.last);
+  }
+  commit();
+  I.check("setting motion time steps");
+}
+
+int RayCaster::time_steps() const {
+  return impl_->steps;
+}
+
+void RayCaster::record(const mjData* d, int step) {
+  if (!d) throw std::invalid_argument("RayCaster::record: null mjData");
+  Impl& I = *impl_;
+  if (step < 0 || step >= I.steps)
+    throw std::out_of_range("RayCaster::record: step " + std::to_string(step) + " not in [0, " +
+                            std::to_string(I.steps) + ")");
+  for (std::size_t gi = 1; gi < I.groups.size(); ++gi) {
+    Group& g = I.groups[gi];
+    if (!g.instance) continue;
+    g.last = to_transform(d->xpos + 3 * g.body, d->xmat + 9 * g.body);
+    set_transform(g.instance, step, g.last);
+  }
+}
+
+void RayCaster::commit() {
+  Impl& I = *impl_;
   bool changed = false;
   for (std::size_t gi = 1; gi < I.groups.size(); ++gi) {
-    const Group& g = I.groups[gi];
-    if (!g.instance) continue;
-    set_transform(g.instance, d->xpos + 3 * g.body, d->xmat + 9 * g.body);
+    if (!I.groups[gi].instance) continue;
+    rtcCommitGeometry(I.groups[gi].instance);
     changed = true;
   }
   if (changed) rtcCommitScene(I.top);
@@ -465,6 +520,12 @@ void RayCaster::exclude_body(int body, bool subtree) {
 
 void RayCaster::cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs, int n,
                      float tnear, float tfar, float* dist_out, int* geom_out, int threads) const {
+  cast(origins, dirs, nullptr, n, tnear, tfar, dist_out, geom_out, threads);
+}
+
+void RayCaster::cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs,
+                     const float* times, int n, float tnear, float tfar, float* dist_out,
+                     int* geom_out, int threads) const {
   if (n <= 0) return;
   const Impl& I = *impl_;
   auto resolve = [&I](unsigned inst, unsigned geom) {
@@ -487,7 +548,8 @@ void RayCaster::cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs
         const Eigen::Vector3f dv = on ? dirs[base + j] : Eigen::Vector3f::UnitX();
         rh.ray.org_x[j] = o.x(), rh.ray.org_y[j] = o.y(), rh.ray.org_z[j] = o.z();
         rh.ray.dir_x[j] = dv.x(), rh.ray.dir_y[j] = dv.y(), rh.ray.dir_z[j] = dv.z();
-        rh.ray.tnear[j] = tnear, rh.ray.tfar[j] = tfar, rh.ray.time[j] = 0.0f;
+        rh.ray.tnear[j] = tnear, rh.ray.tfar[j] = tfar,
+        rh.ray.time[j] = on && times ? times[base + j] : 0.0f;
         rh.ray.mask[j] = 0xFFFFFFFFu, rh.ray.id[j] = static_cast<unsigned>(j), rh.ray.flags[j] = 0;
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;

@@ -21,6 +21,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 /// Times closer than this (s) count as equal, so boundaries like 3 * 0.1 != 0.3 stay exact.
 constexpr double kTimeEps = 1e-9;
+/// Rosette samples per line in one phasor-table block.
+constexpr int kBlockPerLine = 256;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
@@ -76,7 +78,56 @@ ScanPattern ScanPattern::rosette(const LidarConfig& config) {
   const double stack_half = 0.5 * (config.lines - 1) * p.line_spacing_;
   p.az_scale_ = 0.5 * config.fov_h_deg * kDeg;
   p.el_scale_ = 0.5 * config.fov_v_deg * kDeg - stack_half;
+  // Phasor tables of one block of M samples (M a multiple of the line count, so the line of
+  // sample q·M + r is r mod L): entry r holds the phasor of r/rate + l·τ0.
+  auto ph = std::make_shared<Phasors>();
+  const int M = kBlockPerLine * p.lines_;
+  for (auto* v : {&ph->c1, &ph->s1, &ph->c2, &ph->s2}) v->resize(static_cast<std::size_t>(M));
+  for (int r = 0; r < M; ++r) {
+    const double tau = static_cast<double>(r) / p.rate_ + (r % p.lines_) * p.line_dt_;
+    unit_phasor(p.turns1_, tau, ph->c1[r], ph->s1[r]);
+    unit_phasor(p.turns2_, tau, ph->c2[r], ph->s2[r]);
+  }
+  ph->block_turns1 = p.turns1_ * M / p.rate_;
+  ph->block_turns2 = p.turns2_ * M / p.rate_;
+  p.phasors_ = std::move(ph);
   return p;
+}
+
+void ScanPattern::rosette_block(std::int64_t q, int r0, int r1, std::int64_t k0,
+                                ScanSample* out) const {
+  const Phasors& ph = *phasors_;
+  const int M = static_cast<int>(ph.c1.size());
+  // phasors of the block start q·M/rate, reduced to one turn (exact for large |q| too)
+  double a1c, a1s, a2c, a2s;
+  unit_phasor(ph.block_turns1, static_cast<double>(q), a1c, a1s);
+  unit_phasor(ph.block_turns2, static_cast<double>(q), a2c, a2s);
+  const double line_mid = 0.5 * (lines_ - 1);
+  for (int r = r0; r < r1; ++r) {
+    const std::int64_t k = q * M + r;
+    ScanSample& s = out[k - k0];
+    s.t = static_cast<double>(k) / rate_;
+    s.line = r % lines_;
+    const double c1 = a1c * ph.c1[r] - a1s * ph.s1[r], s1 = a1c * ph.s1[r] + a1s * ph.c1[r];
+    const double c2 = a2c * ph.c2[r] - a2s * ph.s2[r], s2 = a2c * ph.s2[r] + a2s * ph.c2[r];
+    const double a = 0.5 * (c1 + c2), b = 0.5 * (s1 + s2);  // in the unit disk
+    s.az = a * az_scale_;
+    s.el = b * el_scale_ + (s.line - line_mid) * line_spacing_;
+  }
+}
+
+void ScanPattern::samples(std::int64_t k0, int n, ScanSample* out) const {
+  if (n <= 0) return;
+  if (!table_.empty()) {
+    for (int i = 0; i < n; ++i) out[i] = sample(k0 + i);
+    return;
+  }
+  const auto M = static_cast<std::int64_t>(phasors_->c1.size());
+  const std::int64_t k1 = k0 + n;
+  for (std::int64_t q = floor_div(k0, M); q * M < k1; ++q) {
+    const std::int64_t b0 = std::max(k0, q * M), b1 = std::min(k1, (q + 1) * M);
+    rosette_block(q, static_cast<int>(b0 - q * M), static_cast<int>(b1 - q * M), k0, out);
+  }
 }
 
 ScanPattern ScanPattern::from_config(const LidarConfig& config) {
@@ -99,15 +150,7 @@ ScanSample ScanPattern::sample(std::int64_t k) const {
     return s;
   }
   ScanSample s;
-  s.t = time(k);
-  s.line = static_cast<int>(k - floor_div(k, lines_) * lines_);
-  const double tau = s.t + s.line * line_dt_;
-  double c1, s1, c2, s2;
-  unit_phasor(turns1_, tau, c1, s1);
-  unit_phasor(turns2_, tau, c2, s2);
-  const double a = 0.5 * (c1 + c2), b = 0.5 * (s1 + s2);  // in the unit disk
-  s.az = a * az_scale_;
-  s.el = b * el_scale_ + (s.line - 0.5 * (lines_ - 1)) * line_spacing_;
+  samples(k, 1, &s);
   return s;
 }
 

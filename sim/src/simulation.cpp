@@ -1,5 +1,6 @@
 #include "dynobs/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -13,35 +14,56 @@ LidarConfig scenario_lidar(const Scenario& s) {
 }
 
 Simulation::Simulation(const Scenario& scenario, int threads)
-    : scenario_(scenario), world_(std::make_unique<World>(scenario)), lidar_cfg_(scenario_lidar(scenario)) {
+    : scenario_(scenario),
+      world_(std::make_unique<World>(scenario)),
+      lidar_cfg_(scenario_lidar(scenario)) {
   if (threads > 0) lidar_cfg_.threads = threads;
   const double ratio = lidar_cfg_.frame_period / world_->timestep();
   steps_per_frame_ = static_cast<int>(std::lround(ratio));
   if (steps_per_frame_ < 1 || std::fabs(ratio - steps_per_frame_) > 1e-6)
-    throw std::invalid_argument(scenario.file + ": the LiDAR frame period (" + std::to_string(lidar_cfg_.frame_period) +
+    throw std::invalid_argument(scenario.file + ": the LiDAR frame period (" +
+                                std::to_string(lidar_cfg_.frame_period) +
                                 " s) must be a whole number of physics steps (" +
                                 std::to_string(world_->timestep()) + " s)");
   lidar_ = std::make_unique<Lidar>(lidar_cfg_, scenario.seed);
   caster_ = std::make_unique<RayCaster>(world_->model());
   caster_->exclude_body(world_->drone_body());
   caster_->update(world_->data());
+  // Motion blur over one frame: the actors' poses every motion_stride_ physics steps (at most
+  // kMaxMotionStep apart), linearly interpolated by Embree at each ray's time. Each time step
+  // costs ~25 µs per frame commit; at 25 ms the interpolation error is below a·h²/8 (7 mm for a
+  // shin tip of a 2 m/s walker, a ≈ 90 m/s²; ~0 for the walkers' steady translation), against up
+  // to one physics step of motion (10 mm body, 36 mm shin tip) when actors stood at the end of
+  // each 5 ms slice.
+  constexpr double kMaxMotionStep = 0.025;
+  const int max_stride =
+      std::max(1, static_cast<int>(std::floor(kMaxMotionStep / world_->timestep() + 1e-9)));
+  motion_stride_ = 1;
+  for (int d = 1; d <= steps_per_frame_; ++d)
+    if (steps_per_frame_ % d == 0 && d <= max_stride) motion_stride_ = d;
+  caster_->set_time_steps(steps_per_frame_ / motion_stride_ + 1);
   poses_.push_back(world_->sensor_pose());
   current_.index = 0;
   current_.stamp = 0.0;
 }
 
 bool Simulation::step() {
-  const Pose before = world_->sensor_pose();
   world_->step();
   ++step_count_;
   const Pose after = world_->sensor_pose();
   poses_.push_back(after);
-  // The slice [before.t, after.t): actors are in the ray caster at the end of the slice (an offset
-  // of at most one physics step, 5 mm at 1 m/s with the default 5 ms step), the sensor pose is
-  // interpolated per ray between the two ends.
-  caster_->update(world_->data());
-  lidar_->scan(before.t, after.t, before, after, *caster_, world_->geom_labels(), current_);
-  if (step_count_ % steps_per_frame_ != 0) return false;
+  // Every motion_stride_-th physics step records the actors' poses as one motion time step of
+  // the ray caster; the frame is cast when its last step is done, all rays in one parallel batch:
+  // each ray from the sensor pose interpolated at its own time between the two physics steps
+  // around it, against the actors interpolated (linearly, by Embree) at the same time.
+  const int j = static_cast<int>(step_count_ % steps_per_frame_);
+  if (j % motion_stride_ == 0)
+    caster_->record(world_->data(), (j == 0 ? steps_per_frame_ : j) / motion_stride_);
+  if (j != 0) return false;
+  caster_->commit();
+  path_.assign(poses_.end() - (steps_per_frame_ + 1), poses_.end());
+  lidar_->scan_path(path_, *caster_, world_->geom_labels(), current_);
+  caster_->record(world_->data(), 0);  // the next frame starts here
 
   ready_.scan = std::move(current_);
   ready_.end_time = after.t;
@@ -57,10 +79,13 @@ bool Simulation::step() {
   return true;
 }
 
-SimFrame Simulation::take_frame() { return std::move(ready_); }
+SimFrame Simulation::take_frame() {
+  return std::move(ready_);
+}
 
 bool Simulation::done() const {
-  return static_cast<double>(frame_index_ + 1) * lidar_cfg_.frame_period > scenario_.duration + 1e-9;
+  return static_cast<double>(frame_index_ + 1) * lidar_cfg_.frame_period >
+         scenario_.duration + 1e-9;
 }
 
 bool Simulation::next_frame(SimFrame& out) {

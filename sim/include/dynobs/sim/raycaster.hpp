@@ -4,7 +4,9 @@
 // exact analytic user geometry (Embree's round curves miss rays parallel to a capsule's axis).
 // Static geoms (bodies welded to the world and not under a mocap body) share one BVH built once;
 // every moving rigid group (a body with joints or a mocap body, plus the joint-less bodies under
-// it) is an instance whose transform update() copies from mjData (xpos, xmat) before recommitting.
+// it) is an instance whose transform update() copies from mjData (xpos, xmat) before recommitting;
+// with set_time_steps(n > 1) the instances are motion-blurred (record() fills each time step) and
+// every ray is intersected with the bodies at its own time.
 //
 // Semantics match mj_ray(m, d, pnt, vec, geomgroup = NULL, flg_static = 1, bodyexclude = -1, ...):
 // the nearest surface point at distance >= tnear is hit (a ray starting inside a solid hits its
@@ -42,8 +44,22 @@ class RayCaster {
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
-  /// Copies the pose of every moving rigid group from `data` (after mj_kinematics) and recommits.
+  /// Copies the pose of every moving rigid group from `data` (after mj_kinematics) into every
+  /// time step and recommits.
   void update(const mjData_* data);
+  /// Motion blur: every moving instance holds `steps` >= 1 poses, pose i at ray time
+  /// i / (steps − 1) (Embree interpolates the 3x4 transform linearly in between; for a part turning
+  /// by θ between poses the interpolated matrix shrinks by at most 1 − cos(θ/2) ≈ θ²/8: 0.5%, i.e.
+  /// 1 mm at 0.2 m from the part's origin, for a limb turning at 8 rad/s between poses 25 ms
+  /// apart). steps = 1 (the default) is one pose for every ray time. Sets every step to the last
+  /// pose given and recommits.
+  void set_time_steps(int steps);
+  /// Number of motion time steps.
+  int time_steps() const;
+  /// Copies the pose of every moving rigid group from `data` into time step `step` (no commit).
+  void record(const mjData_* data, int step);
+  /// Recommits the scene after record() (cast() sees recorded poses only after this).
+  void commit();
   /// Stops rays hitting the geoms of `body` (and, if `subtree`, of every body below it).
   void exclude_body(int body, bool subtree = true);
 
@@ -51,6 +67,10 @@ class RayCaster {
   /// [tnear, tfar] and its MuJoCo geom id, or -1 and -1 on a miss. threads <= 0: config.threads.
   void cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs, int n, float tnear,
             float tfar, float* dist_out, int* geom_out, int threads = 0) const;
+
+  /// As cast() above, ray i at motion time times[i] in [0, 1] (times == nullptr: all 0).
+  void cast(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs, const float* times, int n,
+            float tnear, float tfar, float* dist_out, int* geom_out, int threads = 0) const;
 
   /// Number of geoms of the model (valid geom ids are below this).
   int num_geoms() const;

@@ -11,6 +11,11 @@
 // where s = (L−1)/2·line_spacing keeps the stacked lines (line L−1 − line 0 = 5 x 1.03° = 5.15°)
 // inside the vertical FOV.
 //
+// Evaluation (exact to a few ulp, ~1e-15 rad): k = q·M + r with M a multiple of L (1536 for
+// L = 6); the phasor of τ(k) is the phasor of the block start q·M/rate (one sincos per block,
+// reduced to one turn) times a table entry for (r/rate + l·τ0) built once with sincos. The same
+// arithmetic serves sample() and samples(), so both give bit-identical samples for any k.
+//
 // Livox CSV (livox_laser_simulation, scan_mode/*.csv): header `Time/s,Azimuth/deg,Zenith/deg`.
 // The plugin builds each ray as Euler(roll 0, pitch = Zenith − 90°, yaw = Azimuth) applied to +x,
 // i.e. direction (cos p cos y, cos p sin y, −sin p): so our az = Azimuth and el = 90° − Zenith.
@@ -21,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +60,8 @@ class ScanPattern {
 
   /// Sample k (any sign; k < 0 lies before t = 0).
   ScanSample sample(std::int64_t k) const;
+  /// Samples k0 .. k0 + n − 1 into out[0 .. n − 1]: the same values as sample(k), faster.
+  void samples(std::int64_t k0, int n, ScanSample* out) const;
   /// Firing time of sample k (s).
   double time(std::int64_t k) const;
   /// Smallest k with time(k) >= t - 1 ns (the slack absorbs rounding in frame boundaries such as
@@ -79,6 +87,13 @@ class ScanPattern {
   double line_spacing_ = 0.0;
   double line_dt_ = 0.0;
   int lines_ = 6;
+  // rosette phasor tables: entry r of block M = rosette_block()
+  struct Phasors {
+    std::vector<double> c1, s1, c2, s2;
+    double block_turns1 = 0.0, block_turns2 = 0.0;  // ω·M/rate in revolutions
+  };
+  std::shared_ptr<const Phasors> phasors_;
+  void rosette_block(std::int64_t q, int r0, int r1, std::int64_t k0, ScanSample* out) const;
   // table
   std::vector<ScanSample> table_;  // times relative to the first row
   double period_ = 0.0;

@@ -1,5 +1,7 @@
-// The simulation loop: the World stepped by MuJoCo, the LiDAR cast by Embree in time slices of one
-// physics step (each ray at its own time and sensor pose), cut into frames with their ground truth.
+// The simulation loop: the World stepped by MuJoCo, the LiDAR cast by Embree once per frame (each
+// ray at its own time: sensor pose interpolated between the physics steps around it, moving
+// actors interpolated by Embree motion blur between the same steps), frames with their ground
+// truth.
 #pragma once
 
 #include <functional>
@@ -16,9 +18,9 @@ namespace dynobs::sim {
 
 /// One finished LiDAR frame and the ground truth at its end.
 struct SimFrame {
-  Scan scan;                   ///< points in the sensor frame, times since scan.stamp
-  double end_time = 0.0;       ///< the frame covers [scan.stamp, end_time)
-  std::vector<GtObject> gt;    ///< every actor at end_time, visible_points counted from the scan
+  Scan scan;                 ///< points in the sensor frame, times since scan.stamp
+  double end_time = 0.0;     ///< the frame covers [scan.stamp, end_time)
+  std::vector<GtObject> gt;  ///< every actor at end_time, visible_points counted from the scan
 };
 
 /// The LiDAR configuration of a scenario: its preset with its overrides applied.
@@ -28,7 +30,7 @@ class Simulation {
  public:
   /// `threads` > 0 overrides the sensor's thread count (results are identical for any count).
   explicit Simulation(const Scenario& scenario, int threads = 0);
-  /// One physics step with the LiDAR slice it covers; true when this step completed a frame.
+  /// One physics step; the step that completes a frame casts its rays and returns true.
   bool step();
   /// The frame completed by the last step() that returned true.
   SimFrame take_frame();
@@ -51,10 +53,12 @@ class Simulation {
   std::unique_ptr<Lidar> lidar_;
   std::unique_ptr<RayCaster> caster_;
   std::vector<Pose> poses_;
+  std::vector<Pose> path_;  // the sensor poses of the frame being cast
   Scan current_;
   SimFrame ready_;
   int frame_index_ = 0;
   int steps_per_frame_ = 1;
+  int motion_stride_ = 1;  // physics steps between the ray caster's motion time steps
   long step_count_ = 0;
 };
 
