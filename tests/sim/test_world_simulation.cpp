@@ -126,3 +126,47 @@ TEST(WorldSimulation, RejectsPeriodNotAMultipleOfTheStep) {
   s.timestep = 0.003;
   EXPECT_THROW(Simulation{s}, std::invalid_argument);
 }
+
+TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
+  // A cuboid crossing the view at 4 m/s moves 0.4 m within one frame. Without noise, every point
+  // that hits it lies on its box at the point's own time (motion distortion of the actors), and
+  // many would miss the box taken at the end of the frame.
+  Scenario s = small_scene(1);
+  s.actors.resize(1);
+  s.actors[0].id = 1;
+  s.actors[0].kind = "cuboid";
+  s.actors[0].size = {0.6, 0.6, 1.5};
+  s.actors[0].face_motion = false;
+  s.actors[0].motion = MotionSpec{};
+  s.actors[0].motion.type = MotionSpec::Type::ConstantVelocity;
+  s.actors[0].motion.start = {-2.0, -3.0};
+  s.actors[0].motion.velocity = {0.0, 4.0};
+  s.drone.path = {{-6, 0, 1.5}};
+  s.sensor_overrides = {
+      {"range_noise_sigma", "0"}, {"angle_noise_sigma_deg", "0"}, {"range_resolution", "0"}};
+  Simulation sim(s);
+  dynobs::Trajectory traj;
+  std::size_t fed = 0;
+  SimFrame f;
+  int hits = 0, off_at_end = 0;
+  while (sim.next_frame(f)) {
+    for (; fed < sim.sensor_poses().size(); ++fed) traj.push(sim.sensor_poses()[fed]);
+    const Actor& actor = sim.world().actors()[0];
+    for (std::size_t i = 0; i < f.scan.points.size(); ++i) {
+      if (f.scan.label[i] != 1) continue;
+      const double t = f.scan.stamp + f.scan.time[i];
+      const auto pose = traj.at(t);
+      const Eigen::Vector3d w = pose.q * f.scan.points[i].cast<double>() + pose.p;
+      auto outside = [&](const GtObject& g, double tol) {
+        const Eigen::Vector3d local = g.q.conjugate() * (w - g.center);
+        return ((local.cwiseAbs() - 0.5 * g.size).array() > tol).any();
+      };
+      ASSERT_FALSE(outside(actor.ground_truth(t, 0.2), 0.01))
+          << "point at t=" << t << " off its box";
+      off_at_end += outside(actor.ground_truth(f.end_time, 0.2), 0.01);
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(off_at_end, hits / 4) << "the test must be able to tell ray time from frame time";
+}
