@@ -41,6 +41,9 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"ground.seed", Kind::Seed, &c.ground.seed, 0, 4294967295.0},
       {"dbscan.eps", Kind::Real, &c.dbscan.eps, 1e-3, 100.0},
       {"dbscan.min_pts", Kind::Int, &c.dbscan.min_pts, 1, 1e6},
+      {"dbscan.merge_z_gap", Kind::Real, &c.dbscan.merge_z_gap, -1.0, 100.0},
+      {"dbscan.merge_xy_margin", Kind::Real, &c.dbscan.merge_xy_margin, 0.0, 100.0},
+      {"dbscan.merge_max_xy", Kind::Real, &c.dbscan.merge_max_xy, 0.0, 1000.0},
       {"motion.delta", Kind::Real, &c.motion.delta, 1e-3, 10.0},
       {"motion.delta_min_factor", Kind::Real, &c.motion.delta_min_factor, 0.0, 1.0},
       {"motion.delta_max_factor", Kind::Real, &c.motion.delta_max_factor, 1.0, 100.0},
@@ -78,6 +81,14 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"tracker.size_tolerance", Kind::Real, &c.tracker.size_tolerance, 0.0, 100.0},
       {"tracker.size_grow_rate", Kind::Real, &c.tracker.size_grow_rate, 0.0, 1.0},
       {"tracker.size_shrink_rate", Kind::Real, &c.tracker.size_shrink_rate, 0.0, 1.0},
+      {"tracker.confirm_hits", Kind::Int, &c.tracker.confirm_hits, 1, 1000},
+      {"tracker.init_velocity_from_two", Kind::Bool, &c.tracker.init_velocity_from_two, 0, 1},
+      {"tracker.max_vertical_speed", Kind::Real, &c.tracker.max_vertical_speed, -1.0, 100.0},
+      {"tracker.report_lead", Kind::Real, &c.tracker.report_lead, 0.0, 1.0},
+      {"tracker.report_lost", Kind::Real, &c.tracker.report_lost, 0.0, 1000.0},
+      {"tracker.hold_time", Kind::Real, &c.tracker.hold_time, 0.0, 1000.0},
+      {"tracker.hold_min_speed", Kind::Real, &c.tracker.hold_min_speed, 0.0, 100.0},
+      {"tracker.max_object_size", Kind::Real, &c.tracker.max_object_size, 0.0, 1000.0},
   };
 }
 

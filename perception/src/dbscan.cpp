@@ -1,5 +1,8 @@
 #include "dynobs/perception/dbscan.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "dynobs/perception/grid_index.hpp"
 
 namespace dynobs {
@@ -105,6 +108,64 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& input, const DbscanConfi
   }
   out.num_clusters = next_id;
   return out;
+}
+
+int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config,
+                    DbscanResult& result) {
+  const int nc = result.num_clusters;
+  if (config.merge_z_gap < 0.0 || nc < 2) return 0;
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<Eigen::Vector3f> lo(nc, Eigen::Vector3f::Constant(inf)),
+      hi(nc, Eigen::Vector3f::Constant(-inf));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int c = result.cluster_id[i];
+    if (c < 0) continue;
+    lo[c] = lo[c].cwiseMin(points[i]);
+    hi[c] = hi[c].cwiseMax(points[i]);
+  }
+  std::vector<int> parent(nc);
+  for (int c = 0; c < nc; ++c) parent[c] = c;
+  auto find = [&](int c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  const float m = static_cast<float>(config.merge_xy_margin);
+  const float gz = static_cast<float>(config.merge_z_gap);
+  const float mx = static_cast<float>(config.merge_max_xy);
+  int merges = 0;
+  for (int a = 0; a < nc; ++a) {
+    for (int b = a + 1; b < nc; ++b) {
+      const int ra = find(a), rb = find(b);
+      if (ra == rb) continue;
+      // Box of each group is kept at its root.
+      bool ok = true;
+      for (int d = 0; d < 2 && ok; ++d) {
+        ok = lo[ra](d) - m <= hi[rb](d) + m && lo[rb](d) - m <= hi[ra](d) + m &&
+             std::max(hi[ra](d), hi[rb](d)) - std::min(lo[ra](d), lo[rb](d)) <= mx;
+      }
+      if (!ok) continue;
+      const float gap = std::max(lo[ra](2), lo[rb](2)) - std::min(hi[ra](2), hi[rb](2));
+      if (gap > gz) continue;
+      const int root = std::min(ra, rb), other = std::max(ra, rb);
+      parent[other] = root;
+      lo[root] = lo[root].cwiseMin(lo[other]);
+      hi[root] = hi[root].cwiseMax(hi[other]);
+      ++merges;
+    }
+  }
+  if (merges == 0) return 0;
+  std::vector<int> remap(nc, -1);
+  int next = 0;
+  for (int c = 0; c < nc; ++c) {
+    const int r = find(c);
+    if (remap[r] < 0) remap[r] = next++;
+    remap[c] = remap[r];
+  }
+  for (int& c : result.cluster_id) {
+    if (c >= 0) c = remap[c];
+  }
+  result.num_clusters = next;
+  return merges;
 }
 
 }  // namespace dynobs

@@ -131,7 +131,8 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   }
   std::vector<Eigen::Vector3f> obstacle_points(obstacle.size());
   for (std::size_t k = 0; k < obstacle.size(); ++k) obstacle_points[k] = out.cloud[obstacle[k]];
-  const DbscanResult db = dbscan(obstacle_points, config_.dbscan);
+  DbscanResult db = dbscan(obstacle_points, config_.dbscan);
+  merge_fragments(obstacle_points, config_.dbscan, db);
   out.cluster_id.assign(m, -1);
   out.clusters.resize(static_cast<std::size_t>(db.num_clusters));
   out.point_label.assign(m, PointLabel::Noise);

@@ -113,6 +113,9 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
   k.size = m.box.size;
   k.label = m.label;
   k.t_state = k.t_birth = k.t_last_update = k.t_last_moving = t;
+  k.hits = 1;
+  if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
+  k.first_center = k.p;
   k.P.setZero();
   const double sp = config_.sigma_position, sr = config_.sigma_rotation;
   const double sv = config_.init_sigma_velocity, sw = config_.init_sigma_angular;
@@ -124,6 +127,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
 
 void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor,
                       double t) {
+  Eigen::Vector3d measured = m.centroid;  // the centre fed to the filter (for velocity init)
   if (model_ == Model::CentroidCv) {
     // Constant-velocity KF on the centroid: z = p, H = [I 0 0 0].
     const Eigen::Matrix3d S = k.P.block<3, 3>(0, 0) + Eigen::Matrix3d::Identity() *
@@ -146,6 +150,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const Eigen::Vector3d c = config_.center_correction
                                   ? corrected_center(box, k.size, sensor, config_.size_tolerance)
                                   : box.center;
+    measured = c;
     const Eigen::Vector3d r_rot = so3_log(box.axes * k.R.transpose());
     const bool use_rot = r_rot.norm() <= config_.max_rotation_innovation;
     const int dim = use_rot ? 6 : 3;
@@ -176,9 +181,23 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       k.size(j) += rate * (box.size(j) - k.size(j));
     }
   }
+  // Not in the paper (§3.3 gives no initial velocity): at the second observation the velocity is
+  // the finite difference of the two observed centres instead of a partial KF step from v = 0.
+  if (config_.init_velocity_from_two && k.hits == 1 && t > k.t_birth) {
+    k.v = (measured - k.first_center) / (t - k.t_birth);
+  }
+  // Implausible states: ground-bound obstacles do not move vertically; clamp v_z (fragments
+  // that change from torso to legs would otherwise drive p_z metres below the ground).
+  if (config_.max_vertical_speed >= 0.0) {
+    k.v.z() = std::clamp(k.v.z(), -config_.max_vertical_speed, config_.max_vertical_speed);
+  }
   k.label = m.label;
   k.t_last_update = t;
-  if (m.label != ObjectLabel::Static) k.t_last_moving = t;
+  if (m.label != ObjectLabel::Static) {
+    k.t_last_moving = t;
+    ++k.hits;
+  }
+  if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   k.lost = false;
 }
 
@@ -228,10 +247,24 @@ std::vector<Track> Tracker::tracks(double t) const {
   std::vector<Track> out;
   out.reserve(filters_.size());
   for (const KalmanTrack& k : filters_) {
+    if (k.lost && t - k.t_last_update > config_.report_lost) continue;
     Track tr;
     tr.id = k.id;
     tr.label = k.label;
+    const bool confirmed = k.hits >= config_.confirm_hits;
+    if (tr.label == ObjectLabel::Dynamic && !confirmed) {
+      tr.label = ObjectLabel::Uncertain;  // unconfirmed
+    } else if (tr.label != ObjectLabel::Dynamic && confirmed && config_.hold_time > 0.0 &&
+               t - k.t_last_dynamic <= config_.hold_time &&
+               k.v.head<2>().norm() >= config_.hold_min_speed) {
+      tr.label = ObjectLabel::Dynamic;  // track-level hold
+    }
+    if (tr.label == ObjectLabel::Dynamic && config_.max_object_size > 0.0 &&
+        k.size.maxCoeff() > config_.max_object_size) {
+      tr.label = ObjectLabel::Uncertain;  // implausible size for a moving obstacle
+    }
     tr.box = box_of(k);
+    tr.box.center += k.v * config_.report_lead;
     tr.velocity = k.v;
     tr.angular_velocity = k.w;
     tr.age = t - k.t_birth;

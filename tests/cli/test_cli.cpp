@@ -213,3 +213,49 @@ TEST(Cli, SweepRunsJobsAndResumes) {
   EXPECT_NE(r.out.find("4 jobs, 3 already complete"), std::string::npos) << r.out;
   EXPECT_EQ(read_all(d / "sweep.csv"), csv);  // deterministic jobs: the same merged result
 }
+
+TEST(Cli, RenderWritesAVideoAndRejectsBadOptions) {
+  const fs::path d = tmp("render");
+  fs::create_directories(d);
+  const std::string common = "render table2_cuboid --duration 0.5 --quiet --size 320x240 --fps 20 ";
+  auto r = sh(common + "--out " + (d / "v.mp4").string() + " --still " + (d / "s.png").string() +
+              " --still-at 0.3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(fs::exists(d / "s.png"));
+  FILE* p = popen(("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                   "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " +
+                   (d / "v.mp4").string())
+                      .c_str(),
+                  "r");
+  ASSERT_NE(p, nullptr);
+  char line[256] = "";
+  ASSERT_NE(fgets(line, sizeof line, p), nullptr);
+  pclose(p);
+  EXPECT_EQ(std::string(line), "h264,320,240,10\n");  // 0.5 s at 20 fps
+  r = sh(common + "--camera sideways --out " + (d / "x.mp4").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("sideways"), std::string::npos) << r.out;
+  r = sh(common + "--size 320by240 --out " + (d / "x.mp4").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("320by240"), std::string::npos) << r.out;
+  r = sh(common + "--out /nonexistent/dir/x.mp4");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("/nonexistent/dir/x.mp4"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "x.mp4"));
+}
+
+TEST(Cli, ViewShowsFramesUnderXvfb) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run not installed";
+  const std::string cmd =
+      "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(DYNOBS_BIN) +
+      " view table2_cuboid --duration 1 --size 320x240 --speed 16 --max-frames 4 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  EXPECT_NE(out.find("view: showed 4 frames"), std::string::npos) << out;
+}

@@ -135,5 +135,40 @@ TEST(PerceptionDbscan, DegenerateInputs) {
   EXPECT_EQ(q.cluster_id[5], 0);
 }
 
+TEST(PerceptionDbscan, MergeFragmentsJoinsStackedPartsButNotWalls) {
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<int> id;
+  // cluster 0: legs (z 0.1..0.6), cluster 1: torso (z 1.0..1.5) above it, cluster 2: a 4 m wall
+  // segment whose bottom is next to the legs, cluster 3: a box 3 m away.
+  for (int i = 0; i < 6; ++i) {
+    pts.emplace_back(0.1f * (i % 2), 0.0f, 0.1f + 0.1f * i);
+    id.push_back(0);
+    pts.emplace_back(0.1f * (i % 2), 0.1f, 1.0f + 0.1f * i);
+    id.push_back(1);
+    pts.emplace_back(0.5f + 0.7f * i, 0.3f, 0.2f);
+    id.push_back(2);
+    pts.emplace_back(3.0f, 3.0f + 0.1f * i, 0.5f);
+    id.push_back(3);
+  }
+  DbscanResult r;
+  r.cluster_id = id;
+  r.core.assign(pts.size(), 1);
+  r.num_clusters = 4;
+  DbscanConfig cfg;
+  cfg.merge_z_gap = 0.5;
+  cfg.merge_xy_margin = 0.1;
+  cfg.merge_max_xy = 1.0;
+  EXPECT_EQ(merge_fragments(pts, cfg, r), 1);
+  EXPECT_EQ(r.num_clusters, 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (id[i] <= 1) EXPECT_EQ(r.cluster_id[i], 0);
+    if (id[i] == 2) EXPECT_EQ(r.cluster_id[i], 1);
+    if (id[i] == 3) EXPECT_EQ(r.cluster_id[i], 2);
+  }
+  DbscanResult off = r;
+  cfg.merge_z_gap = -1.0;
+  EXPECT_EQ(merge_fragments(pts, cfg, off), 0);
+}
+
 }  // namespace
 }  // namespace dynobs

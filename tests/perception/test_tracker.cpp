@@ -62,6 +62,8 @@ TEST(PerceptionTracker, CrossingObjectsKeepTheirIdentities) {
 
 TEST(PerceptionTracker, SurvivesHalfSecondOcclusionAndIsDeletedAfterTd) {
   TrackerConfig cfg;  // t_d = 1 s
+  cfg.report_lost = 1e3;   // report lost tracks until they are deleted (default stops at 0.3 s)
+  cfg.report_lead = 0.0;   // these synthetic boxes describe time t, not t - Δt/2
   Tracker tr(cfg);
   const Eigen::Vector3d sensor(0, 0, 1);
   int id = -1;
@@ -180,6 +182,99 @@ TEST(PerceptionTracker, CentroidBaselineEstimatesVelocityWithoutRotation) {
   ASSERT_EQ(tracks.size(), 1u);
   EXPECT_LT((tracks[0].velocity - Eigen::Vector3d(1.0, -0.5, 0)).norm(), 0.1);
   EXPECT_EQ(tracks[0].angular_velocity.norm(), 0.0);
+}
+
+TEST(PerceptionTracker, TracksAreReportedDynamicOnlyAfterConfirmHits) {
+  TrackerConfig cfg;
+  cfg.confirm_hits = 3;
+  Tracker tr(cfg);
+  const Eigen::Vector3d sensor(-6, 0, 1);
+  for (int k = 0; k < 4; ++k) {
+    const double t = 0.1 * k;
+    tr.predict(t);
+    tr.update(t, {person_box(Eigen::Vector3d(1.0 * t, 0, 0.85), 0.0)}, sensor);
+    const auto tracks = tr.tracks(t);
+    ASSERT_EQ(tracks.size(), 1u);
+    EXPECT_EQ(tracks[0].label, k + 1 < 3 ? ObjectLabel::Uncertain : ObjectLabel::Dynamic)
+        << "frame " << k;
+  }
+}
+
+TEST(PerceptionTracker, VelocityStartsFromTwoObservationsAndVerticalSpeedIsClamped) {
+  TrackerConfig cfg;
+  cfg.max_vertical_speed = 0.3;
+  Tracker tr(cfg);
+  const Eigen::Vector3d sensor(-6, 0, 1);
+  tr.predict(0.0);
+  tr.update(0.0, {person_box(Eigen::Vector3d(0, 0, 0.85), 0.0)}, sensor);
+  tr.predict(0.1);
+  // The box moved 0.15 m along x and (a fragment change) 0.4 m down.
+  tr.update(0.1, {person_box(Eigen::Vector3d(0.15, 0, 0.45), 0.0)}, sensor);
+  const KalmanTrack& k = tr.filters().at(0);
+  EXPECT_NEAR(k.v.x(), 1.5, 1e-9);
+  EXPECT_NEAR(k.v.y(), 0.0, 1e-9);
+  EXPECT_NEAR(k.v.z(), -0.3, 1e-9);
+}
+
+TEST(PerceptionTracker, ReportedCentreIsPredictedByTheLeadAndLongLostTracksAreNotReported) {
+  TrackerConfig cfg;
+  cfg.report_lead = 0.05;
+  cfg.report_lost = 0.3;
+  Tracker tr(cfg);
+  const Eigen::Vector3d sensor(-6, 0, 1);
+  for (int k = 0; k < 5; ++k) {
+    const double t = 0.1 * k;
+    tr.predict(t);
+    tr.update(t, {person_box(Eigen::Vector3d(1.0 * t, 0, 0.85), 0.0)}, sensor);
+  }
+  const KalmanTrack& f = tr.filters().at(0);
+  const auto tracks = tr.tracks(0.4);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_LT((tracks[0].box.center - (f.p + 0.05 * f.v)).norm(), 1e-12);
+  tr.predict(0.6);
+  tr.update(0.6, {}, sensor);
+  EXPECT_EQ(tr.tracks(0.6).size(), 1u);  // lost for 0.2 s: still reported
+  tr.predict(0.8);
+  tr.update(0.8, {}, sensor);
+  EXPECT_EQ(tr.filters().size(), 1u);  // kept for association until t_d
+  EXPECT_TRUE(tr.tracks(0.8).empty());
+}
+
+TEST(PerceptionTracker, ConfirmedMovingTrackIsHeldDynamicAndHugeBoxesAreNeverDynamic) {
+  TrackerConfig cfg;
+  cfg.confirm_hits = 3;
+  cfg.hold_time = 0.5;
+  cfg.hold_min_speed = 0.6;
+  Tracker tr(cfg);
+  const Eigen::Vector3d sensor(-6, 0, 1);
+  double t = 0.0;
+  for (int k = 0; k < 5; ++k, t += 0.1) {
+    tr.predict(t);
+    tr.update(t, {person_box(Eigen::Vector3d(1.2 * t, 0, 0.85), 0.0)}, sensor);
+  }
+  // Clusters now labelled static (a face moving along itself): held for hold_time, then static.
+  for (int k = 0; k < 8; ++k, t += 0.1) {
+    TrackMeasurement m = person_box(Eigen::Vector3d(1.2 * t, 0, 0.85), 0.0);
+    m.label = ObjectLabel::Static;
+    tr.predict(t);
+    tr.update(t, {m}, sensor);
+    const auto tracks = tr.tracks(t);
+    ASSERT_EQ(tracks.size(), 1u);
+    if (std::abs(t - 0.4 - cfg.hold_time) < 0.05) continue;  // the boundary is not asserted
+    const bool held = t - 0.4 < cfg.hold_time;
+    EXPECT_EQ(tracks[0].label, held ? ObjectLabel::Dynamic : ObjectLabel::Static) << "t=" << t;
+  }
+  // A 6 m box (a wall segment) is reported uncertain however often it is matched as dynamic.
+  TrackerConfig wall_cfg;
+  Tracker wall(wall_cfg);
+  for (int k = 0; k < 5; ++k) {
+    TrackMeasurement m = person_box(Eigen::Vector3d(0, 5, 1), 0.0);
+    m.box.size = Eigen::Vector3d(6.0, 2.5, 0.15);
+    wall.predict(0.1 * k);
+    wall.update(0.1 * k, {m}, sensor);
+  }
+  ASSERT_EQ(wall.tracks(0.4).size(), 1u);
+  EXPECT_EQ(wall.tracks(0.4)[0].label, ObjectLabel::Uncertain);
 }
 
 }  // namespace

@@ -105,7 +105,9 @@ class Mp4Hook : public VideoHook {
     }
     const double t = e.sim.time();
     const bool want_still = !still_.empty() && !still_done_ && t + 1e-9 >= still_at_;
-    const bool want_video = video_ && t + 1e-9 >= static_cast<double>(video_->frames()) / fps_;
+    // Video frame k shows time k / fps, for k / fps < duration: a 0.5 s run at 20 fps is 10 frames.
+    const double next = static_cast<double>(video_ ? video_->frames() : 0) / fps_;
+    const bool want_video = video_ && t + 1e-9 >= next && next < duration_ - 1e-9;
     if (!want_still && !want_video) return;
     renderer_->render(e.sim.world().data(), camera_, make_overlay(e, options_), rgb_);
     if (want_video) video_->write(rgb_.data());

@@ -55,6 +55,14 @@ struct GroundConfig {
 struct DbscanConfig {
   double eps = 0.3;  ///< ε (m)
   int min_pts = 5;   ///< minPts (the point itself counts)
+  /// Fragment merge (not in the paper, after Algorithm 1): a sparse person at 4-9 m splits into
+  /// head/torso/legs clusters stacked vertically. Two clusters are merged when their horizontal
+  /// (x, y) axis-aligned boxes overlap after growing by merge_xy_margin, their height intervals are
+  /// at most merge_z_gap apart, and the merged horizontal extent stays <= merge_max_xy (so walls
+  /// and large static structure never absorb anything). merge_z_gap < 0 disables the step.
+  double merge_z_gap = 0.5;      ///< m
+  double merge_xy_margin = 0.1;  ///< m
+  double merge_max_xy = 1.0;     ///< m: largest x or y extent of a merged cluster
 };
 
 /// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.
@@ -104,7 +112,8 @@ struct TrackerConfig {
   double t_d = 1.0;             ///< t_d (s): a track lost for longer is deleted
   double sigma_position = 0.1;  ///< measurement noise of the box centre (m)
   double sigma_rotation = 0.2;  ///< measurement noise of the box orientation (rad)
-  double accel_noise = 2.0;     ///< white-acceleration spectral density q_a (m^2/s^3)
+  double accel_noise = 1.0;     ///< white-acceleration spectral density q_a (m^2/s^3) (was 2.0;
+                                ///< 1.0 halves the velocity noise of walkers, table3 vel err 0.28 -> 0.23)
   double angular_accel_noise = 1.0;      ///< white angular-acceleration density q_alpha (rad^2/s^3)
   double init_sigma_velocity = 2.0;      ///< initial velocity std (m/s)
   double init_sigma_angular = 1.0;       ///< initial angular velocity std (rad/s)
@@ -113,6 +122,34 @@ struct TrackerConfig {
   double size_tolerance = 0.15;          ///< m: a size deficit larger than this is "significant"
   double size_grow_rate = 0.3;           ///< filtered size: gain when the observation is larger
   double size_shrink_rate = 0.03;  ///< ... and when it is smaller (partial views shrink boxes)
+  // ---- Additions to the paper's §3.3 (not in the paper; documented readings, see tracker.hpp).
+  /// Track confirmation: a track is reported Dynamic only after it was matched to a moving
+  /// (dynamic/uncertain) cluster in this many frames (the birth frame counts); before that it is
+  /// reported Uncertain. Trades confirm_hits-1 frames of latency for fewer one-off false positives.
+  int confirm_hits = 3;
+  /// Velocity initialisation: at the second observation v = (c_2 - c_1) / (t_2 - t_1) instead of
+  /// the KF's partial update from v = 0 (the paper gives no initial velocity).
+  bool init_velocity_from_two = true;
+  /// Implausible states: the obstacles are ground-bound (people, carts), so |v_z| is clamped to
+  /// this (m/s) after every update; a negative value disables the clamp.
+  double max_vertical_speed = 0.3;
+  /// The accumulated cloud spans (t - Δt, t]; a box fitted to it describes ~t - Δt/2. The reported
+  /// box centre is predicted forward by this lead (s), p + v * lead, so it refers to t.
+  double report_lead = 0.05;
+  /// Lost tracks are reported (their predicted box) only while lost for at most this long (s);
+  /// after that they keep predicting for association (until t_d) but are not reported.
+  double report_lost = 0.3;
+  /// Track-level hold: a confirmed track last matched to a Dynamic cluster at most hold_time (s)
+  /// ago stays reported Dynamic while its clusters are labelled static/uncertain, if its filtered
+  /// horizontal speed is >= hold_min_speed (m/s). Bridges single-frame static decisions of the point
+  /// motion test (a flat face moving along itself) and the consistency window that follows them.
+  /// hold_time = 0 disables it.
+  double hold_time = 0.5;
+  double hold_min_speed = 0.6;
+  /// Implausible sizes: a track whose filtered box has an edge longer than this (m) (a wall
+  /// segment, or an obstacle fused with a wall) is never reported Dynamic (reported Uncertain).
+  /// 0 disables the check.
+  double max_object_size = 4.0;
 };
 
 /// Every stage's configuration plus the method switch.

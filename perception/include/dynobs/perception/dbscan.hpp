@@ -21,4 +21,11 @@ struct DbscanResult {
 /// noise.
 DbscanResult dbscan(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config);
 
+/// Fragment merge after DBSCAN (DbscanConfig::merge_*): merges vertically stacked clusters whose
+/// horizontal boxes overlap (grown by merge_xy_margin), whose height intervals are within
+/// merge_z_gap and whose merged x/y extents stay <= merge_max_xy. Deterministic (clusters in id
+/// order, union-find); renumbers clusters by their smallest original id. Returns the merges done.
+int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config,
+                    DbscanResult& result);
+
 }  // namespace dynobs

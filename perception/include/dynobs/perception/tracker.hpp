@@ -32,6 +32,9 @@ struct KalmanTrack {
   double t_last_update = 0.0;
   double t_last_moving = 0.0;  ///< last time it was matched to a dynamic/uncertain cluster
   bool lost = false;
+  double t_last_dynamic = -1e300;  ///< last time it was matched to a Dynamic cluster
+  int hits = 0;  ///< frames matched to a moving cluster (birth counts); confirm_hits -> reported
+  Eigen::Vector3d first_center = Eigen::Vector3d::Zero();  ///< centre at birth (velocity init)
 };
 
 /// Multi-object tracker: predict all filters, associate box centres to predicted centres greedily
@@ -51,7 +54,10 @@ class Tracker {
   /// position (for the centre correction). Returns the track id per measurement (-1: none).
   std::vector<int> update(double t, const std::vector<TrackMeasurement>& measurements,
                           const Eigen::Vector3d& sensor);
-  /// The tracks as reported (types.hpp Track), including lost ones (lost = true).
+  /// The tracks as reported (types.hpp Track), including lost ones (lost = true) lost for at most
+  /// report_lost. A track matched to moving clusters in fewer than confirm_hits frames is reported
+  /// Uncertain (unconfirmed). The box centre is p + v * report_lead: the state is fitted to a
+  /// cloud spanning (t - Δt, t], i.e. describes ~t - Δt/2, and is reported at t.
   std::vector<Track> tracks(double t) const;
   /// The filters (predicted state after predict()).
   const std::vector<KalmanTrack>& filters() const { return filters_; }
