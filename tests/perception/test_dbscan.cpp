@@ -161,9 +161,8 @@ TEST(PerceptionDbscan, MergeFragmentsJoinsStackedPartsButNotWalls) {
   EXPECT_EQ(merge_fragments(pts, cfg, r), 1);
   EXPECT_EQ(r.num_clusters, 3);
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (id[i] <= 1) EXPECT_EQ(r.cluster_id[i], 0);
-    if (id[i] == 2) EXPECT_EQ(r.cluster_id[i], 1);
-    if (id[i] == 3) EXPECT_EQ(r.cluster_id[i], 2);
+    const int expected = id[i] <= 1 ? 0 : id[i] - 1;  // fragments 0 and 1 merged
+    EXPECT_EQ(r.cluster_id[i], expected);
   }
   DbscanResult off = r;
   cfg.merge_z_gap = -1.0;
