@@ -150,7 +150,8 @@ std::string experiment_markdown(const ExperimentResult& res) {
     if (!t3) {
       md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | "
             "MOTP (m) | "
-            "Dynamic-point IoU (%) | Detection latency (s) |\n|---|---|---|---|---|---|---|---|\n";
+            "Dynamic-point IoU (%) | Detection latency (s) | Dynamic track reports |\n"
+            "|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))
         md << "| " << p.label << " | " << fmt(p.miss, 1) << " | " << fmt(p.fp, 1) << " | "
            << fmt(p.mismatch, 1) << " | " << fmt(p.mota, 1) << " | n/a | n/a | n/a |\n";
