@@ -259,3 +259,14 @@ TEST(Cli, ViewShowsFramesUnderXvfb) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
   EXPECT_NE(out.find("view: showed 4 frames"), std::string::npos) << out;
 }
+
+TEST(Cli, RunRendersWhileItRuns) {
+  const fs::path d = tmp("run_video");
+  fs::create_directories(d);
+  const auto r = sh("run table2_cuboid --duration 0.5 --quiet --size 320x240 --video " +
+                    (d / "v.mp4").string() + " --json " + (d / "m.json").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("MOTA"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(d / "v.mp4"), 1000u);
+  EXPECT_NE(read_all(d / "m.json").find("\"mota\""), std::string::npos);
+}
