@@ -23,11 +23,8 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
   vec3_columns(t, "sx", "sy", "sz", c_s);
   const long c_time = optional_column(t, "time"), c_cls = optional_column(t, "class"),
              c_vis = optional_column(t, "visible_points");
-  const bool has_q = t.has("qw") || t.has("qx") || t.has("qy") || t.has("qz");
-  const long c_q[4] = {has_q ? static_cast<long>(t.column("qw")) : -1,
-                       has_q ? static_cast<long>(t.column("qx")) : -1,
-                       has_q ? static_cast<long>(t.column("qy")) : -1,
-                       has_q ? static_cast<long>(t.column("qz")) : -1};
+  long c_q[4];
+  quat_columns(t, c_q);
   const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<GtRow> rows;
   rows.reserve(t.rows());
@@ -49,7 +46,7 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
     g.p = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
     g.v = get_vec3(t, r, c_v, nan3, true);
     g.size = get_vec3(t, r, c_s, Eigen::Vector3d::Zero(), false);
-    if (has_q) {
+    if (c_q[0] >= 0) {
       double q[4];
       for (int k = 0; k < 4; ++k) q[k] = t.get_double(r, static_cast<std::size_t>(c_q[k]));
       g.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

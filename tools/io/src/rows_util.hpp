@@ -35,6 +35,13 @@ inline Eigen::Vector3d get_vec3(const CsvTable& t, std::size_t row, const long c
 }
 
 /// Looks up three columns by name; if any is present all must be ("FILE: missing column").
+/// Columns of qw qx qy qz: all four when any is present (a missing one then throws), else -1.
+inline void quat_columns(const CsvTable& t, long cols[4]) {
+  const bool has_q = t.has("qw") || t.has("qx") || t.has("qy") || t.has("qz");
+  const char* names[4] = {"qw", "qx", "qy", "qz"};
+  for (int k = 0; k < 4; ++k) cols[k] = has_q ? static_cast<long>(t.column(names[k])) : -1;
+}
+
 inline void vec3_columns(const CsvTable& t, const char* a, const char* b, const char* c,
                          long out[3]) {
   const bool any = t.has(a) || t.has(b) || t.has(c);

@@ -41,11 +41,8 @@ std::vector<TrackRow> parse_tracks(const std::string& text, const std::string& s
   vec3_columns(t, "vx", "vy", "vz", c_v);
   vec3_columns(t, "sx", "sy", "sz", c_s);
   const long c_time = optional_column(t, "time"), c_label = optional_column(t, "label");
-  const bool has_q = t.has("qw") || t.has("qx") || t.has("qy") || t.has("qz");
-  const long c_q[4] = {has_q ? static_cast<long>(t.column("qw")) : -1,
-                       has_q ? static_cast<long>(t.column("qx")) : -1,
-                       has_q ? static_cast<long>(t.column("qy")) : -1,
-                       has_q ? static_cast<long>(t.column("qz")) : -1};
+  long c_q[4];
+  quat_columns(t, c_q);
   const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<TrackRow> rows;
   rows.reserve(t.rows());
@@ -63,7 +60,7 @@ std::vector<TrackRow> parse_tracks(const std::string& text, const std::string& s
     row.track.box.center = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
     row.track.velocity = get_vec3(t, r, c_v, nan3, true);
     row.track.box.size = get_vec3(t, r, c_s, Eigen::Vector3d::Zero(), false);
-    if (has_q) {
+    if (c_q[0] >= 0) {
       double q[4];
       for (int k = 0; k < 4; ++k) q[k] = t.get_double(r, static_cast<std::size_t>(c_q[k]));
       Eigen::Quaterniond qq(q[0], q[1], q[2], q[3]);
