@@ -157,18 +157,18 @@ int run_sweep(const std::vector<std::string>& argv) {
   }
 
   fs::create_directories(out + "/jobs");
-  std::vector<int> todo;
+  std::vector<int> pending;
   for (std::size_t i = 0; i < jobs.size(); ++i)
     if (!fs::exists(out + "/jobs/" + job_name(jobs[i]) + ".json"))
-      todo.push_back(static_cast<int>(i));
-  std::cerr << "sweep: " << jobs.size() << " jobs, " << jobs.size() - todo.size()
+      pending.push_back(static_cast<int>(i));
+  std::cerr << "sweep: " << jobs.size() << " jobs, " << jobs.size() - pending.size()
             << " already complete\n";
-  app::Progress progress("sweep", static_cast<double>(todo.size()), !args.has("quiet"));
+  app::Progress progress("sweep", static_cast<double>(pending.size()), !args.has("quiet"));
   std::mutex mutex;
   int done = 0;
   app::run_parallel(
-      static_cast<int>(todo.size()), static_cast<int>(args.get_int("jobs", 0)), [&](int t) {
-        const std::size_t i = static_cast<std::size_t>(todo[static_cast<std::size_t>(t)]);
+      static_cast<int>(pending.size()), static_cast<int>(args.get_int("jobs", 0)), [&](int t) {
+        const std::size_t i = static_cast<std::size_t>(pending[static_cast<std::size_t>(t)]);
         app::RunOptions ro;
         ro.method = methods[i];
         ro.threads = 1;
@@ -181,7 +181,7 @@ int run_sweep(const std::vector<std::string>& argv) {
         io::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
-        progress.update(done, std::to_string(done) + "/" + std::to_string(todo.size()) + " " +
+        progress.update(done, std::to_string(done) + "/" + std::to_string(pending.size()) + " " +
                                   job_name(jobs[i]));
       });
   progress.finish();
