@@ -142,6 +142,12 @@ void shape_bounds(const RTCBoundsFunctionArguments* args) {
   b->upper_z = static_cast<float>(hi.z());
 }
 
+/// Origin and direction of ray i of an Embree ray packet of size N.
+inline void ray_of(RTCRayN* ray, unsigned N, unsigned i, Eigen::Vector3d& o, Eigen::Vector3d& d) {
+  o = {RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)};
+  d = {RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i)};
+}
+
 void shape_intersect(const RTCIntersectFunctionNArguments* args) {
   const Shape& s = *static_cast<const Shape*>(args->geometryUserPtr);
   const unsigned N = args->N;
@@ -149,10 +155,8 @@ void shape_intersect(const RTCIntersectFunctionNArguments* args) {
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
   for (unsigned i = 0; i < N; ++i) {
     if (args->valid[i] != -1) continue;
-    const Eigen::Vector3d o(RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i),
-                            RTCRayN_org_z(ray, N, i));
-    const Eigen::Vector3d d(RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i),
-                            RTCRayN_dir_z(ray, N, i));
+    Eigen::Vector3d o, d;
+    ray_of(ray, N, i, o, d);
     const double t = intersect_shape(s, o, d, RTCRayN_tnear(ray, N, i), RTCRayN_tfar(ray, N, i));
     if (!(t < kInf)) continue;
     RTCRayN_tfar(ray, N, i) = static_cast<float>(t);
@@ -173,10 +177,8 @@ void shape_occluded(const RTCOccludedFunctionNArguments* args) {
   RTCRayN* ray = args->ray;
   for (unsigned i = 0; i < N; ++i) {
     if (args->valid[i] != -1) continue;
-    const Eigen::Vector3d o(RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i),
-                            RTCRayN_org_z(ray, N, i));
-    const Eigen::Vector3d d(RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i),
-                            RTCRayN_dir_z(ray, N, i));
+    Eigen::Vector3d o, d;
+    ray_of(ray, N, i, o, d);
     if (intersect_shape(s, o, d, RTCRayN_tnear(ray, N, i), RTCRayN_tfar(ray, N, i)) < kInf)
       RTCRayN_tfar(ray, N, i) = -std::numeric_limits<float>::infinity();
   }
