@@ -1,4 +1,4 @@
-# Tests of dynobs_eval (prefix Eval): CLEAR MOT reference cases, Hungarian, errors, metrics, JSON.
+# Tests of dynobs_eval (prefix Eval): CLEAR MOT reference cases, errors, metrics, JSON.
 file(GLOB DYNOBS_EVAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(dynobs_eval_tests ${DYNOBS_EVAL_TEST_SOURCES})
 target_include_directories(dynobs_eval_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../io)

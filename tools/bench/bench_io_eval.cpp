@@ -7,7 +7,7 @@
 #include <random>
 
 #include "dynobs/eval/clear_mot.hpp"
-#include "dynobs/eval/hungarian.hpp"
+#include "dynobs/perception/hungarian.hpp"
 #include "dynobs/io/pcd.hpp"
 
 namespace {
@@ -56,7 +56,7 @@ void BM_Hungarian(benchmark::State& state) {
   Eigen::MatrixXd c(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) c(i, j) = u(rng);
-  for (auto _ : state) benchmark::DoNotOptimize(dynobs::eval::solve_assignment(c));
+  for (auto _ : state) benchmark::DoNotOptimize(dynobs::solve_assignment(c));
 }
 BENCHMARK(BM_Hungarian)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "dynobs/eval/hungarian.hpp"
+#include "dynobs/perception/hungarian.hpp"
 
 namespace dynobs::eval {
 

@@ -7,10 +7,10 @@
 #include <random>
 #include <set>
 
-#include "dynobs/eval/hungarian.hpp"
+#include "dynobs/perception/hungarian.hpp"
 
-using dynobs::eval::match_within;
-using dynobs::eval::solve_assignment;
+using dynobs::match_within;
+using dynobs::solve_assignment;
 
 namespace {
 
@@ -61,7 +61,7 @@ std::pair<int, double> brute_force_within(const Eigen::MatrixXd& d, double max_d
 
 }  // namespace
 
-TEST(EvalHungarian, MatchesBruteForceOnRandomMatrices) {
+TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> dim(1, 6);
   std::uniform_real_distribution<double> val(0.0, 10.0);
@@ -89,7 +89,7 @@ TEST(EvalHungarian, MatchesBruteForceOnRandomMatrices) {
   }
 }
 
-TEST(EvalHungarian, ThresholdedMatchingMaximisesPairsThenMinimisesDistance) {
+TEST(Hungarian, ThresholdedMatchingMaximisesPairsThenMinimisesDistance) {
   std::mt19937 rng(777);
   std::uniform_int_distribution<int> dim(0, 5);
   std::uniform_real_distribution<double> val(0.0, 2.0);
@@ -113,7 +113,7 @@ TEST(EvalHungarian, ThresholdedMatchingMaximisesPairsThenMinimisesDistance) {
   }
 }
 
-TEST(EvalHungarian, HandCase) {
+TEST(Hungarian, HandCase) {
   // Greedy would take (0,0)=1 then (1,1)=10; the optimum crosses: 2 + 3.
   Eigen::MatrixXd c(2, 2);
   c << 1, 2, 3, 10;

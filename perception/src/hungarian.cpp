@@ -1,11 +1,11 @@
-#include "dynobs/eval/hungarian.hpp"
+#include "dynobs/perception/hungarian.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace dynobs::eval {
+namespace dynobs {
 
 namespace {
 
@@ -105,4 +105,4 @@ std::vector<std::pair<int, int>> match_within(const Eigen::MatrixXd& dist, doubl
   return out;
 }
 
-}  // namespace dynobs::eval
+}  // namespace dynobs

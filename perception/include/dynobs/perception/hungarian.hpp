@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace dynobs::eval {
+namespace dynobs {
 
 /// Assigns each row to a distinct column (each column to a distinct row if rows > cols) so that
 /// the total cost is minimal. Returns, per row, its column or -1. Costs must be finite.
@@ -16,4 +16,4 @@ std::vector<int> solve_assignment(const Eigen::MatrixXd& cost);
 /// Non-finite distances are forbidden. Pairs are sorted by row.
 std::vector<std::pair<int, int>> match_within(const Eigen::MatrixXd& dist, double max_dist);
 
-}  // namespace dynobs::eval
+}  // namespace dynobs
