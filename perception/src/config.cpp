@@ -39,6 +39,10 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"ground.normal_radius", Kind::Real, &c.ground.normal_radius, 1e-3, 10.0},
       {"ground.percentile", Kind::Real, &c.ground.percentile, 0.0, 1.0},
       {"ground.seed", Kind::Seed, &c.ground.seed, 0, 4294967295.0},
+      {"ground.local", Kind::Bool, &c.ground.local, 0, 1},
+      {"ground.local_cell", Kind::Real, &c.ground.local_cell, 0.05, 100.0},
+      {"ground.local_max_slope_deg", Kind::Real, &c.ground.local_max_slope_deg, 0.0, 80.0},
+      {"ground.local_max_step", Kind::Real, &c.ground.local_max_step, 0.0, 100.0},
       {"dbscan.eps", Kind::Real, &c.dbscan.eps, 1e-3, 100.0},
       {"dbscan.min_pts", Kind::Int, &c.dbscan.min_pts, 1, 1e6},
       {"dbscan.merge_z_gap", Kind::Real, &c.dbscan.merge_z_gap, -1.0, 100.0},
@@ -68,6 +72,8 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"motion.consistency_window", Kind::Real, &c.motion.consistency_window, 0.0, 100.0},
       {"motion.consistency_gate", Kind::Real, &c.motion.consistency_gate, 0.0, 100.0},
       {"obb.min_size", Kind::Real, &c.obb.min_size, 1e-4, 10.0},
+      {"obb.upright", Kind::Bool, &c.obb.upright, 0, 1},
+      {"obb.to_ground_max", Kind::Real, &c.obb.to_ground_max, 0.0, 100.0},
       {"tracker.gate", Kind::Real, &c.tracker.gate, 1e-3, 100.0},
       {"tracker.t_d", Kind::Real, &c.tracker.t_d, 0.0, 1000.0},
       {"tracker.sigma_position", Kind::Real, &c.tracker.sigma_position, 1e-4, 100.0},
@@ -89,6 +95,42 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"tracker.hold_time", Kind::Real, &c.tracker.hold_time, 0.0, 1000.0},
       {"tracker.hold_min_speed", Kind::Real, &c.tracker.hold_min_speed, 0.0, 100.0},
       {"tracker.max_object_size", Kind::Real, &c.tracker.max_object_size, 0.0, 1000.0},
+      {"tracker.hungarian", Kind::Bool, &c.tracker.hungarian, 0, 1},
+      {"split.enabled", Kind::Bool, &c.split.enabled, 0, 1},
+      {"split.margin", Kind::Real, &c.split.margin, 0.0, 10.0},
+      {"split.min_points", Kind::Int, &c.split.min_points, 1, 1e9},
+      {"split.max_age", Kind::Real, &c.split.max_age, 0.0, 100.0},
+      {"free_space.enabled", Kind::Bool, &c.free_space.enabled, 0, 1},
+      {"free_space.min_age", Kind::Real, &c.free_space.min_age, 0.0, 10.0},
+      {"free_space.max_age", Kind::Real, &c.free_space.max_age, 0.0, 10.0},
+      {"free_space.cell_deg", Kind::Real, &c.free_space.cell_deg, 0.05, 10.0},
+      {"free_space.margin", Kind::Real, &c.free_space.margin, 0.0, 100.0},
+      {"free_space.margin_per_m", Kind::Real, &c.free_space.margin_per_m, 0.0, 1.0},
+      {"free_space.min_points", Kind::Int, &c.free_space.min_points, 1, 1e9},
+      {"free_space.min_fraction", Kind::Real, &c.free_space.min_fraction, 0.0, 1.0},
+      {"decision.plane_p_static", Kind::Real, &c.decision.plane_p_static, 1e-9, 0.999},
+      {"decision.plane_p_static_n", Kind::Real, &c.decision.plane_p_static_n, 0.0, 1e6},
+      {"decision.plane_p_moving", Kind::Real, &c.decision.plane_p_moving, 1e-9, 0.999},
+      {"decision.free_p_static", Kind::Real, &c.decision.free_p_static, 1e-9, 0.999},
+      {"decision.free_p_moving", Kind::Real, &c.decision.free_p_moving, 1e-9, 0.999},
+      {"decision.correlation", Kind::Real, &c.decision.correlation, 1e-3, 1e6},
+      {"decision.frame_clamp", Kind::Real, &c.decision.frame_clamp, 0.0, 1000.0},
+      {"decision.plane_only_clamp", Kind::Real, &c.decision.plane_only_clamp, 0.0, 1000.0},
+      {"decision.evidence_on", Kind::Real, &c.decision.evidence_on, -1000.0, 1000.0},
+      {"decision.evidence_off", Kind::Real, &c.decision.evidence_off, -1000.0, 1000.0},
+      {"decision.evidence_min", Kind::Real, &c.decision.evidence_min, -1000.0, 0.0},
+      {"decision.evidence_max", Kind::Real, &c.decision.evidence_max, 0.0, 1000.0},
+      {"decision.spawn_score", Kind::Real, &c.decision.spawn_score, -1000.0, 1000.0},
+      {"decision.track_all", Kind::Bool, &c.decision.track_all, 0, 1},
+      {"decision.unmatch_score", Kind::Real, &c.decision.unmatch_score, -1000.0, 1000.0},
+      {"decision.kin_window", Kind::Real, &c.decision.kin_window, 0.01, 100.0},
+      {"decision.kin_displacement", Kind::Real, &c.decision.kin_displacement, 0.0, 100.0},
+      {"decision.kin_size_tolerance", Kind::Real, &c.decision.kin_size_tolerance, 0.0, 100.0},
+      {"decision.kin_score", Kind::Real, &c.decision.kin_score, 0.0, 100.0},
+      {"decision.stop_speed", Kind::Real, &c.decision.stop_speed, 0.0, 100.0},
+      {"decision.stop_age", Kind::Real, &c.decision.stop_age, 0.0, 1000.0},
+      {"decision.static_lifetime", Kind::Real, &c.decision.static_lifetime, 0.0, 1000.0},
+      {"decision.labels_from_objects", Kind::Bool, &c.decision.labels_from_objects, 0, 1},
   };
 }
 
@@ -103,7 +145,7 @@ const char* kind_text(Kind kind) {
     case Kind::Seed:
       return "an unsigned 32-bit integer";
     case Kind::MethodName:
-      return "paper|baseline-nn|baseline-centroid-kf";
+      return "paper|baseline-nn|baseline-centroid-kf|dynobs";
   }
   return "?";
 }
@@ -144,6 +186,8 @@ const char* to_string(Method method) {
       return "baseline-nn";
     case Method::BaselineCentroidKf:
       return "baseline-centroid-kf";
+    case Method::Dynobs:
+      return "dynobs";
   }
   return "?";
 }
@@ -171,7 +215,8 @@ void set_param(PipelineConfig& config, const std::string& key, const std::string
         }
         return;
       case Kind::MethodName:
-        for (Method m : {Method::Paper, Method::BaselineNearestPoint, Method::BaselineCentroidKf}) {
+        for (Method m : {Method::Paper, Method::BaselineNearestPoint, Method::BaselineCentroidKf,
+                         Method::Dynobs}) {
           if (value == to_string(m)) {
             *static_cast<Method*>(s.field) = m;
             return;
@@ -235,6 +280,19 @@ void validate(const PipelineConfig& config) {
           << kind_text(s.kind) << " in [" << s.lo << ", " << s.hi << "])";
       throw std::invalid_argument(msg.str());
     }
+  }
+  if (config.free_space.max_age < config.free_space.min_age) {
+    throw std::invalid_argument(
+        "PipelineConfig: field 'free_space.max_age' must be at least 'free_space.min_age'");
+  }
+  if (config.decision.evidence_off > config.decision.evidence_on) {
+    throw std::invalid_argument(
+        "PipelineConfig: field 'decision.evidence_off' must be at most 'decision.evidence_on'");
+  }
+  if (!(config.decision.plane_p_moving > config.decision.plane_p_static &&
+        config.decision.free_p_moving > config.decision.free_p_static)) {
+    throw std::invalid_argument(
+        "PipelineConfig: fields 'decision.*_p_moving' must be greater than 'decision.*_p_static'");
   }
   if (config.motion.max_range <= config.motion.min_range) {
     throw std::invalid_argument(

@@ -1,7 +1,8 @@
 #include "dynobs/perception/consistency.hpp"
 
 #include <algorithm>
-#include <tuple>
+
+#include "dynobs/perception/association.hpp"
 
 namespace dynobs {
 
@@ -12,24 +13,20 @@ std::vector<bool> ConsistencyFilter::update(double t, const std::vector<Eigen::V
                                             const std::vector<Eigen::Vector3d>& velocity_hint) {
   const std::size_t m = centroids.size();
   const double gate2 = config_.consistency_gate * config_.consistency_gate;
-  // Candidate pairs within the gate, closest first (ties by index: deterministic).
-  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  // Squared distances to the advanced previous centroids; closest pairs first (the one association
+  // step, greedy policy; ties by index: deterministic).
+  Eigen::MatrixXd d2(static_cast<Eigen::Index>(entries_.size()), static_cast<Eigen::Index>(m));
   for (std::size_t e = 0; e < entries_.size(); ++e) {
     const Entry& en = entries_[e];
     const Eigen::Vector3d predicted = en.centroid + en.velocity * (t - en.time);
-    for (std::size_t c = 0; c < m; ++c) {
-      const double d2 = (centroids[c] - predicted).squaredNorm();
-      if (d2 <= gate2) pairs.emplace_back(d2, e, c);
-    }
+    for (std::size_t c = 0; c < m; ++c)
+      d2(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(c)) =
+          (centroids[c] - predicted).squaredNorm();
   }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<int> match(m, -1);
+  const std::vector<int> match = associate(d2, gate2, AssociationPolicy::Greedy);
   std::vector<bool> used(entries_.size(), false);
-  for (const auto& [d2, e, c] : pairs) {
-    if (used[e] || match[c] >= 0) continue;
-    used[e] = true;
-    match[c] = static_cast<int>(e);
-  }
+  for (int e : match)
+    if (e >= 0) used[static_cast<std::size_t>(e)] = true;
   std::vector<Entry> next;
   next.reserve(m + entries_.size());
   std::vector<bool> consistent(m, true);

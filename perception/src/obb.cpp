@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace dynobs {
@@ -52,6 +53,45 @@ Obb fit_obb(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& 
     const Eigen::Vector3d q = axes.transpose() * (points[i].cast<double>() - c);
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
+  }
+  const Eigen::Vector3d mid = 0.5 * (lo + hi);
+  box.axes = axes;
+  box.center = c + axes * mid;
+  box.size = (hi - lo).cwiseMax(config.min_size);
+  return box;
+}
+
+Obb fit_upright_box(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+                    double floor, const ObbConfig& config) {
+  Obb box;
+  box.size = Eigen::Vector3d::Constant(config.min_size);
+  if (idx.empty()) return box;
+  const Eigen::Vector3d c = centroid(points, idx);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector2d q = points[i].cast<double>().head<2>() - c.head<2>();
+    cov += q * q.transpose();
+  }
+  Eigen::Vector2d major = Eigen::Vector2d::UnitX();
+  if (cov.norm() > 1e-12) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+    if (es.info() == Eigen::Success && es.eigenvectors().col(1).allFinite())
+      major = es.eigenvectors().col(1).normalized();
+  }
+  Eigen::Matrix3d axes;
+  axes.col(0) << major.x(), major.y(), 0.0;
+  axes.col(1) << -major.y(), major.x(), 0.0;
+  axes.col(2) = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int i : idx) {
+    const Eigen::Vector3d q = axes.transpose() * (points[i].cast<double>() - c);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  if (std::isfinite(floor)) {
+    const double below = c.z() + lo.z() - floor;
+    if (below > 0.0 && below <= config.to_ground_max) lo.z() = floor - c.z();
   }
   const Eigen::Vector3d mid = 0.5 * (lo + hi);
   box.axes = axes;

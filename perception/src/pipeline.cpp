@@ -1,13 +1,17 @@
 #include "dynobs/perception/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "dynobs/perception/association.hpp"
 #include "dynobs/perception/dbscan.hpp"
+#include "dynobs/perception/decision.hpp"
 #include "dynobs/perception/obb.hpp"
+#include "dynobs/perception/split.hpp"
 #include "dynobs/perception/voxel_filter.hpp"
 
 namespace dynobs {
@@ -26,20 +30,31 @@ Tracker::Model model_of(Method m) {
   return m == Method::BaselineCentroidKf ? Tracker::Model::CentroidCv : Tracker::Model::RigidBody;
 }
 
+PointLabel point_label_of(ObjectLabel l) {
+  return l == ObjectLabel::Dynamic     ? PointLabel::Dynamic
+         : l == ObjectLabel::Uncertain ? PointLabel::Uncertain
+                                       : PointLabel::Static;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(PipelineConfig config)
     : config_((validate(config), config)),
       accumulator_(config.accumulation),
       ground_(config.ground),
+      local_ground_(config.ground),
       history_(config.motion),
+      free_space_(config.free_space),
       consistency_(config.motion),
-      tracker_(config.tracker, model_of(config.method)) {}
+      tracker_(config.tracker, model_of(config.method),
+               config.method == Method::Dynobs ? &config.decision : nullptr) {}
 
 void Pipeline::reset() {
   accumulator_.reset();
   ground_.reset();
+  local_ground_.reset();
   history_.reset();
+  free_space_.reset();
   consistency_.reset();
   tracker_.reset();
   started_ = false;
@@ -51,7 +66,38 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   Clock::time_point tick = start;
   FrameResult out;
   out.index = scan.index;
-  // ---- input checks
+  const double t = check_input(scan, poses);
+  started_ = true;
+  last_stamp_ = scan.stamp;
+  last_time_ = t;
+  out.time = t;
+  const Pose sensor = poses.at(t);
+
+  accumulate(scan, poses, t, out);  // §2.1, Eq. 1
+  out.timings.accumulate = ms_since(tick);
+  filter_voxels(out);  // §2.2
+  out.timings.voxel = ms_since(tick);
+  segment_ground(out);  // §2.2 (dynobs: local ground model)
+  out.timings.ground = ms_since(tick);
+  cluster(out);  // §3.1, Algorithm 1
+  tracker_.predict(t);
+  if (dynobs() && config_.split.enabled) split_clusters(t, out);  // fused objects apart
+  out.timings.cluster = ms_since(tick);
+  fit_boxes(out);  // §3.3 OBBs, needed before the motion test to find each cluster's track
+  std::vector<int> track_of = associate(t, out);  // the one association step
+  out.timings.obb = ms_since(tick);
+  classify_motion(t, track_of, out);  // §3.2, Algorithm 2 (dynobs: + free-space evidence)
+  decide(t, track_of, out);  // cluster labels: Is_consistent (paper) or evidence (dynobs)
+  remember(t, sensor, poses, out);
+  out.timings.motion = ms_since(tick);
+  track(t, sensor, track_of, out);  // §3.3 Kalman tracks
+  label_points(out);
+  out.timings.track = ms_since(tick);
+  out.timings.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return out;
+}
+
+double Pipeline::check_input(const Scan& scan, const Trajectory& poses) const {
   if (!std::isfinite(scan.stamp)) {
     std::ostringstream msg;
     msg << "Pipeline::process: frame " << scan.index << " has a non-finite stamp";
@@ -93,41 +139,46 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
     }
     throw std::out_of_range(msg.str());
   }
-  started_ = true;
-  last_stamp_ = scan.stamp;
-  last_time_ = t;
-  out.time = t;
-  const Pose sensor = poses.at(t);
+  return t;
+}
 
-  // ---- 1. accumulation (Eq. 1)
-  std::vector<Eigen::Vector3f> acc;
-  std::vector<std::int32_t> acc_label;
+void Pipeline::accumulate(const Scan& scan, const Trajectory& poses, double t, FrameResult& out) {
   out.dropped_points = accumulator_.add(scan, poses, t);
-  accumulator_.cloud(t, acc, acc_label);
-  out.timings.accumulate = ms_since(tick);
+  accumulator_.cloud(t, acc_, acc_label_);
+}
 
-  // ---- 2. voxel-centre filter
-  const std::vector<std::size_t> kept = voxel_center_filter(acc, config_.voxel);
+void Pipeline::filter_voxels(FrameResult& out) {
+  const std::vector<std::size_t> kept = voxel_center_filter(acc_, config_.voxel);
   out.cloud.resize(kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) out.cloud[k] = acc[kept[k]];
-  if (!acc_label.empty()) {
+  for (std::size_t k = 0; k < kept.size(); ++k) out.cloud[k] = acc_[kept[k]];
+  if (!acc_label_.empty()) {
     out.gt_label.resize(kept.size());
-    for (std::size_t k = 0; k < kept.size(); ++k) out.gt_label[k] = acc_label[kept[k]];
+    for (std::size_t k = 0; k < kept.size(); ++k) out.gt_label[k] = acc_label_[kept[k]];
   }
-  const std::size_t m = out.cloud.size();
-  out.timings.voxel = ms_since(tick);
+}
 
-  // ---- 3. ground
+void Pipeline::segment_ground(FrameResult& out) {
   std::vector<std::uint8_t> is_ground;
-  out.ground = ground_.segment(out.cloud, is_ground);
+  if (dynobs() && config_.ground.local && config_.ground.enabled) {
+    const LocalGroundResult g = local_ground_.segment(out.cloud, is_ground);
+    out.ground.found = g.ground_cells > 0;
+    out.ground.inliers = g.inliers;
+  } else {
+    out.ground = ground_.segment(out.cloud, is_ground);
+  }
   out.ground_found = out.ground.found;
-  out.timings.ground = ms_since(tick);
+  out.point_label.assign(out.cloud.size(), PointLabel::Noise);
+  for (std::size_t i = 0; i < out.cloud.size(); ++i) {
+    if (is_ground[i]) out.point_label[i] = PointLabel::Ground;
+  }
+}
 
-  // ---- 4. DBSCAN on the non-ground points
+void Pipeline::cluster(FrameResult& out) {
+  const std::size_t m = out.cloud.size();
   std::vector<int> obstacle;
   obstacle.reserve(m);
   for (std::size_t i = 0; i < m; ++i) {
-    if (!is_ground[i]) obstacle.push_back(static_cast<int>(i));
+    if (out.point_label[i] != PointLabel::Ground) obstacle.push_back(static_cast<int>(i));
   }
   std::vector<Eigen::Vector3f> obstacle_points(obstacle.size());
   for (std::size_t k = 0; k < obstacle.size(); ++k) obstacle_points[k] = out.cloud[obstacle[k]];
@@ -135,98 +186,204 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   merge_fragments(obstacle_points, config_.dbscan, db);
   out.cluster_id.assign(m, -1);
   out.clusters.resize(static_cast<std::size_t>(db.num_clusters));
-  out.point_label.assign(m, PointLabel::Noise);
-  for (std::size_t i = 0; i < m; ++i) {
-    if (is_ground[i]) out.point_label[i] = PointLabel::Ground;
-  }
   for (std::size_t k = 0; k < obstacle.size(); ++k) {
     const int c = db.cluster_id[k];
     if (c < 0) continue;
     out.cluster_id[obstacle[k]] = c;
     out.clusters[c].indices.push_back(obstacle[k]);
   }
-  out.timings.cluster = ms_since(tick);
+}
 
-  // ---- 6a. OBBs (needed to find each cluster's track before the motion test)
-  tracker_.predict(t);
-  for (Cluster& c : out.clusters) {
-    c.box = fit_obb(out.cloud, c.indices, config_.obb);
-    c.centroid = centroid(out.cloud, c.indices);
+void Pipeline::split_clusters(double t, FrameResult& out) {
+  std::vector<std::vector<int>> parts(out.clusters.size());
+  for (std::size_t c = 0; c < out.clusters.size(); ++c) parts[c] = out.clusters[c].indices;
+  if (split_by_boxes(out.cloud, tracker_.last_boxes(t, config_.split.max_age), config_.split,
+                     parts) == 0)
+    return;
+  out.clusters.resize(parts.size());
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    out.clusters[c].indices = std::move(parts[c]);
+    for (int i : out.clusters[c].indices) out.cluster_id[i] = static_cast<int>(c);
   }
-  // Each cluster's nearest predicted track within the gate (occlusion exception, velocity hint).
-  const std::vector<KalmanTrack>& filters = tracker_.filters();
-  std::vector<int> near_track(out.clusters.size(), -1);
-  for (std::size_t c = 0; c < out.clusters.size(); ++c) {
-    double best = config_.tracker.gate;
-    for (std::size_t f = 0; f < filters.size(); ++f) {
-      const double d = (filters[f].p - out.clusters[c].box.center).norm();
-      if (d <= best) {
-        best = d;
-        near_track[c] = static_cast<int>(f);
+}
+
+void Pipeline::fit_boxes(FrameResult& out) {
+  const bool upright = dynobs() && config_.obb.upright;
+  for (Cluster& c : out.clusters) {
+    c.centroid = centroid(out.cloud, c.indices);
+    if (upright) {
+      double floor = std::numeric_limits<double>::quiet_NaN();
+      if (config_.ground.local) {
+        if (!local_ground_.height_at(c.centroid.x(), c.centroid.y(), floor))
+          floor = std::numeric_limits<double>::quiet_NaN();
+      } else if (out.ground.found && std::abs(out.ground.normal.z()) > 1e-6) {
+        const Eigen::Vector3d& n = out.ground.normal;
+        floor = -(n.x() * c.centroid.x() + n.y() * c.centroid.y() + out.ground.d) / n.z();
       }
+      c.box = fit_upright_box(out.cloud, c.indices, floor, config_.obb);
+    } else {
+      c.box = fit_obb(out.cloud, c.indices, config_.obb);
     }
   }
-  out.timings.obb = ms_since(tick);
+}
 
-  // ---- 5. point-motion classification (Algorithm 2) + consistency
+std::vector<int> Pipeline::associate(double /*t*/, const FrameResult& out) {
+  if (dynobs()) {
+    // The tracker's own assignment, used for the occlusion exception, the evidence and the update.
+    std::vector<TrackMeasurement> meas(out.clusters.size());
+    for (std::size_t c = 0; c < out.clusters.size(); ++c) {
+      meas[c].box = out.clusters[c].box;
+      meas[c].centroid = out.clusters[c].centroid;
+    }
+    return tracker_.associate(meas);
+  }
+  // The paper: each cluster's nearest predicted track within the gate (its "tracking cluster" for
+  // the occlusion exception); the tracker associates again after the labels are known.
+  const std::vector<KalmanTrack>& filters = tracker_.filters();
+  Eigen::MatrixXd d(static_cast<Eigen::Index>(filters.size()),
+                    static_cast<Eigen::Index>(out.clusters.size()));
+  for (std::size_t f = 0; f < filters.size(); ++f)
+    for (std::size_t c = 0; c < out.clusters.size(); ++c)
+      d(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)) =
+          (filters[f].p - out.clusters[c].box.center).norm();
+  return nearest_within(d, config_.tracker.gate);
+}
+
+void Pipeline::classify_motion(double t, const std::vector<int>& track_of, FrameResult& out) {
+  const std::size_t m = out.cloud.size();
   const std::shared_ptr<const ReferenceCloud> ref = history_.reference(t);
   out.has_reference = ref != nullptr;
+  out.point_evidence.assign(m, 0);
+  const std::vector<KalmanTrack>& filters = tracker_.filters();
+  const bool use_free = dynobs() && config_.free_space.enabled;
+  const std::vector<const DepthImage*> images =
+      use_free ? free_space_.images(t) : std::vector<const DepthImage*>{};
   std::vector<PointMotion> state(m, PointMotion::Invalid);
-  std::vector<int> raw(out.clusters.size(), -1);
-  std::vector<Eigen::Vector3d> hint(out.clusters.size(), Eigen::Vector3d::Zero());
+  std::vector<std::uint8_t> free_state(use_free ? m : 0, 0);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     Cluster& cl = out.clusters[c];
     Obb own;
     const Obb* own_ptr = nullptr;
-    if (near_track[c] >= 0) {
-      const KalmanTrack& k = filters[near_track[c]];
+    if (track_of[c] >= 0) {
+      const KalmanTrack& k = filters[static_cast<std::size_t>(track_of[c])];
       own = Tracker::box_of(k);
       // Grow the predicted box by the motion over δ so it also holds the object's old position.
       own.size = own.size.cwiseMax(cl.box.size) +
                  Eigen::Vector3d::Constant(2.0 * k.v.norm() * config_.motion.delta);
       own_ptr = &own;
-      hint[c] = k.v;
     }
     if (ref) {
       const ClusterMotion cm = classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr,
                                                 config_.motion, config_.method, state);
       cl.dyn = cm.dyn;
       cl.total = cm.total;
-      // Too few valid points: undecided (not recorded by the consistency check).
-      if (cm.total >= config_.motion.min_valid) raw[c] = cm.dynamic ? 1 : 0;
+    }
+    if (use_free && !images.empty()) {
+      const FreeSpaceCounts fc = FreeSpaceHistory::test(images, out.cloud, cl.indices, free_state);
+      cl.free = fc.free;
+      cl.free_tested = fc.tested;
     }
   }
-  std::vector<Eigen::Vector3d> centroids(out.clusters.size());
-  for (std::size_t c = 0; c < out.clusters.size(); ++c) centroids[c] = out.clusters[c].centroid;
+  for (std::size_t i = 0; i < m; ++i) {
+    std::uint8_t e = 0;
+    if (state[i] != PointMotion::Invalid) e |= kPlaneTested;
+    if (state[i] == PointMotion::Dynamic) e |= kPlaneMoved;
+    if (use_free && free_state[i] >= 1) e |= kFreeTested;
+    if (use_free && free_state[i] == 2) e |= kFreeMoved;
+    out.point_evidence[i] = e;
+  }
+}
+
+void Pipeline::decide(double t, std::vector<int>& track_of, FrameResult& out) {
+  const std::size_t n = out.clusters.size();
+  if (dynobs()) {
+    // Frame score per cluster; the label is the object decision, made in track(). A track is not
+    // associated with a clearly static cluster (its object is elsewhere, e.g. behind it).
+    const DecisionConfig& d = config_.decision;
+    for (std::size_t c = 0; c < n; ++c) {
+      Cluster& cl = out.clusters[c];
+      cl.score = frame_score(cl.dyn, cl.total, cl.free, cl.free_tested,
+                             config_.free_space.enabled, d);
+      cl.evidence = cl.score >= d.spawn_score   ? Evidence::Moving
+                    : cl.score <= -d.spawn_score ? Evidence::Static
+                                                 : Evidence::Unknown;
+      cl.label = cl.evidence == Evidence::Moving ? ObjectLabel::Uncertain : ObjectLabel::Static;
+      if (cl.score <= d.unmatch_score && track_of[c] >= 0 &&
+          tracker_.filters()[static_cast<std::size_t>(track_of[c])].evidence > 0.0)
+        track_of[c] = -1;
+    }
+    return;
+  }
+  // The paper: Algorithm 2 line 8, then Is_consistent over a short window.
+  const std::vector<KalmanTrack>& filters = tracker_.filters();
+  std::vector<int> raw(n, -1);
+  std::vector<Eigen::Vector3d> hint(n, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> centroids(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const Cluster& cl = out.clusters[c];
+    // Too few valid points: undecided (not recorded by the consistency check).
+    if (out.has_reference && cl.total >= config_.motion.min_valid)
+      raw[c] = is_dynamic_cluster(cl.dyn, cl.total, config_.motion) ? 1 : 0;
+    if (track_of[c] >= 0) hint[c] = filters[static_cast<std::size_t>(track_of[c])].v;
+    centroids[c] = cl.centroid;
+  }
   const std::vector<bool> consistent = consistency_.update(t, centroids, raw, hint);
-  for (std::size_t c = 0; c < out.clusters.size(); ++c) {
+  for (std::size_t c = 0; c < n; ++c) {
     Cluster& cl = out.clusters[c];
     if (raw[c] == 1) {
       cl.label = consistent[c] ? ObjectLabel::Dynamic : ObjectLabel::Uncertain;
     } else {
       cl.label = ObjectLabel::Static;
     }
-    const PointLabel pl = cl.label == ObjectLabel::Dynamic     ? PointLabel::Dynamic
-                          : cl.label == ObjectLabel::Uncertain ? PointLabel::Uncertain
-                                                               : PointLabel::Static;
-    for (int i : cl.indices) out.point_label[i] = pl;
   }
-  history_.add(t, sensor, out.cloud);
-  out.timings.motion = ms_since(tick);
+}
 
-  // ---- 7. tracking
+void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track_of,
+                     FrameResult& out) {
   std::vector<TrackMeasurement> meas(out.clusters.size());
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     meas[c].box = out.clusters[c].box;
     meas[c].centroid = out.clusters[c].centroid;
     meas[c].label = out.clusters[c].label;
+    meas[c].evidence = out.clusters[c].evidence;
+    meas[c].score = out.clusters[c].score;
   }
-  const std::vector<int> ids = tracker_.update(t, meas, sensor.p);
+  const std::vector<int> ids = dynobs() ? tracker_.update(t, meas, track_of, sensor.p)
+                                        : tracker_.update(t, meas, sensor.p);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) out.clusters[c].track_id = ids[c];
   out.tracks = tracker_.tracks(t);
-  out.timings.track = ms_since(tick);
-  out.timings.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  return out;
+  if (!dynobs()) return;
+  // Object decisions: a cluster is what its track is reported as.
+  for (Cluster& cl : out.clusters) {
+    cl.label = ObjectLabel::Static;
+    for (const Track& tr : out.tracks) {
+      if (tr.id == cl.track_id) cl.label = tr.label;
+    }
+  }
+}
+
+void Pipeline::label_points(FrameResult& out) {
+  const bool from_objects = !dynobs() || config_.decision.labels_from_objects;
+  for (const Cluster& cl : out.clusters) {
+    PointLabel pl = point_label_of(cl.label);
+    if (!from_objects) {
+      pl = cl.evidence == Evidence::Moving ? PointLabel::Dynamic : PointLabel::Static;
+    }
+    for (int i : cl.indices) out.point_label[i] = pl;
+  }
+}
+
+void Pipeline::remember(double t, const Pose& sensor, const Trajectory& poses,
+                        const FrameResult& out) {
+  history_.add(t, sensor, out.cloud);
+  if (dynobs() && config_.free_space.enabled) {
+    // The frame's rays left from poses over (t - Δt, t]: project from the middle of the window.
+    const double mid =
+        std::clamp(t - 0.5 * config_.accumulation.window, poses.begin(), poses.end());
+    free_space_.add(std::make_shared<const DepthImage>(t, poses.at(mid), acc_,
+                                                       config_.motion.fov_h_deg,
+                                                       config_.motion.fov_v_deg, config_.free_space));
+  }
 }
 
 }  // namespace dynobs

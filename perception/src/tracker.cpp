@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <tuple>
+#include <limits>
 
+#include "dynobs/perception/association.hpp"
+#include "dynobs/perception/decision.hpp"
 #include "dynobs/perception/so3.hpp"
 
 namespace dynobs {
@@ -64,11 +66,25 @@ Eigen::Vector3d corrected_center(const Obb& observed, const Eigen::Vector3d& fil
   return c;
 }
 
-Tracker::Tracker(TrackerConfig config, Model model) : config_(config), model_(model) {}
+Tracker::Tracker(TrackerConfig config, Model model, const DecisionConfig* decisions)
+    : config_(config), model_(model), decide_(decisions != nullptr) {
+  if (decisions) decision_ = *decisions;
+}
 
 void Tracker::reset() {
   filters_.clear();
   next_id_ = 1;
+}
+
+std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
+  std::vector<SplitBox> out;
+  for (const KalmanTrack& k : filters_) {
+    if (k.observed.empty() || t - k.t_last_update > max_age) continue;
+    SplitBox b{k.observed.back().second, k.dynamic || k.evidence > 0.0};
+    b.box.center += k.v * (t - k.t_last_update);
+    out.push_back(b);
+  }
+  return out;
 }
 
 Obb Tracker::box_of(const KalmanTrack& k) {
@@ -115,6 +131,11 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
   k.t_state = k.t_birth = k.t_last_update = k.t_last_moving = t;
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
+  if (decide_) {
+    k.evidence = std::clamp(m.score, decision_.evidence_min, decision_.evidence_max);
+    k.dynamic = k.evidence >= decision_.evidence_on;
+    k.observed.emplace_back(t, m.box);
+  }
   k.first_center = k.p;
   k.P.setZero();
   const double sp = config_.sigma_position, sr = config_.sigma_rotation;
@@ -193,54 +214,109 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   }
   k.label = m.label;
   k.t_last_update = t;
-  if (m.label != ObjectLabel::Static) {
-    k.t_last_moving = t;
-    ++k.hits;
+  if (decide_) {
+    // Kinematic evidence against the oldest observation within the window.
+    k.observed.emplace_back(t, m.box);
+    while (k.observed.size() > 1 && t - k.observed.front().first > decision_.kin_window + 1e-6)
+      k.observed.pop_front();
+    double score = m.score;
+    if (decision_.kin_score > 0.0 &&
+        t - k.observed.front().first >= 0.6 * decision_.kin_window &&
+        rigid_translation(k.observed.front().second, m.box, decision_))
+      score = std::max(score, decision_.kin_score);
+    k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
+    if (m.evidence == Evidence::Moving) {
+      k.t_last_moving = t;
+      ++k.hits;
+    }
+    if (k.evidence >= decision_.evidence_on) k.dynamic = true;
+    if (k.evidence < decision_.evidence_off) k.dynamic = false;
+  } else {
+    if (m.label != ObjectLabel::Static) {
+      k.t_last_moving = t;
+      ++k.hits;
+    }
+    if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   }
-  if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   k.lost = false;
+}
+
+std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measurements) const {
+  const auto rows = static_cast<Eigen::Index>(filters_.size());
+  const auto cols = static_cast<Eigen::Index>(measurements.size());
+  auto centre = [&](const TrackMeasurement& m) {
+    return model_ == Model::CentroidCv ? m.centroid : m.box.center;
+  };
+  if (decide_ && config_.hungarian) {
+    Eigen::MatrixXd d(rows, cols);
+    for (Eigen::Index f = 0; f < rows; ++f)
+      for (Eigen::Index m = 0; m < cols; ++m)
+        d(f, m) = (centre(measurements[static_cast<std::size_t>(m)]) -
+                   filters_[static_cast<std::size_t>(f)].p)
+                      .norm();
+    return dynobs::associate(d, config_.gate, AssociationPolicy::Hungarian);
+  }
+  // Squared centre distances; moving (dynamic/uncertain) boxes are served first, then static
+  // ones, each closest pair first.
+  Eigen::MatrixXd d2(rows, cols);
+  std::vector<int> tier(measurements.size());
+  for (Eigen::Index m = 0; m < cols; ++m) {
+    const TrackMeasurement& mm = measurements[static_cast<std::size_t>(m)];
+    tier[static_cast<std::size_t>(m)] = mm.label == ObjectLabel::Static ? 1 : 0;
+    for (Eigen::Index f = 0; f < rows; ++f)
+      d2(f, m) = (centre(mm) - filters_[static_cast<std::size_t>(f)].p).squaredNorm();
+  }
+  return dynobs::associate(d2, config_.gate * config_.gate, AssociationPolicy::Greedy, tier);
 }
 
 std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,
                                  const Eigen::Vector3d& sensor) {
+  return update(t, measurements, associate(measurements), sensor);
+}
+
+std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,
+                                 const std::vector<int>& filter_of,
+                                 const Eigen::Vector3d& sensor) {
   const std::size_t n = measurements.size();
   std::vector<int> result(n, -1);
-  const double gate2 = config_.gate * config_.gate;
-  // Candidate pairs within the gate; moving (dynamic/uncertain) boxes are served first, then
-  // static ones, each closest pair first.
-  std::vector<std::tuple<int, double, std::size_t, std::size_t>> pairs;
-  for (std::size_t f = 0; f < filters_.size(); ++f) {
-    for (std::size_t m = 0; m < n; ++m) {
-      const Eigen::Vector3d z =
-          model_ == Model::CentroidCv ? measurements[m].centroid : measurements[m].box.center;
-      const double d2 = (z - filters_[f].p).squaredNorm();
-      const int tier = measurements[m].label == ObjectLabel::Static ? 1 : 0;
-      if (d2 <= gate2) pairs.emplace_back(tier, d2, f, m);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
   std::vector<bool> used(filters_.size(), false);
-  for (const auto& [tier, d2, f, m] : pairs) {
-    if (used[f] || result[m] >= 0) continue;
-    used[f] = true;
-    correct(filters_[f], measurements[m], sensor, t);
-    result[m] = filters_[f].id;
+  for (std::size_t m = 0; m < n; ++m) {
+    const int f = m < filter_of.size() ? filter_of[m] : -1;
+    if (f < 0 || used[static_cast<std::size_t>(f)]) continue;
+    used[static_cast<std::size_t>(f)] = true;
+    correct(filters_[static_cast<std::size_t>(f)], measurements[m], sensor, t);
+    result[m] = filters_[static_cast<std::size_t>(f)].id;
   }
   for (std::size_t f = 0; f < filters_.size(); ++f) {
     if (!used[f]) filters_[f].lost = true;
   }
   for (std::size_t m = 0; m < n; ++m) {
-    if (result[m] >= 0 || measurements[m].label == ObjectLabel::Static) continue;
+    if (result[m] >= 0) continue;
+    const bool starts = decide_ ? decision_.track_all || measurements[m].evidence == Evidence::Moving
+                                : measurements[m].label != ObjectLabel::Static;
+    if (!starts) continue;
     filters_.push_back(spawn(measurements[m], t));
     result[m] = filters_.back().id;
   }
+  const double static_life =
+      !decide_ ? config_.t_d
+               : decision_.track_all ? std::numeric_limits<double>::infinity()
+                                     : decision_.static_lifetime;
   filters_.erase(std::remove_if(filters_.begin(), filters_.end(),
                                 [&](const KalmanTrack& k) {
                                   return t - k.t_last_update > config_.t_d ||
-                                         t - k.t_last_moving > config_.t_d;
+                                         t - k.t_last_moving > static_life;
                                 }),
                  filters_.end());
   return result;
+}
+
+ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
+  if (!k.dynamic) return k.evidence > 0.0 ? ObjectLabel::Uncertain : ObjectLabel::Static;
+  // A track that has lived long enough for its velocity to settle and now stands still stopped.
+  if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed)
+    return ObjectLabel::Uncertain;
+  return ObjectLabel::Dynamic;
 }
 
 std::vector<Track> Tracker::tracks(double t) const {
@@ -248,11 +324,14 @@ std::vector<Track> Tracker::tracks(double t) const {
   out.reserve(filters_.size());
   for (const KalmanTrack& k : filters_) {
     if (k.lost && t - k.t_last_update > config_.report_lost) continue;
+    if (decide_ && !k.dynamic && !(k.evidence > 0.0)) continue;  // never showed motion
     Track tr;
     tr.id = k.id;
     tr.label = k.label;
     const bool confirmed = k.hits >= config_.confirm_hits;
-    if (tr.label == ObjectLabel::Dynamic && !confirmed) {
+    if (decide_) {
+      tr.label = decided_label(k, t);
+    } else if (tr.label == ObjectLabel::Dynamic && !confirmed) {
       tr.label = ObjectLabel::Uncertain;  // unconfirmed
     } else if (tr.label != ObjectLabel::Dynamic && confirmed && config_.hold_time > 0.0 &&
                t - k.t_last_dynamic <= config_.hold_time &&

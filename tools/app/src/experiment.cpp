@@ -39,6 +39,8 @@ std::string method_label(const std::string& m) {
     return "dynobs: baseline (a) nearest-point motion, no validity checks (refs [19],[21] style)";
   if (m == "baseline-centroid-kf")
     return "dynobs: baseline (b) centroid constant-velocity KF (ref [28] style)";
+  if (m == "dynobs")
+    return "dynobs: **dynobs method** (paper + free space, object decisions; beyond the paper)";
   return "dynobs: " + m;
 }
 
@@ -67,6 +69,10 @@ MeanStd over_runs(const ExperimentCell& c, F f) {
 
 double dyn_iou(const RunResult& r) {
   return r.report.points ? r.report.points->dynamic_iou : kNa;
+}
+
+double dyn_fraction(const RunResult& r) {
+  return r.report.points ? r.report.points->dynamic_fraction : kNa;
 }
 
 }  // namespace
@@ -149,12 +155,12 @@ std::string experiment_markdown(const ExperimentResult& res) {
     md << "## " << cell.scenario << "\n\n";
     if (!t3) {
       md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | "
-            "MOTP (m) | "
-            "Dynamic-point IoU (%) | Detection latency (s) | Dynamic track reports |\n"
-            "|---|---|---|---|---|---|---|---|---|\n";
+            "MOTP (m) | Dynamic-point IoU (%) | Points labelled dynamic (%) | Detection latency (s) "
+            "| Dynamic track reports |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))
         md << "| " << p.label << " | " << fmt(p.miss, 1) << " | " << fmt(p.fp, 1) << " | "
-           << fmt(p.mismatch, 1) << " | " << fmt(p.mota, 1) << " | n/a | n/a | n/a |\n";
+           << fmt(p.mismatch, 1) << " | " << fmt(p.mota, 1) << " | n/a | n/a | n/a | n/a | n/a |\n";
     } else {
       md << "| Method | Position error (m) | Velocity error (m/s) | Position RMSE (m) | Velocity "
             "RMSE (m/s) | "
@@ -178,7 +184,14 @@ std::string experiment_markdown(const ExperimentResult& res) {
            << " | " << fmt_ms(mota, 100, 1) << " | "
            << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.mot.motp; }), 1, 3)
            << " | " << fmt_ms(over_runs(c, dyn_iou), 100, 1) << " | "
+           << fmt_ms(over_runs(c, dyn_fraction), 100, 2) << " | "
            << fmt_ms(over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }), 1, 2)
+           << " | "
+           << fmt_ms(over_runs(c,
+                               [](const RunResult& r) {
+                                 return static_cast<double>(r.dynamic_track_frames);
+                               }),
+                     1, 0)
            << " |\n";
       } else {
         md << "| " << method_label(c.method) << " | "
@@ -227,7 +240,7 @@ std::string experiment_csv(const ExperimentResult& res) {
         "fp_rate,"
         "mismatch_rate,mota,motp,position_error,velocity_error,position_rmse,velocity_rmse,dynamic_"
         "iou,"
-        "latency,dynamic_track_frames\n";
+        "latency,dynamic_track_frames,dynamic_fraction\n";
   for (const auto& c : res.cells)
     for (const auto& r : c.runs) {
       const auto& m = r.report.mot;
@@ -238,7 +251,8 @@ std::string experiment_csv(const ExperimentResult& res) {
          << "," << fmt(m.mota, 6) << "," << fmt(m.motp, 6) << "," << fmt(e.position.mean, 6) << ","
          << fmt(e.velocity.mean, 6) << "," << fmt(e.position.rmse, 6) << ","
          << fmt(e.velocity.rmse, 6) << "," << fmt(dyn_iou(r), 6) << ","
-         << fmt(r.report.latency.mean, 6) << "," << r.dynamic_track_frames << "\n";
+         << fmt(r.report.latency.mean, 6) << "," << r.dynamic_track_frames << ","
+         << fmt(dyn_fraction(r), 6) << "\n";
     }
   return os.str();
 }
@@ -285,6 +299,7 @@ eval::Json experiment_json(const ExperimentResult& res) {
     add("velocity_error",
         over_runs(c, [](const RunResult& r) { return r.report.motion.overall.velocity.mean; }));
     add("dynamic_iou", over_runs(c, dyn_iou));
+    add("dynamic_fraction", over_runs(c, dyn_fraction));
     add("latency", over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }));
     Json runs = Json::array();
     for (const auto& r : c.runs) runs.push(run_json(r));

@@ -63,6 +63,7 @@ PointMetrics point_metrics_from_counts(long tp, long fp, long fn, long tn) {
   m.static_recall = ratio(tn, tn + fp);
   m.static_iou = ratio(tn, tn + fn + fp);
   m.accuracy = ratio(tp + tn, m.num_points);
+  m.dynamic_fraction = ratio(tp + fp, m.num_points);
   return m;
 }
 

@@ -100,6 +100,7 @@ Json to_json(const EvalReport& r) {
     pj.set("static_precision", Json(p.static_precision));
     pj.set("static_recall", Json(p.static_recall)).set("static_iou", Json(p.static_iou));
     pj.set("accuracy", Json(p.accuracy)).set("num_points", Json(p.num_points));
+    pj.set("dynamic_fraction", Json(p.dynamic_fraction));
     j.set("point_metrics", std::move(pj));
   }
   return j;

@@ -16,6 +16,10 @@ enum class Method {
   BaselineNearestPoint,  ///< point motion = nearest-point distance, no validity checks (refs
                          ///< [19,21])
   BaselineCentroidKf,    ///< constant-velocity KF on the cluster centroid (ref [28])
+  /// Not in the paper: the paper's stages plus free-space evidence, object-level decisions from
+  /// track histories, point labels from those decisions, a local ground model and global
+  /// (Hungarian) association. Each addition is a parameter below marked "dynobs method".
+  Dynobs,
 };
 
 /// §2.1, Eq. 1: accumulation of the last Δt seconds of points in the world frame.
@@ -48,6 +52,14 @@ struct GroundConfig {
   double normal_radius = 0.3;
   double percentile = 0.02;  ///< lowest-height percentile used as the ground height guess
   std::uint32_t seed = 1;    ///< RNG seed (reseeded every frame: deterministic)
+  // ---- dynobs method: a local ground model instead of the paper's single plane (local_ground.hpp).
+  /// Use the local model. Real terrain slopes and steps and a pitched-down sensor sees several
+  /// ground heights at once; one plane then misses part of the ground (which DBSCAN joins to the
+  /// obstacles) or finds none.
+  bool local = true;
+  double local_cell = 1.0;            ///< m: cell edge of the height grid
+  double local_max_slope_deg = 20.0;  ///< steepest slope between neighbouring ground cells
+  double local_max_step = 0.2;        ///< m: plus this height change (kerbs, stairs)
 };
 
 /// §3.1, Algorithm 1: DBSCAN. A neighbourhood N(p) = {q : |q - p| <= ε} includes p itself, so a
@@ -63,6 +75,14 @@ struct DbscanConfig {
   double merge_z_gap = 0.5;      ///< m
   double merge_xy_margin = 0.1;  ///< m
   double merge_max_xy = 1.0;     ///< m: largest x or y extent of a merged cluster
+};
+
+/// dynobs method: clusters shared by tracked objects are split between them (split.hpp).
+struct SplitConfig {
+  bool enabled = true;
+  double margin = 0.15;  ///< m: a track's last observed box, moved to now, grown by this
+  int min_points = 8;    ///< points a box (or the rest) must hold for its own part
+  double max_age = 0.3;  ///< s: boxes of tracks observed longer ago are not used
 };
 
 /// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.
@@ -104,10 +124,88 @@ struct MotionConfig {
   double consistency_gate = 0.6;    ///< m: cluster association across frames (predicted centroid)
 };
 
+/// dynobs method: free-space evidence from several past depth images (free_space.hpp). A cluster
+/// point that lies where an earlier ray passed through to a farther return has moved there.
+struct FreeSpaceConfig {
+  bool enabled = true;
+  double min_age = 0.1;   ///< s: depth images of frames at least this old ...
+  double max_age = 0.5;   ///< ... and at most this old are consulted (0.1-0.5 s: 5 frames)
+  double cell_deg = 0.6;  ///< angular cell of a depth image (deg)
+  double margin = 0.3;    ///< m: a past return must lie this much farther than the point ...
+  double margin_per_m = 0.02;  ///< ... plus this per metre of range
+  int min_points = 3;          ///< cluster evidence: at least this many free points ...
+  double min_fraction = 0.05;  ///< ... and this fraction of its tested points
+};
+
+/// dynobs method: object-level decisions (decision.hpp). Each frame, a cluster's two point tests
+/// are read as a log-likelihood ratio of "moving" against "static": a test with n judged points of
+/// which k passed scores k ln(p_m/p_s) + (n-k) ln((1-p_m)/(1-p_s)). The frame score is the larger of
+/// the two tests' (either test may see the motion: the local plane misses surfaces sliding along
+/// themselves, free space misses objects moving away), divided by `correlation` (points of one
+/// cluster are not independent) and clamped to +-frame_clamp. A track sums its clusters' scores
+/// (clamped to [evidence_min, evidence_max]) and is reported dynamic from evidence_on until the
+/// sum falls below evidence_off.
+struct DecisionConfig {
+  /// Per-point pass rates, measured on seeds 1-5 of the shipped scenarios. Algorithm 2 on static
+  /// clusters: mean 39 / 14 / 6.7 / 2.8 % for < 10 / < 30 / < 100 / >= 100 valid points (sparse
+  /// fragments look as if they moved), so p_static(n) = plane_p_static + plane_p_static_n / n; on
+  /// moving actors 41-87 %. Free space: about 1 in 100,000 static points, 26-52 % of moving points;
+  /// p_static is set 10x above the simulator's to allow for real pose error.
+  double plane_p_static = 0.02;
+  double plane_p_static_n = 3.0;
+  double plane_p_moving = 0.5;
+  double free_p_static = 1e-4;
+  double free_p_moving = 0.2;
+  double correlation = 5.0;  ///< κ: divides a cluster's summed log-likelihood ratio
+  double frame_clamp = 2.0;  ///< most a single frame changes a track's evidence
+  /// ... when only Algorithm 2 saw motion. Its false passes are systematic where the reference's
+  /// local plane spans a corner (the bottom strip of a box face scored 25 of 28 points), so it
+  /// must persist for two frames before an object is reported dynamic.
+  double plane_only_clamp = 1.0;
+  double evidence_on = 1.5;
+  double evidence_off = 0.5;
+  double evidence_min = -2.0;
+  double evidence_max = 4.0;  ///< bounds how long a stopped object stays dynamic
+  double spawn_score = 0.5;   ///< a cluster with this frame score starts a track ...
+  /// ... or every cluster does: every object then has a history before it first shows motion (a
+  /// far walker's weak evidence adds up from its first frame, a static box's spurious frame is
+  /// outweighed by its past). Tracks are deleted only when lost for t_d; tracks that never showed
+  /// motion (evidence <= 0) are not reported.
+  bool track_all = true;
+  /// A track is not associated with a cluster scoring at most this (clearly static): the object it
+  /// follows is elsewhere — a walker gone behind a box must not take the box over.
+  double unmatch_score = -1.5;
+  /// Kinematic evidence: a face sliding along itself far from any background passes neither point
+  /// test, but its box translates rigidly. When a track's observed box moved by at least
+  /// kin_displacement (m) over the last kin_window (s), both of its ends along the motion moved by
+  /// at least half of that, and its length and height changed by at most kin_size_tolerance (m) —
+  /// a static object's box only drifts when its visible part grows or shrinks — the frame scores
+  /// kin_score instead of a negative test score. kin_score = 0 disables it.
+  double kin_window = 0.5;
+  double kin_displacement = 0.3;
+  double kin_size_tolerance = 0.25;
+  double kin_score = 0.5;
+  /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
+  /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
+  double stop_speed = 0.25;
+  double stop_age = 0.5;
+  /// s: a track matched only to clusters without motion evidence for this long is deleted (longer
+  /// than t_d, so an obstacle that stops and walks on keeps its identity).
+  double static_lifetime = 3.0;
+  /// Point labels follow the object decisions: every point of a cluster whose track is reported
+  /// dynamic is dynamic, every other cluster point static (false: each cluster's own frame score).
+  bool labels_from_objects = true;
+};
+
 /// §3.3: oriented bounding boxes.
 struct ObbConfig {
   double min_size =
       0.05;  ///< floor on every edge (m): 1-3 points or collinear points give a sane box
+  /// dynobs method: upright boxes standing on the local ground (fit_upright_box). Pedestrians and
+  /// carts are ground-bound; a box of only the visible top of a walker behind an obstacle had its
+  /// centre 0.6 m too high.
+  bool upright = true;
+  double to_ground_max = 1.5;  ///< m: farthest the lowest point may be above the ground
 };
 
 /// §3.3: Kalman tracking of the OBBs.
@@ -158,6 +256,9 @@ struct TrackerConfig {
   /// segment, or an obstacle fused with a wall) is never reported Dynamic (reported Uncertain).
   /// 0 disables the check.
   double max_object_size = 4.0;
+  /// dynobs method: associate boxes to tracks by a global assignment (Hungarian: the most pairs
+  /// within the gate, then the least total distance) instead of greedy closest-pair-first.
+  bool hungarian = true;
 };
 
 /// Every stage's configuration plus the method switch.
@@ -170,9 +271,13 @@ struct PipelineConfig {
   MotionConfig motion;
   ObbConfig obb;
   TrackerConfig tracker;
+  SplitConfig split;           ///< dynobs method only
+  FreeSpaceConfig free_space;  ///< dynobs method only
+  DecisionConfig decision;     ///< dynobs method only
 };
 
-/// Name used in files and on the command line: "paper", "baseline-nn", "baseline-centroid-kf".
+/// Name used in files and on the command line: "paper", "baseline-nn", "baseline-centroid-kf",
+/// "dynobs".
 const char* to_string(Method method);
 
 /// Sets one parameter by dotted key ("dbscan.eps", "method", ...); throws std::invalid_argument

@@ -18,6 +18,14 @@ namespace dynobs {
 Obb fit_obb(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
             const ObbConfig& config = {});
 
+/// dynobs method: an upright box for ground-bound obstacles. Its yaw is the major axis of the 2-D
+/// PCA of the points' (x, y); axes are (major horizontal, minor horizontal, up); the horizontal
+/// extents are taken in that frame (centre mid-extent) and the vertical one from `floor` (when it
+/// is below the lowest point by at most to_ground_max: a walker whose legs were cut off by a box
+/// or by the ground removal still stands on the ground; NaN = no floor) to the highest point.
+Obb fit_upright_box(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+                    double floor, const ObbConfig& config = {});
+
 /// True if p lies inside `box` grown by `margin` on every side.
 bool contains(const Obb& box, const Eigen::Vector3d& p, double margin = 0.0);
 

@@ -9,7 +9,9 @@
 #include "dynobs/perception/accumulation.hpp"
 #include "dynobs/perception/config.hpp"
 #include "dynobs/perception/consistency.hpp"
+#include "dynobs/perception/free_space.hpp"
 #include "dynobs/perception/ground.hpp"
+#include "dynobs/perception/local_ground.hpp"
 #include "dynobs/perception/motion.hpp"
 #include "dynobs/perception/tracker.hpp"
 #include "dynobs/perception/trajectory.hpp"
@@ -25,7 +27,19 @@ struct Cluster {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   int dyn = 0;        ///< dynamic valid points (Algorithm 2)
   int total = 0;      ///< valid points
+  int free = 0;         ///< dynobs method: points with free-space evidence
+  int free_tested = 0;  ///< dynobs method: points the free-space test could judge
+  Evidence evidence = Evidence::Unknown;  ///< dynobs method: this frame's motion evidence
+  double score = 0.0;  ///< dynobs method: this frame's motion score (decision.hpp)
   int track_id = -1;  ///< track this cluster updated or started (-1: none)
+};
+
+/// Raw per-point output of the motion tests (bits), before any cluster or object decision.
+enum PointEvidence : std::uint8_t {
+  kPlaneTested = 1,  ///< valid for Algorithm 2 (in the FOV and not occluded at t - δ)
+  kPlaneMoved = 2,   ///< Algorithm 2: d / δ' > l_NN
+  kFreeTested = 4,   ///< dynobs method: judged by a past depth image
+  kFreeMoved = 8,    ///< dynobs method: lies in space a past ray saw empty
 };
 
 /// Wall-clock milliseconds per stage (std::chrono::steady_clock).
@@ -42,6 +56,7 @@ struct FrameResult {
   std::vector<PointLabel> point_label;  ///< per cloud point
   std::vector<std::int32_t> gt_label;   ///< Scan::label of each kept point (empty if none)
   std::vector<int> cluster_id;          ///< per cloud point, -1 = none (ground or noise)
+  std::vector<std::uint8_t> point_evidence;  ///< per cloud point, PointEvidence bits
   std::vector<Cluster> clusters;
   std::vector<Track> tracks;  ///< all live tracks, including lost ones
   bool ground_found = false;
@@ -51,7 +66,8 @@ struct FrameResult {
   StageTimings timings;
 };
 
-/// Stateful per-sensor pipeline; feed scans in time order.
+/// Stateful per-sensor pipeline; feed scans in time order. process() runs the paper's steps in the
+/// order of §2-3 around one association step; the dynobs method adds its evidence inside them.
 class Pipeline {
  public:
   /// Validates the configuration (std::invalid_argument naming the field).
@@ -66,12 +82,31 @@ class Pipeline {
   const PipelineConfig& config() const { return config_; }
 
  private:
+  double check_input(const Scan& scan, const Trajectory& poses) const;
+  void accumulate(const Scan& scan, const Trajectory& poses, double t, FrameResult& out);
+  void filter_voxels(FrameResult& out);
+  void segment_ground(FrameResult& out);
+  void cluster(FrameResult& out);
+  void split_clusters(double t, FrameResult& out);
+  void fit_boxes(FrameResult& out);
+  std::vector<int> associate(double t, const FrameResult& out);
+  void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
+  void decide(double t, std::vector<int>& track_of, FrameResult& out);
+  void track(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
+  void label_points(FrameResult& out);
+  void remember(double t, const Pose& sensor, const Trajectory& poses, const FrameResult& out);
+  bool dynobs() const { return config_.method == Method::Dynobs; }
+
   PipelineConfig config_;
   Accumulator accumulator_;
   GroundSegmenter ground_;
+  LocalGround local_ground_;
   MotionHistory history_;
+  FreeSpaceHistory free_space_;
   ConsistencyFilter consistency_;
   Tracker tracker_;
+  std::vector<Eigen::Vector3f> acc_;  // the accumulated cloud of the frame being processed
+  std::vector<std::int32_t> acc_label_;
   bool started_ = false;
   double last_stamp_ = 0.0;
   double last_time_ = 0.0;

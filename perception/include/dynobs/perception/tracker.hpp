@@ -2,18 +2,31 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <utility>
 #include <vector>
 
 #include "dynobs/perception/config.hpp"
+#include "dynobs/perception/split.hpp"
 #include "dynobs/perception/types.hpp"
 
 namespace dynobs {
+
+/// What one frame of a cluster says about its motion (the dynobs method's object decisions).
+enum class Evidence : std::uint8_t {
+  Unknown = 0,  ///< too few points could be tested
+  Static = 1,   ///< tested, and no test showed motion
+  Moving = 2,   ///< Algorithm 2's decision or free-space evidence
+};
 
 /// One observed cluster offered to the tracker.
 struct TrackMeasurement {
   Obb box;                                             ///< OBB of the cluster (fit_obb)
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< used by the centroid baseline
   ObjectLabel label = ObjectLabel::Dynamic;            ///< only Dynamic/Uncertain start tracks
+  Evidence evidence = Evidence::Unknown;  ///< object-decision mode: only Moving starts tracks
+  double score = 0.0;  ///< object-decision mode: the frame's motion score (decision.hpp)
 };
 
 /// Internal state of one filter. The orientation error is a world-frame rotation vector δθ with
@@ -35,25 +48,43 @@ struct KalmanTrack {
   double t_last_dynamic = -1e300;  ///< last time it was matched to a Dynamic cluster
   int hits = 0;  ///< frames matched to a moving cluster (birth counts); confirm_hits -> reported
   Eigen::Vector3d first_center = Eigen::Vector3d::Zero();  ///< centre at birth (velocity init)
+  double evidence = 0.0;  ///< object-decision mode: the motion evidence score
+  bool dynamic = false;   ///< object-decision mode: the decision (hysteresis on the score)
+  std::deque<std::pair<double, Obb>> observed;  ///< object-decision mode: recent observed boxes
 };
 
 /// Multi-object tracker: predict all filters, associate box centres to predicted centres greedily
 /// (closest pair first) within `gate` metres, update matched filters, start filters for unmatched
 /// dynamic/uncertain boxes, mark unmatched filters lost (they keep predicting) and delete filters
 /// lost for more than t_d (or only matched to static clusters for more than t_d).
+///
+/// Object-decision mode (the dynobs method; constructed with a DecisionConfig): association is the
+/// Hungarian assignment when TrackerConfig::hungarian is set; tracks start from boxes with Moving
+/// evidence; each track's evidence score decides its label (DecisionConfig), replacing the
+/// confirmation count and the hold.
 class Tracker {
  public:
   /// Motion model: the paper's rigid body on SO(3), or the constant-velocity centroid baseline.
   enum class Model { RigidBody, CentroidCv };
-  /// Empty tracker.
-  explicit Tracker(TrackerConfig config = {}, Model model = Model::RigidBody);
+  /// Empty tracker; `decisions` (copied; may be null) turns on the object-decision mode.
+  explicit Tracker(TrackerConfig config = {}, Model model = Model::RigidBody,
+                   const DecisionConfig* decisions = nullptr);
   /// Propagates every filter to time t: x_{i+1} = x_i + Δt f(x_i), f = (v, ω, 0, 0)
   /// (p += v Δt, R = Exp(ω Δt) R), P = F P F^T + Q (white acceleration / angular acceleration).
   void predict(double t);
+  /// The association step: per measurement, the index into filters() of its track or -1. Greedy
+  /// on the squared centre distance within `gate`, moving (dynamic/uncertain) boxes first; in
+  /// object-decision mode with `hungarian`, the global assignment on the centre distance.
+  std::vector<int> associate(const std::vector<TrackMeasurement>& measurements) const;
   /// Associates, updates, creates and deletes at time t (after predict(t)); `sensor` is the sensor
   /// position (for the centre correction). Returns the track id per measurement (-1: none).
   std::vector<int> update(double t, const std::vector<TrackMeasurement>& measurements,
                           const Eigen::Vector3d& sensor);
+  /// The same with a given association (`filter_of`, from associate()).
+  std::vector<int> update(double t, const std::vector<TrackMeasurement>& measurements,
+                          const std::vector<int>& filter_of, const Eigen::Vector3d& sensor);
+  /// True in object-decision mode.
+  bool object_decisions() const { return decide_; }
   /// The tracks as reported (types.hpp Track), including lost ones (lost = true) lost for at most
   /// report_lost. A track matched to moving clusters in fewer than confirm_hits frames is reported
   /// Uncertain (unconfirmed). The box centre is p + v * report_lead: the state is fitted to a
@@ -61,6 +92,9 @@ class Tracker {
   std::vector<Track> tracks(double t) const;
   /// The filters (predicted state after predict()).
   const std::vector<KalmanTrack>& filters() const { return filters_; }
+  /// Object-decision mode: the last observed box of every track observed at most max_age ago,
+  /// moved by its velocity to time t (for splitting fused clusters).
+  std::vector<SplitBox> last_boxes(double t, double max_age) const;
   /// Predicted box of a filter (centre p, axes R, filtered size).
   static Obb box_of(const KalmanTrack& k);
   /// Drops every track; ids restart at 1.
@@ -69,8 +103,11 @@ class Tracker {
  private:
   void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t);
   KalmanTrack spawn(const TrackMeasurement& m, double t);
+  ObjectLabel decided_label(const KalmanTrack& k, double t) const;
   TrackerConfig config_;
   Model model_;
+  bool decide_ = false;
+  DecisionConfig decision_;
   std::vector<KalmanTrack> filters_;
   int next_id_ = 1;
 };

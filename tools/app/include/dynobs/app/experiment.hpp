@@ -13,7 +13,7 @@ namespace dynobs::app {
 struct ExperimentOptions {
   std::string name = "table2";  ///< table2 | table3 (selects the published reference rows)
   std::vector<std::string> scenarios;
-  std::vector<std::string> methods = {"paper", "baseline-nn", "baseline-centroid-kf"};
+  std::vector<std::string> methods = {"paper", "baseline-nn", "baseline-centroid-kf", "dynobs"};
   int seeds = 5;
   int first_seed = 1;
   int jobs = 0;                   ///< parallel runs (0: one per core)

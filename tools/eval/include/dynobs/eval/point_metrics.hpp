@@ -22,6 +22,7 @@ struct PointMetrics {
   double dynamic_precision = 0, dynamic_recall = 0, dynamic_iou = 0;
   double static_precision = 0, static_recall = 0, static_iou = 0;
   double accuracy = 0;
+  double dynamic_fraction = 0;  ///< points predicted dynamic / all points (NaN if none)
   long num_points = 0;
 };
 

@@ -1,0 +1,62 @@
+#include "dynobs/perception/decision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dynobs {
+
+double test_llr(int k, int n, double p_static, double p_moving) {
+  if (n <= 0) return 0.0;
+  k = std::clamp(k, 0, n);
+  return k * std::log(p_moving / p_static) +
+         (n - k) * std::log((1.0 - p_moving) / (1.0 - p_static));
+}
+
+double frame_score(int plane_moved, int plane_tested, int free_moved, int free_tested,
+                   bool use_free, const DecisionConfig& config) {
+  const bool plane = plane_tested > 0, free = use_free && free_tested > 0;
+  if (!plane && !free) return 0.0;
+  double plane_llr = -std::numeric_limits<double>::infinity();
+  double free_llr = -std::numeric_limits<double>::infinity();
+  if (plane) {
+    // Sparse clusters pass Algorithm 2 more often by chance; never more often than moving ones.
+    const double p_static = std::min(config.plane_p_static + config.plane_p_static_n / plane_tested,
+                                     config.plane_p_moving);
+    plane_llr = test_llr(plane_moved, plane_tested, p_static, config.plane_p_moving);
+  }
+  if (free) free_llr = test_llr(free_moved, free_tested, config.free_p_static, config.free_p_moving);
+  const double llr = std::max(plane_llr, free_llr) / config.correlation;
+  const double clamp = free_llr > 0.0 ? config.frame_clamp
+                                      : std::min(config.frame_clamp, config.plane_only_clamp);
+  return std::clamp(llr, -config.frame_clamp, clamp);
+}
+
+namespace {
+
+/// [min, max] of the box's corners projected on the unit vector u.
+Eigen::Vector2d extent_along(const Obb& b, const Eigen::Vector3d& u) {
+  const Eigen::Vector3d half = 0.5 * b.size;
+  const double c = u.dot(b.center);
+  double r = 0.0;
+  for (int j = 0; j < 3; ++j) r += std::abs(u.dot(b.axes.col(j))) * half(j);
+  return {c - r, c + r};
+}
+
+}  // namespace
+
+bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config) {
+  Eigen::Vector3d d = now.center - before.center;
+  d.z() = 0.0;
+  const double dist = d.norm();
+  if (!(dist >= config.kin_displacement) || !(dist > 0.0)) return false;
+  const Eigen::Vector3d u = d / dist;
+  const Eigen::Vector2d a = extent_along(before, u), b = extent_along(now, u);
+  if (b(0) - a(0) < 0.5 * dist || b(1) - a(1) < 0.5 * dist) return false;
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector2d za = extent_along(before, up), zb = extent_along(now, up);
+  return std::abs((b(1) - b(0)) - (a(1) - a(0))) <= config.kin_size_tolerance &&
+         std::abs((zb(1) - zb(0)) - (za(1) - za(0))) <= config.kin_size_tolerance;
+}
+
+}  // namespace dynobs

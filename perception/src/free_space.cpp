@@ -1,0 +1,148 @@
+#include "dynobs/perception/free_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dynobs {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kPi = 3.14159265358979323846f;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+/// Frame times jitter by the last point's offset (microseconds): ages are compared with this slack.
+constexpr double kAgeSlack = 0.02;
+
+/// atan(z) for |z| <= 1 (odd minimax polynomial, |error| < 1e-5 rad). Deterministic and cheap; the
+/// same mapping builds and queries an image, so its small warp cancels out.
+float atan_unit(float z) {
+  const float z2 = z * z;
+  return z * (0.99997726f +
+              z2 * (-0.33262347f +
+                    z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f - z2 * 0.01172120f)))));
+}
+
+float fast_atan2(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  if (!(ax > 0.0f) && !(ay > 0.0f)) return 0.0f;
+  float a = ax >= ay ? atan_unit(ay / ax) : 0.5f * kPi - atan_unit(ax / ay);
+  if (x < 0.0f) a = kPi - a;
+  return y < 0.0f ? -a : a;
+}
+
+}  // namespace
+
+DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
+                       double fov_h_deg, double fov_v_deg, const FreeSpaceConfig& config)
+    : time_(time) {
+  rt_ = pose.q.toRotationMatrix().transpose().cast<float>();
+  origin_ = pose.p.cast<float>();
+  const double cell = config.cell_deg * kDeg;
+  inv_cell_ = static_cast<float>(1.0 / cell);
+  // One spare cell on every side, so the rim cells of the field of view have four neighbours.
+  width_ = static_cast<int>(std::ceil(std::min(fov_h_deg, 360.0) * kDeg / cell)) + 2;
+  height_ = static_cast<int>(std::ceil(std::min(fov_v_deg, 180.0) * kDeg / cell)) + 2;
+  az0_ = static_cast<float>(-0.5 * std::min(fov_h_deg, 360.0) * kDeg - cell);
+  el0_ = static_cast<float>(-0.5 * std::min(fov_v_deg, 180.0) * kDeg - cell);
+  margin_ = static_cast<float>(config.margin);
+  margin_per_m_ = static_cast<float>(config.margin_per_m);
+  const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  nearest_.assign(cells, kInf);
+  for (const Eigen::Vector3f& p : points) {
+    float range = 0.0f;
+    const int c = cell_of(rt_ * (p - origin_), range);
+    if (c >= 0) nearest_[c] = std::min(nearest_[c], range);
+  }
+  block_min_.assign(cells, kInf);
+  sides_.assign(cells, 0);
+  for (int y = 1; y + 1 < height_; ++y) {
+    for (int x = 1; x + 1 < width_; ++x) {
+      const int c = y * width_ + x;
+      float m = kInf;
+      std::uint8_t sides = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const float r = nearest_[c + dy * width_ + dx];
+          if (!(r < kInf)) continue;
+          m = std::min(m, r);
+          if (dx < 0) sides |= 1;
+          if (dx > 0) sides |= 2;
+          if (dy < 0) sides |= 4;
+          if (dy > 0) sides |= 8;
+        }
+      }
+      block_min_[c] = m;
+      sides_[c] = sides;
+    }
+  }
+}
+
+int DepthImage::cell_of(const Eigen::Vector3f& s, float& range) const {
+  range = s.norm();
+  if (!(range > 1e-3f)) return -1;
+  const float az = fast_atan2(s.y(), s.x());
+  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y()));
+  const float fx = (az - az0_) * inv_cell_, fy = (el - el0_) * inv_cell_;
+  if (!(fx >= 0.0f && fy >= 0.0f)) return -1;
+  const int x = static_cast<int>(fx), y = static_cast<int>(fy);
+  if (x >= width_ || y >= height_) return -1;
+  return y * width_ + x;
+}
+
+RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
+  float range = 0.0f;
+  const int c = cell_of(rt_ * (p_world - origin_), range);
+  if (c < 0) return RayTest::Unseen;
+  const float margin = margin_ + margin_per_m_ * range;
+  if (nearest_[c] < range - margin) return RayTest::Occluded;
+  if (sides_[c] != 0xF) return RayTest::Unseen;
+  return block_min_[c] > range + margin ? RayTest::Free : RayTest::Seen;
+}
+
+FreeSpaceHistory::FreeSpaceHistory(FreeSpaceConfig config) : config_(config) {}
+
+void FreeSpaceHistory::add(std::shared_ptr<const DepthImage> image) {
+  const double keep_from = image->time() - config_.max_age - kAgeSlack;
+  images_.push_back(std::move(image));
+  while (!images_.empty() && images_.front()->time() < keep_from) images_.pop_front();
+}
+
+std::vector<const DepthImage*> FreeSpaceHistory::images(double t) const {
+  std::vector<const DepthImage*> out;
+  for (const auto& im : images_) {
+    const double age = t - im->time();
+    if (age >= config_.min_age - kAgeSlack && age <= config_.max_age + kAgeSlack)
+      out.push_back(im.get());
+  }
+  return out;
+}
+
+std::vector<std::uint32_t>* g_dbg_fs = nullptr;  // DEBUG
+FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& images,
+                                       const std::vector<Eigen::Vector3f>& points,
+                                       const std::vector<int>& idx,
+                                       std::vector<std::uint8_t>& state) {
+  FreeSpaceCounts counts;
+  for (int i : idx) {
+    bool seen = false, free = false;
+    int k = 0;
+    for (const DepthImage* im : images) {
+      const RayTest r = im->test(points[i]);
+      if (g_dbg_fs) (*g_dbg_fs)[i] |= static_cast<std::uint32_t>(r) << (2 * k);
+      ++k;
+      seen |= r == RayTest::Seen || r == RayTest::Free;
+      free |= r == RayTest::Free;
+    }
+    state[i] = free ? 2 : seen ? 1 : 0;
+    counts.tested += seen;
+    counts.free += free;
+  }
+  return counts;
+}
+
+bool has_free_space_evidence(const FreeSpaceCounts& counts, const FreeSpaceConfig& config) {
+  return counts.free >= config.min_points &&
+         static_cast<double>(counts.free) >= config.min_fraction * counts.tested;
+}
+
+}  // namespace dynobs
