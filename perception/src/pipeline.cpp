@@ -84,7 +84,7 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   if (dynobs() && config_.split.enabled) split_clusters(t, out);  // fused objects apart
   out.timings.cluster = ms_since(tick);
   fit_boxes(out);  // §3.3 OBBs, needed before the motion test to find each cluster's track
-  std::vector<int> track_of = associate(t, out);  // the one association step
+  const std::vector<int> track_of = associate(t, out);  // the one association step
   out.timings.obb = ms_since(tick);
   classify_motion(t, track_of, out);  // §3.2, Algorithm 2 (dynobs: + free-space evidence)
   decide(t, track_of, out);  // cluster labels: Is_consistent (paper) or evidence (dynobs)
@@ -227,7 +227,7 @@ void Pipeline::fit_boxes(FrameResult& out) {
   }
 }
 
-std::vector<int> Pipeline::associate(double /*t*/, const FrameResult& out) {
+std::vector<int> Pipeline::associate(double t, FrameResult& out) {
   if (dynobs()) {
     // The tracker's own assignment, used for the occlusion exception, the evidence and the update.
     std::vector<TrackMeasurement> meas(out.clusters.size());
@@ -235,7 +235,9 @@ std::vector<int> Pipeline::associate(double /*t*/, const FrameResult& out) {
       meas[c].box = out.clusters[c].box;
       meas[c].centroid = out.clusters[c].centroid;
     }
-    return tracker_.associate(meas);
+    std::vector<int> track_of = tracker_.associate(meas);
+    if (config_.split.absorb_margin >= 0.0) absorb_fragments(t, out, track_of);
+    return track_of;
   }
   // The paper: each cluster's nearest predicted track within the gate (its "tracking cluster" for
   // the occlusion exception); the tracker associates again after the labels are known.
@@ -249,6 +251,56 @@ std::vector<int> Pipeline::associate(double /*t*/, const FrameResult& out) {
   return nearest_within(d, config_.tracker.gate);
 }
 
+void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of) {
+  // An unmatched cluster lying inside the box of a moving track that is matched to another cluster
+  // is a fragment of that object (a leg, an arm, a second face): it joins that cluster instead of
+  // starting a track of its own.
+  const std::vector<KalmanTrack>& filters = tracker_.filters();
+  std::vector<int> cluster_of_track(filters.size(), -1);
+  for (std::size_t c = 0; c < track_of.size(); ++c)
+    if (track_of[c] >= 0) cluster_of_track[static_cast<std::size_t>(track_of[c])] = static_cast<int>(c);
+  std::vector<int> into(out.clusters.size(), -1);
+  bool any = false;
+  for (std::size_t c = 0; c < out.clusters.size(); ++c) {
+    if (track_of[c] >= 0) continue;
+    const Cluster& cl = out.clusters[c];
+    for (std::size_t f = 0; f < filters.size(); ++f) {
+      const KalmanTrack& k = filters[f];
+      if (!k.dynamic || cluster_of_track[f] < 0 || k.observed.empty()) continue;
+      Obb box = k.observed.back().second;  // its last observed box, moved to now
+      box.center += k.v * (t - k.t_last_update);
+      int inside = 0;
+      for (int i : cl.indices)
+        inside += contains(box, out.cloud[i].cast<double>(), config_.split.absorb_margin);
+      if (inside >= config_.split.absorb_fraction * static_cast<double>(cl.indices.size())) {
+        into[c] = cluster_of_track[f];
+        any = true;
+        break;
+      }
+    }
+  }
+  if (!any) return;
+  std::vector<Cluster> kept;
+  std::vector<int> kept_track, new_index(out.clusters.size(), -1);
+  for (std::size_t c = 0; c < out.clusters.size(); ++c) {
+    if (into[c] >= 0) continue;
+    new_index[c] = static_cast<int>(kept.size());
+    kept.push_back(std::move(out.clusters[c]));
+    kept_track.push_back(track_of[c]);
+  }
+  for (std::size_t c = 0; c < out.clusters.size(); ++c) {
+    if (into[c] < 0) continue;
+    Cluster& dst = kept[static_cast<std::size_t>(new_index[static_cast<std::size_t>(into[c])])];
+    dst.indices.insert(dst.indices.end(), out.clusters[c].indices.begin(),
+                       out.clusters[c].indices.end());
+  }
+  out.clusters = std::move(kept);
+  track_of = std::move(kept_track);
+  for (std::size_t c = 0; c < out.clusters.size(); ++c)
+    for (int i : out.clusters[c].indices) out.cluster_id[i] = static_cast<int>(c);
+  fit_boxes(out);
+}
+
 void Pipeline::classify_motion(double t, const std::vector<int>& track_of, FrameResult& out) {
   const std::size_t m = out.cloud.size();
   const std::shared_ptr<const ReferenceCloud> ref = history_.reference(t);
@@ -260,6 +312,9 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
       use_free ? free_space_.images(t) : std::vector<const DepthImage*>{};
   std::vector<PointMotion> state(m, PointMotion::Invalid);
   std::vector<std::uint8_t> free_state(use_free ? m : 0, 0);
+  MotionConfig motion = config_.motion;
+  if (dynobs())
+    motion.max_range = std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     Cluster& cl = out.clusters[c];
     Obb own;
@@ -273,8 +328,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
       own_ptr = &own;
     }
     if (ref) {
-      const ClusterMotion cm = classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr,
-                                                config_.motion, config_.method, state);
+      const ClusterMotion cm = classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr, motion,
+                                                config_.method, state);
       cl.dyn = cm.dyn;
       cl.total = cm.total;
     }
@@ -294,23 +349,20 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
   }
 }
 
-void Pipeline::decide(double t, std::vector<int>& track_of, FrameResult& out) {
+void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& out) {
   const std::size_t n = out.clusters.size();
   if (dynobs()) {
-    // Frame score per cluster; the label is the object decision, made in track(). A track is not
-    // associated with a clearly static cluster (its object is elsewhere, e.g. behind it).
+    // Frame score per cluster; the label is the object decision, made in track().
     const DecisionConfig& d = config_.decision;
     for (std::size_t c = 0; c < n; ++c) {
       Cluster& cl = out.clusters[c];
-      cl.score = frame_score(cl.dyn, cl.total, cl.free, cl.free_tested,
-                             config_.free_space.enabled, d);
+      const TestCounts counts{static_cast<int>(cl.indices.size()), cl.total, cl.dyn,
+                              cl.free_tested, cl.free};
+      cl.score = frame_score(counts, config_.free_space.enabled, d);
       cl.evidence = cl.score >= d.spawn_score   ? Evidence::Moving
                     : cl.score <= -d.spawn_score ? Evidence::Static
                                                  : Evidence::Unknown;
       cl.label = cl.evidence == Evidence::Moving ? ObjectLabel::Uncertain : ObjectLabel::Static;
-      if (cl.score <= d.unmatch_score && track_of[c] >= 0 &&
-          tracker_.filters()[static_cast<std::size_t>(track_of[c])].evidence > 0.0)
-        track_of[c] = -1;
     }
     return;
   }

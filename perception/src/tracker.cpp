@@ -80,7 +80,11 @@ std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
   std::vector<SplitBox> out;
   for (const KalmanTrack& k : filters_) {
     if (k.observed.empty() || t - k.t_last_update > max_age) continue;
-    SplitBox b{k.observed.back().second, k.dynamic || k.evidence > 0.0};
+    // Moving: reported dynamic. Static: never showed motion, for long enough to be sure. Tracks in
+    // between do not take part.
+    const bool settled = !k.dynamic && !(k.evidence > 0.0) && t - k.t_birth >= 0.5;
+    if (!k.dynamic && !settled) continue;
+    SplitBox b{k.observed.back().second, k.dynamic};
     b.box.center += k.v * (t - k.t_last_update);
     out.push_back(b);
   }
@@ -132,7 +136,9 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
-    k.evidence = std::clamp(m.score, decision_.evidence_min, decision_.evidence_max);
+    k.evidence = std::clamp(std::max(m.score, -decision_.negative_clamp), decision_.evidence_min,
+                            decision_.evidence_max);
+    k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
     k.observed.emplace_back(t, m.box);
   }
@@ -220,11 +226,15 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     while (k.observed.size() > 1 && t - k.observed.front().first > decision_.kin_window + 1e-6)
       k.observed.pop_front();
     double score = m.score;
-    if (decision_.kin_score > 0.0 &&
-        t - k.observed.front().first >= 0.6 * decision_.kin_window &&
+    const bool window = t - k.observed.front().first >= 0.6 * decision_.kin_window;
+    const Eigen::Vector3d moved = m.box.center - k.observed.front().second.center;
+    const bool stationary = window && moved.head<2>().norm() < 0.5 * decision_.kin_displacement;
+    if (!stationary) score = std::max(score, -decision_.negative_clamp);
+    if (decision_.kin_score > 0.0 && window &&
         rigid_translation(k.observed.front().second, m.box, decision_))
       score = std::max(score, decision_.kin_score);
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
+    k.last_score = score;
     if (m.evidence == Evidence::Moving) {
       k.t_last_moving = t;
       ++k.hits;
@@ -313,8 +323,10 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
 
 ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
   if (!k.dynamic) return k.evidence > 0.0 ? ObjectLabel::Uncertain : ObjectLabel::Static;
-  // A track that has lived long enough for its velocity to settle and now stands still stopped.
-  if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed)
+  // A track that has lived long enough for its velocity to settle and now stands still stopped —
+  // unless its points still show motion (a walker turning round passes through v = 0).
+  if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed &&
+      k.last_score < decision_.evidence_on)
     return ObjectLabel::Uncertain;
   return ObjectLabel::Dynamic;
 }
@@ -323,7 +335,8 @@ std::vector<Track> Tracker::tracks(double t) const {
   std::vector<Track> out;
   out.reserve(filters_.size());
   for (const KalmanTrack& k : filters_) {
-    if (k.lost && t - k.t_last_update > config_.report_lost) continue;
+    const double report_lost = decide_ ? decision_.report_lost : config_.report_lost;
+    if (k.lost && t - k.t_last_update > report_lost) continue;
     if (decide_ && !k.dynamic && !(k.evidence > 0.0)) continue;  // never showed motion
     Track tr;
     tr.id = k.id;

@@ -83,6 +83,11 @@ struct SplitConfig {
   double margin = 0.15;  ///< m: a track's last observed box, moved to now, grown by this
   int min_points = 8;    ///< points a box (or the rest) must hold for its own part
   double max_age = 0.3;  ///< s: boxes of tracks observed longer ago are not used
+  /// The converse: an unmatched cluster with absorb_fraction of its points inside the last box of a
+  /// dynamic track matched to another cluster (grown by absorb_margin, m) is a fragment of that
+  /// object and joins its cluster (a walker's swinging arm, a cuboid's second face). < 0 disables.
+  double absorb_margin = 0.3;
+  double absorb_fraction = 0.8;
 };
 
 /// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.
@@ -157,11 +162,21 @@ struct DecisionConfig {
   double free_p_static = 1e-4;
   double free_p_moving = 0.2;
   double correlation = 5.0;  ///< κ: divides a cluster's summed log-likelihood ratio
-  double frame_clamp = 2.0;  ///< most a single frame changes a track's evidence
-  /// ... when only Algorithm 2 saw motion. Its false passes are systematic where the reference's
-  /// local plane spans a corner (the bottom strip of a box face scored 25 of 28 points), so it
-  /// must persist for two frames before an object is reported dynamic.
+  double frame_clamp = 2.0;  ///< most a single frame raises a track's evidence ...
+  /// ... and lowers it while the track's box moves. The tests' "no motion" is weak evidence then: a
+  /// moving object often shows none (a face sliding along itself passes neither; an object moving
+  /// away passes no free-space test): 12 % of moving clusters with over 100 tested points had no
+  /// free point, against 100 % of static ones, a likelihood ratio of about e^-2, not the e^-20 of
+  /// 100 independent points. A box that stayed within kin_displacement / 2 over kin_window is
+  /// stationary, and its negative scores count in full (down to -frame_clamp).
+  double negative_clamp = 0.5;
+  /// ... when only Algorithm 2 saw motion while the free-space test judged at least
+  /// plane_only_tested of the cluster's points and saw none. Algorithm 2's false passes are
+  /// systematic where the reference's local plane spans a corner (the bottom strip of a box face
+  /// scored 25 of 28 points, the free-space test 0 of 29), so they must persist for two frames; an
+  /// object coming out of occlusion, which no past ray saw, is judged by Algorithm 2 alone at once.
   double plane_only_clamp = 1.0;
+  double plane_only_tested = 0.5;
   double evidence_on = 1.5;
   double evidence_off = 0.5;
   double evidence_min = -2.0;
@@ -172,9 +187,6 @@ struct DecisionConfig {
   /// outweighed by its past). Tracks are deleted only when lost for t_d; tracks that never showed
   /// motion (evidence <= 0) are not reported.
   bool track_all = true;
-  /// A track is not associated with a cluster scoring at most this (clearly static): the object it
-  /// follows is elsewhere — a walker gone behind a box must not take the box over.
-  double unmatch_score = -1.5;
   /// Kinematic evidence: a face sliding along itself far from any background passes neither point
   /// test, but its box translates rigidly. When a track's observed box moved by at least
   /// kin_displacement (m) over the last kin_window (s), both of its ends along the motion moved by
@@ -183,12 +195,22 @@ struct DecisionConfig {
   /// kin_score instead of a negative test score. kin_score = 0 disables it.
   double kin_window = 0.5;
   double kin_displacement = 0.3;
-  double kin_size_tolerance = 0.25;
+  double kin_size_tolerance = 0.4;
   double kin_score = 0.5;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
   double stop_age = 0.5;
+  /// m: Algorithm 2's validity check 1 (in the FOV at t - δ) also needs the point this much inside
+  /// the maximum range then: a wall coming into range is sparse there, and its first returns have
+  /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m). Off
+  /// by default: 1 m removed those false positives but delayed every obstacle coming into range
+  /// (mean latency 0.55 -> 0.97 s, table2_pedestrians MOTA 0.86 -> 0.82, seeds 1-5).
+  double range_margin = 0.0;
+  /// s: lost tracks are reported (predicted) for this long (replaces tracker.report_lost): most
+  /// lost tracks are objects that went behind an occluder, which scoring does not count, and a
+  /// track lost because its cluster split off is wrong at once (0.3 gave 4x the false positives).
+  double report_lost = 0.1;
   /// s: a track matched only to clusters without motion evidence for this long is deleted (longer
   /// than t_d, so an obstacle that stops and walks on keeps its identity).
   double static_lifetime = 3.0;

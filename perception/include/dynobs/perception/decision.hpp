@@ -11,11 +11,22 @@ namespace dynobs {
 /// each passing with probability p_moving on a moving object and p_static on a static one.
 double test_llr(int k, int n, double p_static, double p_moving);
 
+/// One cluster's point-test counts in one frame.
+struct TestCounts {
+  int points = 0;        ///< cluster points
+  int plane_tested = 0;  ///< valid for Algorithm 2
+  int plane_moved = 0;   ///< of those, d / δ' > l_NN
+  int free_tested = 0;   ///< judged by a past depth image
+  int free_moved = 0;    ///< of those, in space a past ray saw empty
+};
+
 /// The frame score of a cluster: max(LLR of Algorithm 2, LLR of the free-space test) / correlation,
-/// clamped to +-frame_clamp (free space only when use_free); 0 when neither test judged a point.
-/// Algorithm 2's static pass rate is plane_p_static + plane_p_static_n / plane_tested.
-double frame_score(int plane_moved, int plane_tested, int free_moved, int free_tested,
-                   bool use_free, const DecisionConfig& config);
+/// clamped to +-frame_clamp (free space only when use_free; the tracker weakens negative scores of
+/// objects whose box moves, see DecisionConfig::negative_clamp); 0 when neither test
+/// judged a point. Algorithm 2's static pass rate is plane_p_static + plane_p_static_n /
+/// plane_tested. When only Algorithm 2 saw motion although the free-space test judged at least
+/// plane_only_tested of the points, the score is clamped to plane_only_clamp.
+double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig& config);
 
 /// Kinematic evidence: `now` is `before` moved rigidly — its centre moved horizontally by at least
 /// kin_displacement, both of its ends along that direction moved by at least half of it, and its

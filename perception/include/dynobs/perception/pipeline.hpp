@@ -89,9 +89,10 @@ class Pipeline {
   void cluster(FrameResult& out);
   void split_clusters(double t, FrameResult& out);
   void fit_boxes(FrameResult& out);
-  std::vector<int> associate(double t, const FrameResult& out);
+  std::vector<int> associate(double t, FrameResult& out);
+  void absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of);
   void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
-  void decide(double t, std::vector<int>& track_of, FrameResult& out);
+  void decide(double t, const std::vector<int>& track_of, FrameResult& out);
   void track(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
   void label_points(FrameResult& out);
   void remember(double t, const Pose& sensor, const Trajectory& poses, const FrameResult& out);

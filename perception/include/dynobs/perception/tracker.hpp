@@ -50,6 +50,7 @@ struct KalmanTrack {
   Eigen::Vector3d first_center = Eigen::Vector3d::Zero();  ///< centre at birth (velocity init)
   double evidence = 0.0;  ///< object-decision mode: the motion evidence score
   bool dynamic = false;   ///< object-decision mode: the decision (hysteresis on the score)
+  double last_score = 0.0;  ///< object-decision mode: the last frame's score
   std::deque<std::pair<double, Obb>> observed;  ///< object-decision mode: recent observed boxes
 };
 
