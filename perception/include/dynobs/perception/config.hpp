@@ -203,10 +203,10 @@ struct DecisionConfig {
   double stop_age = 0.5;
   /// m: Algorithm 2's validity check 1 (in the FOV at t - δ) also needs the point this much inside
   /// the maximum range then: a wall coming into range is sparse there, and its first returns have
-  /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m). Off
-  /// by default: 1 m removed those false positives but delayed every obstacle coming into range
-  /// (mean latency 0.55 -> 0.97 s, table2_pedestrians MOTA 0.86 -> 0.82, seeds 1-5).
-  double range_margin = 0.0;
+  /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m, and
+  /// such walls were every dynamic report of static_only). 0.3 m removed them all; 1 m also delayed
+  /// every obstacle coming into range (mean latency 0.55 -> 0.97 s, seeds 1-5).
+  double range_margin = 0.3;
   /// s: lost tracks are reported (predicted) for this long (replaces tracker.report_lost): most
   /// lost tracks are objects that went behind an occluder, which scoring does not count, and a
   /// track lost because its cluster split off is wrong at once (0.3 gave 4x the false positives).
