@@ -118,6 +118,7 @@ std::vector<Spec> specs(PipelineConfig& c) {
       {"decision.correlation", Kind::Real, &c.decision.correlation, 1e-3, 1e6},
       {"decision.frame_clamp", Kind::Real, &c.decision.frame_clamp, 0.0, 1000.0},
       {"decision.negative_clamp", Kind::Real, &c.decision.negative_clamp, 0.0, 1000.0},
+      {"decision.stationary_speed", Kind::Real, &c.decision.stationary_speed, 0.0, 100.0},
       {"decision.plane_only_clamp", Kind::Real, &c.decision.plane_only_clamp, 0.0, 1000.0},
       {"decision.plane_only_tested", Kind::Real, &c.decision.plane_only_tested, 0.0, 1.0},
       {"decision.evidence_on", Kind::Real, &c.decision.evidence_on, -1000.0, 1000.0},

@@ -33,12 +33,15 @@ float fast_atan2(float y, float x) {
 }  // namespace
 
 DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
-                       double fov_h_deg, double fov_v_deg, const FreeSpaceConfig& config)
+                       double fov_h_deg, double fov_v_deg, double parallax,
+                       const FreeSpaceConfig& config)
     : time_(time) {
+  parallax_ = static_cast<float>(std::max(0.0, parallax));
   rt_ = pose.q.toRotationMatrix().transpose().cast<float>();
   origin_ = pose.p.cast<float>();
   const double cell = config.cell_deg * kDeg;
   inv_cell_ = static_cast<float>(1.0 / cell);
+  cell_rad_ = static_cast<float>(cell);
   // One spare cell on every side, so the rim cells of the field of view have four neighbours.
   width_ = static_cast<int>(std::ceil(std::min(fov_h_deg, 360.0) * kDeg / cell)) + 2;
   height_ = static_cast<int>(std::ceil(std::min(fov_v_deg, 180.0) * kDeg / cell)) + 2;
@@ -53,27 +56,45 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
     const int c = cell_of(rt_ * (p - origin_), range);
     if (c >= 0) nearest_[c] = std::min(nearest_[c], range);
   }
-  block_min_.assign(cells, kInf);
   sides_.assign(cells, 0);
   for (int y = 1; y + 1 < height_; ++y) {
     for (int x = 1; x + 1 < width_; ++x) {
-      const int c = y * width_ + x;
-      float m = kInf;
       std::uint8_t sides = 0;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
-          const float r = nearest_[c + dy * width_ + dx];
-          if (!(r < kInf)) continue;
-          m = std::min(m, r);
+          if (!(nearest_[(y + dy) * width_ + x + dx] < kInf)) continue;
           if (dx < 0) sides |= 1;
           if (dx > 0) sides |= 2;
           if (dy < 0) sides |= 4;
           if (dy > 0) sides |= 8;
         }
       }
-      block_min_[c] = m;
-      sides_[c] = sides;
+      sides_[y * width_ + x] = sides;
     }
+  }
+  // Square-neighbourhood minima, grown one ring at a time, separably (rows, then columns).
+  std::vector<float> row = nearest_;
+  for (int r = 1; r <= kMaxRadius; ++r) {
+    std::vector<float> grown = row;
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        float m = grown[y * width_ + x];
+        if (x - r >= 0) m = std::min(m, nearest_[y * width_ + x - r]);
+        if (x + r < width_) m = std::min(m, nearest_[y * width_ + x + r]);
+        grown[y * width_ + x] = m;
+      }
+    row = grown;  // row[c] = min over x-r..x+r of row y
+    std::vector<float>& block = block_min_[r - 1];
+    block.assign(cells, kInf);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        float m = kInf;
+        for (int dy = -r; dy <= r; ++dy) {
+          const int yy = y + dy;
+          if (yy >= 0 && yy < height_) m = std::min(m, row[yy * width_ + x]);
+        }
+        block[y * width_ + x] = m;
+      }
   }
 }
 
@@ -96,7 +117,11 @@ RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
   const float margin = margin_ + margin_per_m_ * range;
   if (nearest_[c] < range - margin) return RayTest::Occluded;
   if (sides_[c] != 0xF) return RayTest::Unseen;
-  return block_min_[c] > range + margin ? RayTest::Free : RayTest::Seen;
+  // Cells the parallax of the ray origins spans at this range, beyond the 3x3 block.
+  const float extra = std::ceil(parallax_ / (range * cell_rad_));
+  const int r = 1 + static_cast<int>(std::min(extra, static_cast<float>(kMaxRadius)));
+  if (r > kMaxRadius) return RayTest::Unseen;
+  return block_min_[r - 1][c] > range + margin ? RayTest::Free : RayTest::Seen;
 }
 
 FreeSpaceHistory::FreeSpaceHistory(FreeSpaceConfig config) : config_(config) {}

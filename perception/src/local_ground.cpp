@@ -142,7 +142,26 @@ LocalGroundResult LocalGround::segment(const std::vector<Eigen::Vector3f>& point
     }
   }
   // Per ground cell: the least-squares plane of its 3x3 ground neighbourhood's low points.
-  const double min_nz = std::cos(config.max_tilt_deg * kPi / 180.0);
+  const double min_nz = std::cos(config.local_max_slope_deg * kPi / 180.0);
+  auto fit = [&](const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& normal, double& d) {
+    if (pts.size() < 3) return false;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
+    const Eigen::Vector3d lambda = es.eigenvalues();
+    Eigen::Vector3d n = es.eigenvectors().col(0);
+    if (n.z() < 0) n = -n;
+    // Collinear points (a one-cell-wide strip) or a plane steeper than the slope limit: no plane.
+    if (!(lambda(1) > 1e-4 * static_cast<double>(pts.size())) || !n.allFinite() || n.z() < min_nz)
+      return false;
+    normal = n.normalized();
+    d = -normal.dot(mean);
+    return true;
+  };
   for (Cell& c : cells) {
     if (!c.ground) continue;
     ++out.ground_cells;
@@ -155,24 +174,7 @@ LocalGroundResult LocalGround::segment(const std::vector<Eigen::Vector3f>& point
     }
     c.normal = Eigen::Vector3d::UnitZ();
     c.d = -static_cast<double>(c.low.z());
-    if (lowpts.size() >= 3) {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const auto& p : lowpts) mean += p;
-      mean /= static_cast<double>(lowpts.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const auto& p : lowpts) cov += (p - mean) * (p - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(cov);
-      const Eigen::Vector3d lambda = es.eigenvalues();
-      Eigen::Vector3d n = es.eigenvectors().col(0);
-      if (n.z() < 0) n = -n;
-      // Collinear low points (a one-cell-wide strip) or a plane steeper than the tilt limit: keep
-      // the horizontal plane through the cell's own low point.
-      if (lambda(1) > 1e-4 && n.allFinite() && n.z() >= min_nz) {
-        c.normal = n.normalized();
-        c.d = -c.normal.dot(mean);
-      }
-    }
+    fit(lowpts, c.normal, c.d);
     planes_.push_back(Plane{cell_key(c.cx, c.cy), c.cx, c.cy, c.normal, c.d});
     for (int j = c.begin; j < c.end; ++j) {
       const int i = order[static_cast<std::size_t>(j)].second;

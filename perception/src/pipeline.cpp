@@ -313,8 +313,10 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
   std::vector<PointMotion> state(m, PointMotion::Invalid);
   std::vector<std::uint8_t> free_state(use_free ? m : 0, 0);
   MotionConfig motion = config_.motion;
-  if (dynobs())
-    motion.max_range = std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
+  if (dynobs()) {
+    motion.max_range =
+        std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
+  }
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     Cluster& cl = out.clusters[c];
     Obb own;
@@ -432,9 +434,12 @@ void Pipeline::remember(double t, const Pose& sensor, const Trajectory& poses,
     // The frame's rays left from poses over (t - Δt, t]: project from the middle of the window.
     const double mid =
         std::clamp(t - 0.5 * config_.accumulation.window, poses.begin(), poses.end());
-    free_space_.add(std::make_shared<const DepthImage>(t, poses.at(mid), acc_,
-                                                       config_.motion.fov_h_deg,
-                                                       config_.motion.fov_v_deg, config_.free_space));
+    const Pose centre = poses.at(mid);
+    const double t0 = std::clamp(t - config_.accumulation.window, poses.begin(), poses.end());
+    const double parallax = std::max((poses.at(t0).p - centre.p).norm(), (sensor.p - centre.p).norm());
+    free_space_.add(std::make_shared<const DepthImage>(t, centre, acc_, config_.motion.fov_h_deg,
+                                                       config_.motion.fov_v_deg, parallax,
+                                                       config_.free_space));
   }
 }
 

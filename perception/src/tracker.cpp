@@ -226,9 +226,11 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     while (k.observed.size() > 1 && t - k.observed.front().first > decision_.kin_window + 1e-6)
       k.observed.pop_front();
     double score = m.score;
-    const bool window = t - k.observed.front().first >= 0.6 * decision_.kin_window;
+    const double span = t - k.observed.front().first;
+    const bool window = span >= 0.6 * decision_.kin_window;
     const Eigen::Vector3d moved = m.box.center - k.observed.front().second.center;
-    const bool stationary = window && moved.head<2>().norm() < 0.5 * decision_.kin_displacement;
+    const bool stationary =
+        span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     if (decision_.kin_score > 0.0 && window &&
         rigid_translation(k.observed.front().second, m.box, decision_))

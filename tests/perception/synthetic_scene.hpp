@@ -26,11 +26,20 @@ struct Box {
   Eigen::Vector3d center_at(double t) const { return center + velocity * t; }
 };
 
-/// Scene: optional ground z = ground_z plus boxes.
+/// Scene: optional ground plus boxes. The ground is z = ground_z for x <= ground_break_x and
+/// z = ground_z + ground_slope_x * (x - ground_break_x) beyond (a slope starting at the break;
+/// ground_break_x = -inf: one plane of that slope everywhere).
 struct Scene {
   bool ground = true;
   double ground_z = 0.0;
+  double ground_slope_x = 0.0;  ///< dz/dx of the ground beyond the break (0: flat)
+  double ground_break_x = -std::numeric_limits<double>::infinity();
   std::vector<Box> boxes;
+  /// Ground height at x.
+  double ground_at(double x) const {
+    if (!std::isfinite(ground_break_x)) return ground_z + ground_slope_x * x;
+    return x <= ground_break_x ? ground_z : ground_z + ground_slope_x * (x - ground_break_x);
+  }
 };
 
 /// Sensor motion: position p0 + v t, yaw psi0 + yaw_rate t, fixed pitch (rad, positive = nose
@@ -119,11 +128,25 @@ inline Scan cast_frame(const Scene& scene, const SensorPath& path, const ScanCon
     const Eigen::Vector3d o = pose.p, d = pose.q * dir_s;
     double best = std::numeric_limits<double>::infinity();
     std::int32_t label = kGtStatic;
-    if (scene.ground && d.z() < -1e-9) {
-      const double tg = (scene.ground_z - o.z()) / d.z();
-      if (tg > 0) {
-        best = tg;
-        label = kGtGround;
+    if (scene.ground) {
+      // The flat part (x <= break) and the sloped part n.x = c with n = (-slope, 0, 1).
+      const bool sloped = scene.ground_slope_x != 0.0;
+      const double bx = std::isfinite(scene.ground_break_x) ? scene.ground_break_x : 0.0;
+      for (int part = 0; part < (sloped ? 2 : 1); ++part) {
+        const bool slope_part = sloped && part == 1;
+        if (!slope_part && sloped && !std::isfinite(scene.ground_break_x)) continue;
+        const Eigen::Vector3d n(slope_part ? -scene.ground_slope_x : 0.0, 0.0, 1.0);
+        const double c = slope_part ? scene.ground_z - scene.ground_slope_x * bx : scene.ground_z;
+        const double den = n.dot(d);
+        if (!(den < -1e-9)) continue;
+        const double tg = (c - n.dot(o)) / den;
+        const double x = o.x() + tg * d.x();
+        const bool on_part = !sloped || (slope_part ? x >= scene.ground_break_x
+                                                    : x <= scene.ground_break_x);
+        if (tg > 0 && on_part && tg < best) {
+          best = tg;
+          label = kGtGround;
+        }
       }
     }
     for (const Box& b : scene.boxes) {

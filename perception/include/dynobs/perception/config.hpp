@@ -167,9 +167,11 @@ struct DecisionConfig {
   /// moving object often shows none (a face sliding along itself passes neither; an object moving
   /// away passes no free-space test): 12 % of moving clusters with over 100 tested points had no
   /// free point, against 100 % of static ones, a likelihood ratio of about e^-2, not the e^-20 of
-  /// 100 independent points. A box that stayed within kin_displacement / 2 over kin_window is
-  /// stationary, and its negative scores count in full (down to -frame_clamp).
+  /// 100 independent points. A box whose centre moved slower than stationary_speed over the last
+  /// kin_window (at least 0.2 s of it) is stationary, and its negative scores count in full (down
+  /// to -frame_clamp): a pillar passed at 2 m/s, falsely moving in two frames, is dropped at once.
   double negative_clamp = 0.5;
+  double stationary_speed = 0.3;  ///< m/s
   /// ... when only Algorithm 2 saw motion while the free-space test judged at least
   /// plane_only_tested of the cluster's points and saw none. Algorithm 2's false passes are
   /// systematic where the reference's local plane spans a corner (the bottom strip of a box face

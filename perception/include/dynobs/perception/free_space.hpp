@@ -26,14 +26,23 @@ enum class RayTest : std::uint8_t {
 };
 
 /// A past frame's returns as a depth image in the sensor frame of one pose: azimuth/elevation
-/// cells of edge cell_deg over the sensor's field of view, the nearest range per cell, and per
-/// cell the nearest range of its 3x3 neighbourhood and which of its four sides hold returns.
+/// cells of edge cell_deg over the sensor's field of view, the nearest range per cell, per cell
+/// the nearest range of its (2r+1)^2 neighbourhood for r = 1..kMaxRadius, and which of the four
+/// sides of its 3x3 block hold returns.
+///
+/// The frame's rays left from positions up to `parallax` metres from the pose's: a ray that passed
+/// beside a near occluder appears, from the pose, to pass through its edge. The test therefore
+/// widens the neighbourhood whose returns must all lie behind a point to cover that offset at the
+/// point's range (a sensor sliding past a pillar at 2 m/s otherwise "saw through" the pillar's edge).
 class DepthImage {
  public:
+  /// Neighbourhoods up to (2 kMaxRadius + 1)^2 cells; a point needing more is Unseen.
+  static constexpr int kMaxRadius = 4;
   /// Projects the world-frame `points` (every return of the frame, ground included) from `pose`.
-  /// fov_h_deg / fov_v_deg bound the image (the sensor's field of view).
+  /// fov_h_deg / fov_v_deg bound the image (the sensor's field of view); `parallax` (m) bounds the
+  /// distance of the frame's ray origins from pose.p.
   DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
-             double fov_h_deg, double fov_v_deg, const FreeSpaceConfig& config);
+             double fov_h_deg, double fov_v_deg, double parallax, const FreeSpaceConfig& config);
   /// Time of the frame (end of its accumulation window).
   double time() const { return time_; }
   /// The test for a world-frame point p. Free needs returns on all four sides of p's cell (so a
@@ -47,10 +56,10 @@ class DepthImage {
   Eigen::Matrix3f rt_;  // R^T: world -> sensor
   Eigen::Vector3f origin_;
   int width_ = 0, height_ = 0;
-  float az0_ = 0, el0_ = 0, inv_cell_ = 1;
-  float margin_ = 0, margin_per_m_ = 0;
-  std::vector<float> nearest_;      // per cell: nearest range (inf: no return)
-  std::vector<float> block_min_;    // per cell: nearest range in its 3x3 block
+  float az0_ = 0, el0_ = 0, inv_cell_ = 1, cell_rad_ = 1;
+  float margin_ = 0, margin_per_m_ = 0, parallax_ = 0;
+  std::vector<float> nearest_;  // per cell: nearest range (inf: no return)
+  std::vector<float> block_min_[kMaxRadius];  // [r-1] per cell: nearest range in its (2r+1)^2
   std::vector<std::uint8_t> sides_;  // per cell: bit 0 left, 1 right, 2 below, 3 above hold returns
 };
 
