@@ -1,137 +1,112 @@
 #include "dynobs/perception/config.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
+#include <locale>
 #include <sstream>
 #include <stdexcept>
+
+#include "dynobs/util/param_table.hpp"
 
 namespace dynobs {
 namespace {
 
-enum class Kind { Real, Int, Bool, Seed, MethodName };
+using params::ParamTable;
 
-/// One settable parameter: where it lives, its type and its admissible range [lo, hi].
-struct Spec {
-  const char* key;
-  Kind kind;
-  void* field;
-  double lo;
-  double hi;
-};
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::vector<Spec> specs(PipelineConfig& c) {
-  return {
-      {"method", Kind::MethodName, &c.method, 0, 0},
-      {"accumulation.window", Kind::Real, &c.accumulation.window, 1e-3, 10.0},
-      {"accumulation.pose_step", Kind::Real, &c.accumulation.pose_step, 0.0, 0.1},
-      {"voxel.size", Kind::Real, &c.voxel.voxel_size, 1e-3, 10.0},
-      {"ground.enabled", Kind::Bool, &c.ground.enabled, 0, 1},
-      {"ground.height_band", Kind::Real, &c.ground.height_band, 1e-3, 100.0},
-      {"ground.inlier_threshold", Kind::Real, &c.ground.inlier_threshold, 1e-4, 10.0},
-      {"ground.max_iterations", Kind::Int, &c.ground.max_iterations, 1, 100000},
-      {"ground.max_tilt_deg", Kind::Real, &c.ground.max_tilt_deg, 0.0, 90.0},
-      {"ground.min_inliers", Kind::Int, &c.ground.min_inliers, 3, 1e9},
-      {"ground.normal_samples", Kind::Int, &c.ground.normal_samples, 0, 10000},
-      {"ground.normal_radius", Kind::Real, &c.ground.normal_radius, 1e-3, 10.0},
-      {"ground.percentile", Kind::Real, &c.ground.percentile, 0.0, 1.0},
-      {"ground.seed", Kind::Seed, &c.ground.seed, 0, 4294967295.0},
-      {"dbscan.eps", Kind::Real, &c.dbscan.eps, 1e-3, 100.0},
-      {"dbscan.min_pts", Kind::Int, &c.dbscan.min_pts, 1, 1e6},
-      {"dbscan.merge_z_gap", Kind::Real, &c.dbscan.merge_z_gap, -1.0, 100.0},
-      {"dbscan.merge_xy_margin", Kind::Real, &c.dbscan.merge_xy_margin, 0.0, 100.0},
-      {"dbscan.merge_max_xy", Kind::Real, &c.dbscan.merge_max_xy, 0.0, 1000.0},
-      {"motion.delta", Kind::Real, &c.motion.delta, 1e-3, 10.0},
-      {"motion.delta_min_factor", Kind::Real, &c.motion.delta_min_factor, 0.0, 1.0},
-      {"motion.delta_max_factor", Kind::Real, &c.motion.delta_max_factor, 1.0, 100.0},
-      {"motion.l_nn", Kind::Real, &c.motion.l_nn, 0.0, 1000.0},
-      {"motion.l_dyn_abs", Kind::Int, &c.motion.l_dyn_abs, 1, 1e9},
-      {"motion.l_rel_abs", Kind::Real, &c.motion.l_rel_abs, 0.0, 1.0},
-      {"motion.min_dyn", Kind::Int, &c.motion.min_dyn, 1, 1e9},
-      {"motion.min_valid", Kind::Int, &c.motion.min_valid, 1, 1e9},
-      {"motion.k_neighbors", Kind::Int, &c.motion.k_neighbors, 3, 64},
-      {"motion.search_radius", Kind::Real, &c.motion.search_radius, 1e-3, 100.0},
-      {"motion.degenerate_ratio", Kind::Real, &c.motion.degenerate_ratio, 0.0, 1.0},
-      {"motion.check_fov", Kind::Bool, &c.motion.check_fov, 0, 1},
-      {"motion.fov_h_deg", Kind::Real, &c.motion.fov_h_deg, 1.0, 179.0},
-      {"motion.fov_v_deg", Kind::Real, &c.motion.fov_v_deg, 1.0, 179.0},
-      {"motion.fov_margin_deg", Kind::Real, &c.motion.fov_margin_deg, 0.0, 45.0},
-      {"motion.min_range", Kind::Real, &c.motion.min_range, 0.0, 1000.0},
-      {"motion.max_range", Kind::Real, &c.motion.max_range, 0.0, 10000.0},
-      {"motion.check_occlusion", Kind::Bool, &c.motion.check_occlusion, 0, 1},
-      {"motion.occlusion_radius", Kind::Real, &c.motion.occlusion_radius, 1e-5, 1.0},
-      {"motion.occlusion_margin", Kind::Real, &c.motion.occlusion_margin, 0.0, 100.0},
-      {"motion.track_box_margin", Kind::Real, &c.motion.track_box_margin, 0.0, 100.0},
-      {"motion.consistency_window", Kind::Real, &c.motion.consistency_window, 0.0, 100.0},
-      {"motion.consistency_gate", Kind::Real, &c.motion.consistency_gate, 0.0, 100.0},
-      {"obb.min_size", Kind::Real, &c.obb.min_size, 1e-4, 10.0},
-      {"tracker.gate", Kind::Real, &c.tracker.gate, 1e-3, 100.0},
-      {"tracker.t_d", Kind::Real, &c.tracker.t_d, 0.0, 1000.0},
-      {"tracker.sigma_position", Kind::Real, &c.tracker.sigma_position, 1e-4, 100.0},
-      {"tracker.sigma_rotation", Kind::Real, &c.tracker.sigma_rotation, 1e-4, 10.0},
-      {"tracker.accel_noise", Kind::Real, &c.tracker.accel_noise, 1e-6, 1e4},
-      {"tracker.angular_accel_noise", Kind::Real, &c.tracker.angular_accel_noise, 1e-6, 1e4},
-      {"tracker.init_sigma_velocity", Kind::Real, &c.tracker.init_sigma_velocity, 1e-4, 1e3},
-      {"tracker.init_sigma_angular", Kind::Real, &c.tracker.init_sigma_angular, 1e-4, 1e3},
-      {"tracker.max_rotation_innovation", Kind::Real, &c.tracker.max_rotation_innovation, 0.0, 3.2},
-      {"tracker.center_correction", Kind::Bool, &c.tracker.center_correction, 0, 1},
-      {"tracker.size_tolerance", Kind::Real, &c.tracker.size_tolerance, 0.0, 100.0},
-      {"tracker.size_grow_rate", Kind::Real, &c.tracker.size_grow_rate, 0.0, 1.0},
-      {"tracker.size_shrink_rate", Kind::Real, &c.tracker.size_shrink_rate, 0.0, 1.0},
-      {"tracker.confirm_hits", Kind::Int, &c.tracker.confirm_hits, 1, 1000},
-      {"tracker.init_velocity_from_two", Kind::Bool, &c.tracker.init_velocity_from_two, 0, 1},
-      {"tracker.max_vertical_speed", Kind::Real, &c.tracker.max_vertical_speed, -1.0, 100.0},
-      {"tracker.report_lead", Kind::Real, &c.tracker.report_lead, 0.0, 1.0},
-      {"tracker.report_lost", Kind::Real, &c.tracker.report_lost, 0.0, 1000.0},
-      {"tracker.hold_time", Kind::Real, &c.tracker.hold_time, 0.0, 1000.0},
-      {"tracker.hold_min_speed", Kind::Real, &c.tracker.hold_min_speed, 0.0, 100.0},
-      {"tracker.max_object_size", Kind::Real, &c.tracker.max_object_size, 0.0, 1000.0},
-  };
-}
-
-const char* kind_text(Kind kind) {
-  switch (kind) {
-    case Kind::Real:
-      return "a real number";
-    case Kind::Int:
-      return "an integer";
-    case Kind::Bool:
-      return "true|false";
-    case Kind::Seed:
-      return "an unsigned 32-bit integer";
-    case Kind::MethodName:
-      return "paper|baseline-nn|baseline-centroid-kf";
-  }
-  return "?";
-}
-
-[[noreturn]] void bad_value(const Spec& s, const std::string& value) {
-  std::ostringstream msg;
-  msg << "parameter '" << s.key << "': bad value '" << value << "' (expected " << kind_text(s.kind);
-  if (s.kind == Kind::Real || s.kind == Kind::Int) msg << " in [" << s.lo << ", " << s.hi << "]";
-  msg << ")";
-  throw std::invalid_argument(msg.str());
-}
-
-double parse_number(const Spec& s, const std::string& value) {
-  if (value.empty()) bad_value(s, value);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(value.c_str(), &end);
-  if (errno != 0 || end != value.c_str() + value.size() || !std::isfinite(v)) bad_value(s, value);
-  if (v < s.lo || v > s.hi) bad_value(s, value);
-  if ((s.kind == Kind::Int || s.kind == Kind::Seed) && v != std::floor(v)) bad_value(s, value);
-  return v;
-}
-
+/// Reals are listed with 10 significant digits.
 std::string format_real(double v) {
   std::ostringstream out;
+  out.imbue(std::locale::classic());
   out.precision(10);
   out << v;
   return out.str();
+}
+
+/// A real parameter in [lo, hi].
+void real(ParamTable& t, const char* key, double& field, double lo, double hi) {
+  const params::Range r{lo, hi};
+  t.real(key, field, r, "a real number in " + r.text());
+}
+
+/// An integer parameter in [lo, hi].
+void integer(ParamTable& t, const char* key, int& field, double lo, double hi) {
+  const params::Range r{lo, hi};
+  t.integer(key, field, r, "an integer in " + r.text());
+}
+
+/// Every parameter of `c`, bound to its field: key, type and admissible range [lo, hi].
+ParamTable table(PipelineConfig& c) {
+  params::Wording wording;
+  wording.real = format_real;
+  ParamTable t(wording);
+  t.choice("method", c.method,
+           {{to_string(Method::Paper), Method::Paper},
+            {to_string(Method::BaselineNearestPoint), Method::BaselineNearestPoint},
+            {to_string(Method::BaselineCentroidKf), Method::BaselineCentroidKf}},
+           "paper|baseline-nn|baseline-centroid-kf");
+  real(t, "accumulation.window", c.accumulation.window, 1e-3, 10.0);
+  real(t, "accumulation.pose_step", c.accumulation.pose_step, 0.0, 0.1);
+  real(t, "voxel.size", c.voxel.voxel_size, 1e-3, 10.0);
+  t.boolean("ground.enabled", c.ground.enabled);
+  real(t, "ground.height_band", c.ground.height_band, 1e-3, 100.0);
+  real(t, "ground.inlier_threshold", c.ground.inlier_threshold, 1e-4, 10.0);
+  integer(t, "ground.max_iterations", c.ground.max_iterations, 1, 100000);
+  real(t, "ground.max_tilt_deg", c.ground.max_tilt_deg, 0.0, 90.0);
+  integer(t, "ground.min_inliers", c.ground.min_inliers, 3, 1e9);
+  integer(t, "ground.normal_samples", c.ground.normal_samples, 0, 10000);
+  real(t, "ground.normal_radius", c.ground.normal_radius, 1e-3, 10.0);
+  real(t, "ground.percentile", c.ground.percentile, 0.0, 1.0);
+  t.integer("ground.seed", c.ground.seed, params::Range{0, 4294967295.0},
+            "an unsigned 32-bit integer");
+  real(t, "dbscan.eps", c.dbscan.eps, 1e-3, 100.0);
+  integer(t, "dbscan.min_pts", c.dbscan.min_pts, 1, 1e6);
+  real(t, "dbscan.merge_z_gap", c.dbscan.merge_z_gap, -1.0, 100.0);
+  real(t, "dbscan.merge_xy_margin", c.dbscan.merge_xy_margin, 0.0, 100.0);
+  real(t, "dbscan.merge_max_xy", c.dbscan.merge_max_xy, 0.0, 1000.0);
+  real(t, "motion.delta", c.motion.delta, 1e-3, 10.0);
+  real(t, "motion.delta_min_factor", c.motion.delta_min_factor, 0.0, 1.0);
+  real(t, "motion.delta_max_factor", c.motion.delta_max_factor, 1.0, 100.0);
+  real(t, "motion.l_nn", c.motion.l_nn, 0.0, 1000.0);
+  integer(t, "motion.l_dyn_abs", c.motion.l_dyn_abs, 1, 1e9);
+  real(t, "motion.l_rel_abs", c.motion.l_rel_abs, 0.0, 1.0);
+  integer(t, "motion.min_dyn", c.motion.min_dyn, 1, 1e9);
+  integer(t, "motion.min_valid", c.motion.min_valid, 1, 1e9);
+  integer(t, "motion.k_neighbors", c.motion.k_neighbors, 3, 64);
+  real(t, "motion.search_radius", c.motion.search_radius, 1e-3, 100.0);
+  real(t, "motion.degenerate_ratio", c.motion.degenerate_ratio, 0.0, 1.0);
+  t.boolean("motion.check_fov", c.motion.check_fov);
+  real(t, "motion.fov_h_deg", c.motion.fov_h_deg, 1.0, 179.0);
+  real(t, "motion.fov_v_deg", c.motion.fov_v_deg, 1.0, 179.0);
+  real(t, "motion.fov_margin_deg", c.motion.fov_margin_deg, 0.0, 45.0);
+  real(t, "motion.min_range", c.motion.min_range, 0.0, 1000.0);
+  real(t, "motion.max_range", c.motion.max_range, 0.0, 10000.0);
+  t.boolean("motion.check_occlusion", c.motion.check_occlusion);
+  real(t, "motion.occlusion_radius", c.motion.occlusion_radius, 1e-5, 1.0);
+  real(t, "motion.occlusion_margin", c.motion.occlusion_margin, 0.0, 100.0);
+  real(t, "motion.track_box_margin", c.motion.track_box_margin, 0.0, 100.0);
+  real(t, "motion.consistency_window", c.motion.consistency_window, 0.0, 100.0);
+  real(t, "motion.consistency_gate", c.motion.consistency_gate, 0.0, 100.0);
+  real(t, "obb.min_size", c.obb.min_size, 1e-4, 10.0);
+  real(t, "tracker.gate", c.tracker.gate, 1e-3, 100.0);
+  real(t, "tracker.t_d", c.tracker.t_d, 0.0, 1000.0);
+  real(t, "tracker.sigma_position", c.tracker.sigma_position, 1e-4, 100.0);
+  real(t, "tracker.sigma_rotation", c.tracker.sigma_rotation, 1e-4, 10.0);
+  real(t, "tracker.accel_noise", c.tracker.accel_noise, 1e-6, 1e4);
+  real(t, "tracker.angular_accel_noise", c.tracker.angular_accel_noise, 1e-6, 1e4);
+  real(t, "tracker.init_sigma_velocity", c.tracker.init_sigma_velocity, 1e-4, 1e3);
+  real(t, "tracker.init_sigma_angular", c.tracker.init_sigma_angular, 1e-4, 1e3);
+  real(t, "tracker.max_rotation_innovation", c.tracker.max_rotation_innovation, 0.0, 3.2);
+  t.boolean("tracker.center_correction", c.tracker.center_correction);
+  real(t, "tracker.size_tolerance", c.tracker.size_tolerance, 0.0, 100.0);
+  real(t, "tracker.size_grow_rate", c.tracker.size_grow_rate, 0.0, 1.0);
+  real(t, "tracker.size_shrink_rate", c.tracker.size_shrink_rate, 0.0, 1.0);
+  integer(t, "tracker.confirm_hits", c.tracker.confirm_hits, 1, 1000);
+  t.boolean("tracker.init_velocity_from_two", c.tracker.init_velocity_from_two);
+  real(t, "tracker.max_vertical_speed", c.tracker.max_vertical_speed, -1.0, 100.0);
+  real(t, "tracker.report_lead", c.tracker.report_lead, 0.0, 1.0);
+  real(t, "tracker.report_lost", c.tracker.report_lost, 0.0, 1000.0);
+  real(t, "tracker.hold_time", c.tracker.hold_time, 0.0, 1000.0);
+  real(t, "tracker.hold_min_speed", c.tracker.hold_min_speed, 0.0, 100.0);
+  real(t, "tracker.max_object_size", c.tracker.max_object_size, 0.0, 1000.0);
+  return t;
 }
 
 }  // namespace
@@ -149,92 +124,23 @@ const char* to_string(Method method) {
 }
 
 void set_param(PipelineConfig& config, const std::string& key, const std::string& value) {
-  for (const Spec& s : specs(config)) {
-    if (key != s.key) continue;
-    switch (s.kind) {
-      case Kind::Real:
-        *static_cast<double*>(s.field) = parse_number(s, value);
-        return;
-      case Kind::Int:
-        *static_cast<int*>(s.field) = static_cast<int>(parse_number(s, value));
-        return;
-      case Kind::Seed:
-        *static_cast<std::uint32_t*>(s.field) = static_cast<std::uint32_t>(parse_number(s, value));
-        return;
-      case Kind::Bool:
-        if (value == "true" || value == "1") {
-          *static_cast<bool*>(s.field) = true;
-        } else if (value == "false" || value == "0") {
-          *static_cast<bool*>(s.field) = false;
-        } else {
-          bad_value(s, value);
-        }
-        return;
-      case Kind::MethodName:
-        for (Method m : {Method::Paper, Method::BaselineNearestPoint, Method::BaselineCentroidKf}) {
-          if (value == to_string(m)) {
-            *static_cast<Method*>(s.field) = m;
-            return;
-          }
-        }
-        bad_value(s, value);
-    }
-  }
-  std::ostringstream msg;
-  msg << "unknown parameter '" << key << "' (expected one of:";
-  PipelineConfig scratch;
-  for (const Spec& s : specs(scratch)) msg << " " << s.key;
-  msg << ")";
-  throw std::invalid_argument(msg.str());
+  table(config).set(key, value);
 }
 
 std::vector<std::pair<std::string, std::string>> list_params(const PipelineConfig& config) {
   PipelineConfig copy = config;
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const Spec& s : specs(copy)) {
-    std::string v;
-    switch (s.kind) {
-      case Kind::Real:
-        v = format_real(*static_cast<double*>(s.field));
-        break;
-      case Kind::Int:
-        v = std::to_string(*static_cast<int*>(s.field));
-        break;
-      case Kind::Seed:
-        v = std::to_string(*static_cast<std::uint32_t*>(s.field));
-        break;
-      case Kind::Bool:
-        v = *static_cast<bool*>(s.field) ? "true" : "false";
-        break;
-      case Kind::MethodName:
-        v = to_string(*static_cast<Method*>(s.field));
-        break;
-    }
-    out.emplace_back(s.key, v);
-  }
-  return out;
+  return table(copy).values();
 }
 
 void validate(const PipelineConfig& config) {
   PipelineConfig copy = config;
-  for (const Spec& s : specs(copy)) {
-    double v = 0.0;
-    switch (s.kind) {
-      case Kind::Real:
-        v = *static_cast<double*>(s.field);
-        break;
-      case Kind::Int:
-        v = *static_cast<int*>(s.field);
-        break;
-      default:
-        continue;
-    }
-    if (!(v >= s.lo && v <= s.hi)) {
-      std::ostringstream msg;
-      msg << "PipelineConfig: field '" << s.key << "' = " << v << " is out of range (expected "
-          << kind_text(s.kind) << " in [" << s.lo << ", " << s.hi << "])";
-      throw std::invalid_argument(msg.str());
-    }
+  const ParamTable t = table(copy);
+  if (const params::Param* p = t.first_out_of_range()) {
+    std::ostringstream msg;
+    msg.imbue(std::locale::classic());
+    msg << "PipelineConfig: field '" << p->key << "' = " << p->number()
+        << " is out of range (expected " << p->expected << ")";
+    throw std::invalid_argument(msg.str());
   }
   if (config.motion.max_range <= config.motion.min_range) {
     throw std::invalid_argument(
