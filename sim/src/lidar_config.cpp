@@ -1,37 +1,12 @@
 #include "dynobs/sim/lidar_config.hpp"
 
-#include <cmath>
-#include <functional>
-#include <locale>
-#include <map>
-#include <sstream>
 #include <stdexcept>
+
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::sim {
 
 namespace {
-
-[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& what) {
-  throw std::invalid_argument("lidar parameter '" + key + "' = '" + value + "': expected " + what);
-}
-
-double parse_double(const std::string& key, const std::string& value) {
-  std::istringstream is(value);
-  is.imbue(std::locale::classic());
-  double v = 0.0;
-  is >> v;
-  if (value.empty() || is.fail() || !is.eof() || !std::isfinite(v)) fail(key, value, "a number");
-  return v;
-}
-
-long parse_int(const std::string& key, const std::string& value) {
-  std::istringstream is(value);
-  is.imbue(std::locale::classic());
-  long v = 0;
-  is >> v;
-  if (value.empty() || is.fail() || !is.eof()) fail(key, value, "an integer");
-  return v;
-}
 
 std::string list(const std::vector<std::string>& names) {
   std::string s;
@@ -39,68 +14,40 @@ std::string list(const std::vector<std::string>& names) {
   return s;
 }
 
-using Setter = std::function<void(LidarConfig&, const std::string&, const std::string&)>;
-
-/// A setter for a double field that must satisfy lo < v (or lo <= v) and v <= hi.
-Setter real(double LidarConfig::*field, double lo, bool lo_open, double hi, const char* what) {
-  return [=](LidarConfig& c, const std::string& key, const std::string& value) {
-    const double v = parse_double(key, value);
-    if ((lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi)) fail(key, value, what);
-    c.*field = v;
+/// How sensor parameters word a refusal: "lidar parameter 'KEY' = 'VALUE': expected WHAT".
+params::Wording wording() {
+  params::Wording w;
+  w.bad_value = [](const std::string& key, const std::string& value, const std::string& what) {
+    return "lidar parameter '" + key + "' = '" + value + "': expected " + what;
   };
+  w.unknown_key = [](const std::string& key, const std::vector<std::string>& keys) {
+    return "unknown lidar parameter '" + key + "': expected one of: " + list(keys);
+  };
+  w.not_a_number = "a number";
+  w.not_an_integer = "an integer";
+  return w;
 }
 
-Setter integer(int LidarConfig::*field, long lo, long hi, const char* what) {
-  return [=](LidarConfig& c, const std::string& key, const std::string& value) {
-    const long v = parse_int(key, value);
-    if (v < lo || v > hi) fail(key, value, what);
-    c.*field = static_cast<int>(v);
+/// A range field whose limit depends on the other range field: min_range < max_range.
+params::Param range_limit(const char* key, double& field, const double& other, bool is_min) {
+  params::Param p;
+  p.key = key;
+  p.expected = is_min ? "a range >= 0 m" : "a range in (0, 10000] m";
+  p.numeric = true;
+  p.range = is_min ? params::Range{0.0} : params::Range{0.0, 1e4, true};
+  p.parse = [&field, &other, is_min, range = p.range, want = p.expected](std::string_view s) {
+    const auto v = text::to_double(s);
+    if (!v) return std::string("a number");
+    if (!range.contains(*v)) return want;
+    if (is_min ? !(*v < other) : !(*v > other))
+      return std::string(is_min ? "a range below max_range (" : "a range above min_range (") +
+             std::to_string(other) + " m)";
+    field = *v;
+    return std::string();
   };
-}
-
-const std::vector<std::pair<std::string, Setter>>& setters() {
-  static const std::vector<std::pair<std::string, Setter>> s = {
-      {"points_per_frame",
-       integer(&LidarConfig::points_per_frame, 1, 10000000, "an integer in [1, 10000000]")},
-      {"frame_period", real(&LidarConfig::frame_period, 0.0, true, 10.0, "a period in (0, 10] s")},
-      {"min_range",
-       [](LidarConfig& c, const std::string& k, const std::string& v) {
-         const double x = parse_double(k, v);
-         if (!(x >= 0.0)) fail(k, v, "a range >= 0 m");
-         if (!(x < c.max_range))
-           fail(k, v, "a range below max_range (" + std::to_string(c.max_range) + " m)");
-         c.min_range = x;
-       }},
-      {"max_range",
-       [](LidarConfig& c, const std::string& k, const std::string& v) {
-         const double x = parse_double(k, v);
-         if (!(x > 0.0) || !(x <= 1e4)) fail(k, v, "a range in (0, 10000] m");
-         if (!(x > c.min_range))
-           fail(k, v, "a range above min_range (" + std::to_string(c.min_range) + " m)");
-         c.max_range = x;
-       }},
-      {"range_resolution",
-       real(&LidarConfig::range_resolution, 0.0, false, 1.0, "a step in [0, 1] m (0: none)")},
-      {"range_noise_sigma",
-       real(&LidarConfig::range_noise_sigma, 0.0, false, 10.0, "a sigma in [0, 10] m")},
-      {"angle_noise_sigma_deg",
-       real(&LidarConfig::angle_noise_sigma_deg, 0.0, false, 10.0, "a sigma in [0, 10] deg")},
-      {"fov_h_deg", real(&LidarConfig::fov_h_deg, 0.0, true, 179.0, "an angle in (0, 179] deg")},
-      {"fov_v_deg", real(&LidarConfig::fov_v_deg, 0.0, true, 179.0, "an angle in (0, 179] deg")},
-      {"lines", integer(&LidarConfig::lines, 1, 255, "an integer in [1, 255]")},
-      {"line_spacing_deg",
-       real(&LidarConfig::line_spacing_deg, 0.0, false, 10.0, "an angle in [0, 10] deg")},
-      {"line_time_offset",
-       real(&LidarConfig::line_time_offset, -100.0, false, 100.0, "a time in [-100, 100] s")},
-      {"omega1_rpm",
-       real(&LidarConfig::omega1_rpm, -1e6, false, 1e6, "a speed in [-1e6, 1e6] rpm")},
-      {"omega2_rpm",
-       real(&LidarConfig::omega2_rpm, -1e6, false, 1e6, "a speed in [-1e6, 1e6] rpm")},
-      {"pattern_csv",
-       [](LidarConfig& c, const std::string&, const std::string& v) { c.pattern_csv = v; }},
-      {"threads", integer(&LidarConfig::threads, 1, 256, "an integer in [1, 256]")},
-  };
-  return s;
+  p.show = [&field] { return params::shortest(field); };
+  p.number = [&field] { return field; };
+  return p;
 }
 
 }  // namespace
@@ -121,24 +68,40 @@ std::vector<std::string> lidar_preset_names() {
   return {"avia", "paper"};
 }
 
+params::ParamTable lidar_params(LidarConfig& c) {
+  using params::Range;
+  params::ParamTable t(wording());
+  t.integer("points_per_frame", c.points_per_frame, Range{1, 10000000},
+            "an integer in [1, 10000000]");
+  t.real("frame_period", c.frame_period, Range{0.0, 10.0, true}, "a period in (0, 10] s");
+  t.add(range_limit("min_range", c.min_range, c.max_range, true));
+  t.add(range_limit("max_range", c.max_range, c.min_range, false));
+  t.real("range_resolution", c.range_resolution, Range{0.0, 1.0}, "a step in [0, 1] m (0: none)");
+  t.real("range_noise_sigma", c.range_noise_sigma, Range{0.0, 10.0}, "a sigma in [0, 10] m");
+  t.real("angle_noise_sigma_deg", c.angle_noise_sigma_deg, Range{0.0, 10.0},
+         "a sigma in [0, 10] deg");
+  t.real("fov_h_deg", c.fov_h_deg, Range{0.0, 179.0, true}, "an angle in (0, 179] deg");
+  t.real("fov_v_deg", c.fov_v_deg, Range{0.0, 179.0, true}, "an angle in (0, 179] deg");
+  t.integer("lines", c.lines, Range{1, 255}, "an integer in [1, 255]");
+  t.real("line_spacing_deg", c.line_spacing_deg, Range{0.0, 10.0}, "an angle in [0, 10] deg");
+  t.real("line_time_offset", c.line_time_offset, Range{-100.0, 100.0}, "a time in [-100, 100] s");
+  t.real("omega1_rpm", c.omega1_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
+  t.real("omega2_rpm", c.omega2_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
+  t.text("pattern_csv", c.pattern_csv, "a file name");
+  t.integer("threads", c.threads, Range{1, 256}, "an integer in [1, 256]");
+  return t;
+}
+
 std::vector<std::string> lidar_param_keys() {
-  std::vector<std::string> keys;
-  for (const auto& [k, s] : setters()) keys.push_back(k);
-  return keys;
+  LidarConfig c;
+  return lidar_params(c).keys();
 }
 
 void set_lidar_param(LidarConfig& config, const std::string& key, const std::string& value) {
-  for (const auto& [k, setter] : setters()) {
-    if (k == key) {
-      LidarConfig c = config;  // a failed override leaves `config` unchanged
-      setter(c, key, value);
-      validate(c);
-      config = c;
-      return;
-    }
-  }
-  throw std::invalid_argument("unknown lidar parameter '" + key +
-                              "': expected one of: " + list(lidar_param_keys()));
+  LidarConfig c = config;  // a failed override leaves `config` unchanged
+  lidar_params(c).set(key, value);
+  validate(c);
+  config = c;
 }
 
 void validate(const LidarConfig& c) {

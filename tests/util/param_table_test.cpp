@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <locale>
 
 namespace {
 
@@ -128,6 +129,19 @@ TEST(ParamTable, ValuesRoundTripExactly) {
   for (const auto& [k, v] : listed) t.set(k, v);
   EXPECT_EQ(d.gain, c.gain);
   EXPECT_EQ(table(d).values(), listed);
+}
+
+TEST(ParamTable, TextsIgnoreTheGlobalLocale) {
+  struct Comma : std::numpunct<char> {
+    char do_decimal_point() const override { return ','; }
+  };
+  const std::locale saved = std::locale::global(std::locale(std::locale::classic(), new Comma));
+  Config c;
+  table(c).set("gain", "0.75");
+  const std::string range = Range{0.5, 1.5}.text();
+  std::locale::global(saved);
+  EXPECT_EQ(c.gain, 0.75);
+  EXPECT_EQ(range, "[0.5, 1.5]");
 }
 
 TEST(ParamTable, FindsTheFirstValueOutsideItsRange) {

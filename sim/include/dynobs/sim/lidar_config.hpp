@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/util/param_table.hpp"
+
 namespace dynobs::sim {
 
 /// Every parameter of the LiDAR model, with the `avia` preset's values as defaults.
@@ -38,6 +40,9 @@ LidarConfig lidar_preset(const std::string& name);
 
 /// Names accepted by lidar_preset().
 std::vector<std::string> lidar_preset_names();
+
+/// Every field of `config` as a parameter key (points_per_frame, min_range, ...), bound to it.
+params::ParamTable lidar_params(LidarConfig& config);
 
 /// Keys accepted by set_lidar_param(), in declaration order.
 std::vector<std::string> lidar_param_keys();

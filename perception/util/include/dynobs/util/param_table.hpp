@@ -99,6 +99,10 @@ struct Wording {
       };
   /// Text of a real value in show().
   std::function<std::string(double)> real = shortest;
+  /// What a real key expects when the text is no number at all ("": the key's own expectation).
+  std::string not_a_number;
+  /// What an integer key expects when the text is no whole number ("": the key's own).
+  std::string not_an_integer;
 };
 
 /// The keys of one configuration object, in the order they were added.
@@ -110,9 +114,10 @@ class ParamTable {
   /// A real field; values outside `range` are refused.
   ParamTable& real(std::string key, double& field, Range range, std::string expected) {
     Param p = numeric(std::move(key), std::move(expected), range);
-    p.parse = [&field, range, want = p.expected](std::string_view s) {
+    p.parse = [&field, range, want = p.expected, nan = wording_.not_a_number](std::string_view s) {
       const auto v = text::to_double(s);
-      if (!v || !range.contains(*v)) return want;
+      if (!v) return nan.empty() ? want : nan;
+      if (!range.contains(*v)) return want;
       field = *v;
       return std::string();
     };
@@ -126,10 +131,12 @@ class ParamTable {
   template <typename Int>
   ParamTable& integer(std::string key, Int& field, Range range, std::string expected) {
     Param p = numeric(std::move(key), std::move(expected), range);
-    p.parse = [&field, range, want = p.expected](std::string_view s) {
+    p.parse = [&field, range, want = p.expected,
+               nan = wording_.not_an_integer](std::string_view s) {
       const auto v = text::to_double(s);
-      const auto w = v && range.contains(*v) ? text::to_whole<Int>(*v) : std::nullopt;
-      if (!w) return want;
+      const auto w = v ? text::to_whole<Int>(*v) : std::nullopt;
+      if (!w) return nan.empty() ? want : nan;
+      if (!range.contains(*v)) return want;
       field = *w;
       return std::string();
     };
