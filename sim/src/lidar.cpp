@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dynobs/util/rng.hpp"
+
 namespace dynobs::sim {
 
 namespace {
@@ -21,19 +23,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kChunk = 256;
 /// Samples per batch: bounds memory for long intervals (the result does not depend on it).
 constexpr std::int64_t kBatch = 1 << 16;
-
-/// SplitMix64 finaliser: a bijective 64-bit mix (Steele, Lea, Flood 2014).
-std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-/// Uniform in (0, 1] from 53 bits of h.
-double unit(std::uint64_t h) {
-  return (static_cast<double>(h >> 11) + 1.0) * 0x1.0p-53;
-}
 
 /// sin and cos of x: Taylor polynomials to x^15 / x^16 for |x| <= 1 (truncation < 3e-15),
 /// libm beyond (never for the AVIA's FOV of ±38.6°).
@@ -123,9 +112,10 @@ void check_pose(const Pose& pose) {
 }  // namespace
 
 void lidar_noise(std::uint64_t seed, std::int64_t k, double out[3]) {
-  const std::uint64_t base = mix64(seed ^ mix64(static_cast<std::uint64_t>(k)));
+  const std::uint64_t base = rng::mix64(seed ^ rng::mix64(static_cast<std::uint64_t>(k)));
   double u[4];
-  for (int i = 0; i < 4; ++i) u[i] = unit(mix64(base + static_cast<std::uint64_t>(i)));
+  for (int i = 0; i < 4; ++i)
+    u[i] = rng::unit_to_one(rng::mix64(base + static_cast<std::uint64_t>(i)));
   // Box–Muller: two pairs of uniforms give four independent normals; three are used.
   const double r0 = std::sqrt(-2.0 * fast_log(u[0])), r1 = std::sqrt(-2.0 * fast_log(u[2]));
   double c1, s1, c3, s3;

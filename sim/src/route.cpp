@@ -4,19 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynobs/util/rng.hpp"
+
 namespace dynobs::sim {
-
-std::uint64_t SplitMix64::next() {
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-double SplitMix64::uniform(double lo, double hi) {
-  const double u = static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
-  return lo + (hi - lo) * u;
-}
 
 Route::Route(Eigen::Vector2d start, double heading)
     : start_(start), end_(start), heading0_(heading), heading_(heading) {}
@@ -112,7 +102,7 @@ Route waypoints_route(const MotionSpec& m, double duration) {
 }
 
 Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed) {
-  SplitMix64 rng(seed);
+  rng::SplitMix64 rng(seed);
   const Eigen::Vector2d lo = m.region_min, hi = m.region_max;
   auto draw = [&]() {
     return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));

@@ -76,16 +76,4 @@ struct MotionSpec {
 /// Builds the route of `spec` covering at least [0, duration]; `seed` drives the random walk.
 Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed);
 
-/// A small, portable, seedable generator (splitmix64): the same numbers on every platform.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi);
-
- private:
-  std::uint64_t state_;
-};
-
 }  // namespace dynobs::sim
