@@ -180,7 +180,7 @@ TEST(EvalMot, ThresholdIsInclusiveAndStaticActorsAreNotObjects) {
 
 TEST(EvalMot, IncrementalApiValidatesFrames) {
   MotAccumulator acc;
-  dynobs::io::GtRow g;
+  dynobs::GtObject g;
   g.id = 1;
   g.moving = true;
   g.visible_points = 10;

@@ -12,22 +12,22 @@
 #include "dynobs/io/atomic_file.hpp"
 #include "temp_dir.hpp"
 
+using dynobs::GtObject;
 using dynobs::ObjectLabel;
 using dynobs::PointLabel;
 using dynobs::Track;
 using dynobs::eval::MotAccumulator;
 using dynobs::eval::MotOptions;
-using dynobs::io::GtRow;
 
 namespace {
 
-GtRow obj(int id, Eigen::Vector3d p, Eigen::Vector3d v, bool moving = true, int visible = 10) {
-  GtRow g;
+GtObject obj(int id, Eigen::Vector3d p, Eigen::Vector3d v, bool moving = true, int visible = 10) {
+  GtObject g;
   g.id = id;
   g.moving = moving;
   g.visible_points = visible;
-  g.p = p;
-  g.v = v;
+  g.center = p;
+  g.velocity = v;
   return g;
 }
 
@@ -91,7 +91,7 @@ TEST(EvalLatency, HandCase) {
   MotAccumulator acc(opt);
   const Eigen::Vector3d z = Eigen::Vector3d::Zero(), far(50, 0, 0), st(-30, 0, 0);
   for (int f = 0; f <= 5; ++f) {
-    std::vector<GtRow> gt = {obj(1, z, z, true, f < 2 ? 0 : 20), obj(3, st, z, false)};
+    std::vector<GtObject> gt = {obj(1, z, z, true, f < 2 ? 0 : 20), obj(3, st, z, false)};
     if (f >= 1) gt.push_back(obj(2, far, z));
     std::vector<Track> tr;
     if (f >= 2) tr.push_back(trk(7, z, z, f < 4 ? ObjectLabel::Uncertain : ObjectLabel::Dynamic));
@@ -141,9 +141,8 @@ TEST(EvalPoints, HandCase) {
   EXPECT_EQ(unc.metrics().tn, 1);
   EXPECT_THROW(acc.add_frame({1}, {}, {}), std::invalid_argument);
   const Eigen::Vector3d z = Eigen::Vector3d::Zero();
-  GtRow a = obj(5, z, z), b = obj(6, z, z, false);
-  b.frame = a.frame = 2;
-  EXPECT_EQ(dynobs::eval::moving_ids({a, b}, 2), std::vector<int>{5});
+  const GtObject a = obj(5, z, z), b = obj(6, z, z, false), c = obj(2, z, z);
+  EXPECT_EQ(dynobs::eval::moving_ids({a, b, c}), (std::vector<int>{2, 5}));
 }
 
 TEST(EvalJson, DeterministicEscapedFixedPrecision) {

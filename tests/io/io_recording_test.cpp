@@ -33,9 +33,9 @@ void write_recording(const std::string& dir) {
   for (int i = 0; i < 4; ++i) poses[i].t = 0.1 * i;
   w.write_poses(poses);
   dynobs::io::GtRow g;
-  g.id = 1;
-  g.cls = "pedestrian";
-  g.moving = true;
+  g.object.id = 1;
+  g.object.cls = "pedestrian";
+  g.object.moving = true;
   w.write_gt({g});
   w.write_meta({{"scenario", "table3_walk: 1.5 m/s"},
                 {"seed", "42"},
@@ -76,7 +76,7 @@ TEST(IoRecording, WriterReaderRoundTrip) {
   EXPECT_EQ(s.label, ref.label);
   EXPECT_EQ(r.poses().size(), 4u);
   ASSERT_TRUE(r.has_gt());
-  EXPECT_EQ(r.gt().at(0).cls, "pedestrian");
+  EXPECT_EQ(r.gt().at(0).object.cls, "pedestrian");
   EXPECT_EQ(r.meta().at("scenario"), "table3_walk: 1.5 m/s");
   EXPECT_EQ(r.meta().at("seed"), "42");
   EXPECT_EQ(r.meta().at("empty"), "");

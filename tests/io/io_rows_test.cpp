@@ -20,18 +20,19 @@ std::vector<GtRow> some_gt() {
   std::vector<GtRow> rows;
   for (int f = 0; f < 3; ++f)
     for (int id = 1; id <= 2; ++id) {
-      GtRow g;
-      g.frame = f;
-      g.time = 0.1 * f;
+      GtRow row;
+      row.frame = f;
+      row.time = 0.1 * f;
+      dynobs::GtObject& g = row.object;
       g.id = id;
       g.cls = id == 1 ? "pedestrian" : "cuboid";
       g.moving = id == 1 || f > 0;
       g.visible_points = 100 * id + f;
-      g.p = Eigen::Vector3d(f + 0.123456, -id, 0.9);
-      g.v = Eigen::Vector3d(1.5, -0.25, 0);
+      g.center = Eigen::Vector3d(f + 0.123456, -id, 0.9);
+      g.velocity = Eigen::Vector3d(1.5, -0.25, 0);
       g.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * f, Eigen::Vector3d::UnitZ()));
       g.size = Eigen::Vector3d(0.5, 0.4, 1.75);
-      rows.push_back(g);
+      rows.push_back(row);
     }
   return rows;
 }
@@ -50,14 +51,15 @@ TEST(IoGt, RoundTripWithExactHeader) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(back[i].frame, rows[i].frame);
     EXPECT_NEAR(back[i].time, rows[i].time, 1e-9);
-    EXPECT_EQ(back[i].id, rows[i].id);
-    EXPECT_EQ(back[i].cls, rows[i].cls);
-    EXPECT_EQ(back[i].moving, rows[i].moving);
-    EXPECT_EQ(back[i].visible_points, rows[i].visible_points);
-    EXPECT_LT((back[i].p - rows[i].p).norm(), 1e-6);
-    EXPECT_LT((back[i].v - rows[i].v).norm(), 1e-6);
-    EXPECT_LT(back[i].q.angularDistance(rows[i].q), 1e-8);
-    EXPECT_LT((back[i].size - rows[i].size).norm(), 1e-6);
+    const dynobs::GtObject &b = back[i].object, &g = rows[i].object;
+    EXPECT_EQ(b.id, g.id);
+    EXPECT_EQ(b.cls, g.cls);
+    EXPECT_EQ(b.moving, g.moving);
+    EXPECT_EQ(b.visible_points, g.visible_points);
+    EXPECT_LT((b.center - g.center).norm(), 1e-6);
+    EXPECT_LT((b.velocity - g.velocity).norm(), 1e-6);
+    EXPECT_LT(b.q.angularDistance(g.q), 1e-8);
+    EXPECT_LT((b.size - g.size).norm(), 1e-6);
   }
   dynobs::io::write_gt(d.file("gt2.csv"), back);  // deterministic: same bytes again
   EXPECT_EQ(text, dynobs::io::read_file(d.file("gt2.csv")));
@@ -67,10 +69,11 @@ TEST(IoGt, ReadsColumnsByNameWithDefaults) {
   const auto rows = dynobs::io::parse_gt("z,id,moving,junk,x,frame,y\n3,7,1,q,1,4,2\n", "gt.csv");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].frame, 4);
-  EXPECT_EQ(rows[0].id, 7);
-  EXPECT_EQ(rows[0].p, Eigen::Vector3d(1, 2, 3));
-  EXPECT_TRUE(std::isnan(rows[0].v.x()));                              // velocity not given
-  EXPECT_EQ(rows[0].visible_points, std::numeric_limits<int>::max());  // unknown: visible
+  const dynobs::GtObject& g = rows[0].object;
+  EXPECT_EQ(g.id, 7);
+  EXPECT_EQ(g.center, Eigen::Vector3d(1, 2, 3));
+  EXPECT_TRUE(std::isnan(g.velocity.x()));                       // velocity not given
+  EXPECT_EQ(g.visible_points, std::numeric_limits<int>::max());  // unknown: visible
 }
 
 TEST(IoGt, ErrorsNameFileLineAndColumn) {

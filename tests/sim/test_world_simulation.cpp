@@ -89,7 +89,7 @@ TEST(WorldSimulation, LabelsMatchTheGeometryHit) {
         ++actor_points;
         // Inside the actor's true box at the frame end, grown by its motion within the frame and
         // noise.
-        const GtObject* g = nullptr;
+        const dynobs::GtObject* g = nullptr;
         for (const auto& o : f.gt)
           if (o.id == label) g = &o;
         ASSERT_NE(g, nullptr);
@@ -157,7 +157,7 @@ TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
       const double t = f.scan.stamp + f.scan.time[i];
       const auto pose = traj.at(t);
       const Eigen::Vector3d w = pose.q * f.scan.points[i].cast<double>() + pose.p;
-      auto outside = [&](const GtObject& g, double tol) {
+      auto outside = [&](const dynobs::GtObject& g, double tol) {
         const Eigen::Vector3d local = g.q.conjugate() * (w - g.center);
         return ((local.cwiseAbs() - 0.5 * g.size).array() > tol).any();
       };

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "dynobs/eval/clear_mot.hpp"
-#include "dynobs/perception/hungarian.hpp"
 #include "dynobs/io/pcd.hpp"
+#include "dynobs/perception/hungarian.hpp"
 
 namespace {
 
@@ -73,10 +73,10 @@ void BM_ScoreMot300Frames(benchmark::State& state) {
         dynobs::io::GtRow g;
         g.frame = f;
         g.time = 0.1 * f;
-        g.id = id;
-        g.moving = true;
-        g.visible_points = 50;
-        g.p = p;
+        g.object.id = id;
+        g.object.moving = true;
+        g.object.visible_points = 50;
+        g.object.center = p;
         gt.push_back(g);
       }
       dynobs::io::TrackRow t;

@@ -8,20 +8,7 @@ namespace dynobs::app {
 
 std::vector<io::GtRow> gt_rows(const sim::SimFrame& f) {
   std::vector<io::GtRow> rows;
-  for (const auto& g : f.gt) {
-    io::GtRow r;
-    r.frame = f.scan.index;
-    r.time = f.end_time;
-    r.id = g.id;
-    r.cls = g.cls;
-    r.moving = g.moving;
-    r.visible_points = g.visible_points;
-    r.p = g.center;
-    r.v = g.velocity;
-    r.q = g.q;
-    r.size = g.size;
-    rows.push_back(r);
-  }
+  for (const auto& g : f.gt) rows.push_back(io::GtRow{f.scan.index, f.end_time, g});
   return rows;
 }
 

@@ -124,17 +124,16 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
       result.wall_perception += seconds_since(t_per);
       timings.push_back(out.timings);
 
-      const auto gt = gt_rows(frame);
-      mot.add_frame(frame.scan.index, out.time, gt, out.tracks);
+      mot.add_frame(frame.scan.index, out.time, frame.gt, out.tracks);
       if (!out.gt_label.empty())
-        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(gt, frame.scan.index));
+        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(frame.gt));
       for (const auto& t : out.tracks)
         if (t.label == ObjectLabel::Dynamic) ++result.dynamic_track_frames;
       result.points += static_cast<long>(frame.scan.points.size());
       ++result.frames;
       if (writer) {
         writer->write_frame(frame.scan);
-        for (const auto& r : gt) all_gt.push_back(r);
+        for (auto& r : gt_rows(frame)) all_gt.push_back(std::move(r));
         for (auto& r : track_rows(frame.scan.index, out.time, out.tracks))
           all_tracks.push_back(std::move(r));
         write_point_labels(options.out_dir + "/labels", out);

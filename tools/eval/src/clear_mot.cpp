@@ -29,7 +29,7 @@ MotAccumulator::MotAccumulator(MotOptions options) : options_(options) {
     throw std::invalid_argument("MotOptions.min_visible_points must be >= 0");
 }
 
-void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtRow>& gt,
+void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObject>& gt,
                                const std::vector<Track>& tracks) {
   const std::string where = "frame " + std::to_string(frame) + ": ";
   if (any_frame_ && frame <= last_frame_)
@@ -49,7 +49,7 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
   last_frame_ = frame;
 
   // Objects and hypotheses of this frame, sorted by id so results never depend on input order.
-  std::vector<const io::GtRow*> objs, occluded;
+  std::vector<const GtObject*> objs, occluded;
   for (const auto& g : gt) {
     if (!g.moving) continue;
     (g.visible_points >= options_.min_visible_points ? objs : occluded).push_back(&g);
@@ -57,7 +57,7 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
   std::vector<const Track*> hyps;
   for (const auto& t : tracks)
     if (is_hypothesis(t, options_)) hyps.push_back(&t);
-  auto by_gt_id = [](const io::GtRow* a, const io::GtRow* b) { return a->id < b->id; };
+  auto by_gt_id = [](const GtObject* a, const GtObject* b) { return a->id < b->id; };
   std::sort(objs.begin(), objs.end(), by_gt_id);
   std::sort(occluded.begin(), occluded.end(), by_gt_id);
   std::sort(hyps.begin(), hyps.end(), [](const Track* a, const Track* b) { return a->id < b->id; });
@@ -65,7 +65,8 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
   const std::size_t no = objs.size(), nh = hyps.size();
   Eigen::MatrixXd dist(no, nh);
   for (std::size_t i = 0; i < no; ++i)
-    for (std::size_t j = 0; j < nh; ++j) dist(i, j) = (objs[i]->p - hyps[j]->box.center).norm();
+    for (std::size_t j = 0; j < nh; ++j)
+      dist(i, j) = (objs[i]->center - hyps[j]->box.center).norm();
   auto within = [&](std::size_t i, std::size_t j) {
     return std::isfinite(dist(i, j)) && dist(i, j) <= options_.max_dist;
   };
@@ -108,7 +109,7 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
   st.num_gt = static_cast<long>(no);
   st.num_hypotheses = static_cast<long>(nh);
   for (std::size_t i = 0; i < no; ++i) {
-    const io::GtRow& g = *objs[i];
+    const GtObject& g = *objs[i];
     first_seen_.emplace(g.id, FirstSeen{frame, time});
     if (obj_to_hyp[i] < 0) {
       ++st.misses;
@@ -124,8 +125,8 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
     p.label = h.label;
     p.dist = dist(i, static_cast<std::size_t>(obj_to_hyp[i]));
     p.is_switch = it != last_match_.end() && it->second != h.id;
-    p.gt_p = g.p;
-    p.gt_v = g.v;
+    p.gt_p = g.center;
+    p.gt_v = g.velocity;
     p.est_p = h.box.center;
     p.est_v = h.velocity;
     last_match_[g.id] = h.id;
@@ -141,7 +142,7 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<io::GtR
     Eigen::MatrixXd d(occluded.size(), left.size());
     for (std::size_t a = 0; a < occluded.size(); ++a)
       for (std::size_t b = 0; b < left.size(); ++b)
-        d(a, b) = (occluded[a]->p - hyps[left[b]]->box.center).norm();
+        d(a, b) = (occluded[a]->center - hyps[left[b]]->box.center).norm();
     st.ignored = static_cast<long>(match_within(d, options_.max_dist).size());
   }
   st.fp = static_cast<long>(left.size()) - st.ignored;
@@ -180,7 +181,7 @@ MotAccumulator accumulate_mot(const std::vector<io::GtRow>& gt,
   struct FrameRows {
     bool has_gt_time = false;
     double time = 0;
-    std::vector<io::GtRow> gt;
+    std::vector<GtObject> gt;
     std::vector<Track> tracks;
   };
   std::map<int, FrameRows> frames;
@@ -188,7 +189,7 @@ MotAccumulator accumulate_mot(const std::vector<io::GtRow>& gt,
     FrameRows& f = frames[g.frame];
     if (!f.has_gt_time) f.time = g.time;
     f.has_gt_time = true;
-    f.gt.push_back(g);
+    f.gt.push_back(g.object);
   }
   for (const auto& t : tracks) {
     auto [it, fresh] = frames.try_emplace(t.frame);

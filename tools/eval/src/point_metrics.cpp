@@ -14,10 +14,10 @@ double ratio(long num, long den) {
 }
 }  // namespace
 
-std::vector<int> moving_ids(const std::vector<io::GtRow>& rows, int frame) {
+std::vector<int> moving_ids(const std::vector<GtObject>& objects) {
   std::vector<int> ids;
-  for (const auto& r : rows)
-    if (r.frame == frame && r.moving) ids.push_back(r.id);
+  for (const auto& g : objects)
+    if (g.moving) ids.push_back(g.id);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   return ids;

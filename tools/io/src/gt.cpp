@@ -1,5 +1,6 @@
 #include "dynobs/io/gt.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "dynobs/io/atomic_file.hpp"
@@ -30,21 +31,22 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
   rows.reserve(t.rows());
   DuplicateCheck dup;
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    GtRow g;
-    g.frame = get_int32(t, r, c_frame);
-    if (g.frame < 0) t.fail(r, c_frame, "a frame number >= 0");
+    GtRow row;
+    GtObject& g = row.object;
+    row.frame = get_int32(t, r, c_frame);
+    if (row.frame < 0) t.fail(r, c_frame, "a frame number >= 0");
     g.id = get_int32(t, r, c_id);
-    dup.check(t, r, c_id, g.frame, g.id);
+    dup.check(t, r, c_id, row.frame, g.id);
     g.moving = t.get_bool(r, c_moving);
-    if (c_time >= 0) g.time = t.get_double(r, static_cast<std::size_t>(c_time));
+    if (c_time >= 0) row.time = t.get_double(r, static_cast<std::size_t>(c_time));
     if (c_cls >= 0) g.cls = t.text(r, static_cast<std::size_t>(c_cls));
     g.visible_points = std::numeric_limits<int>::max();
     if (c_vis >= 0) {
       g.visible_points = get_int32(t, r, static_cast<std::size_t>(c_vis));
       if (g.visible_points < 0) t.fail(r, static_cast<std::size_t>(c_vis), "a count >= 0");
     }
-    g.p = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
-    g.v = get_vec3(t, r, c_v, nan3, true);
+    g.center = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
+    g.velocity = get_vec3(t, r, c_v, nan3, true);
     g.size = get_vec3(t, r, c_s, Eigen::Vector3d::Zero(), false);
     if (c_q[0] >= 0) {
       double q[4];
@@ -54,7 +56,7 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
         t.fail(r, static_cast<std::size_t>(c_q[0]), "a non-zero quaternion (qw,qx,qy,qz)");
       g.q.normalize();
     }
-    rows.push_back(std::move(g));
+    rows.push_back(std::move(row));
   }
   return rows;
 }
@@ -66,14 +68,15 @@ std::vector<GtRow> read_gt(const std::string& path) {
 std::string format_gt(const std::vector<GtRow>& rows) {
   using detail::put;
   std::string out = std::string(kGtHeader) + "\n";
-  for (const GtRow& g : rows) {
+  for (const GtRow& row : rows) {
+    const GtObject& g = row.object;
     check_csv_text(g.cls, "gt.csv class of id " + std::to_string(g.id));
-    out += std::to_string(g.frame);
-    put(out, g.time, 9);
+    out += std::to_string(row.frame);
+    put(out, row.time, 9);
     out += ',' + std::to_string(g.id) + ',' + g.cls + ',' + (g.moving ? "1" : "0") + ',' +
            std::to_string(g.visible_points);
-    for (int a = 0; a < 3; ++a) put(out, g.p[a], 6);
-    for (int a = 0; a < 3; ++a) put(out, g.v[a], 6);
+    for (int a = 0; a < 3; ++a) put(out, g.center[a], 6);
+    for (int a = 0; a < 3; ++a) put(out, g.velocity[a], 6);
     const Eigen::Quaterniond q = g.q.normalized();
     put(out, q.w(), 9);
     put(out, q.x(), 9);

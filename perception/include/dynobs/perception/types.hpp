@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dynobs {
@@ -51,6 +52,19 @@ struct Track {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< rad/s, world
   double age = 0.0;                                            ///< s since the track started
   bool lost = false;                                           ///< not matched this frame
+};
+
+/// Ground truth of one obstacle at one instant (world frame), as a simulator or a labelled
+/// recording gives it; one row of gt.csv.
+struct GtObject {
+  int id = 0;              ///< actor id (>= 1), also the per-point GT label of its hits
+  std::string cls;         ///< e.g. "pedestrian", "cuboid"
+  bool moving = false;     ///< faster than the scenario's moving threshold
+  int visible_points = 0;  ///< LiDAR returns on it in this frame
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();       ///< true oriented box centre (m)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();     ///< m/s (NaN where unknown)
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< box orientation
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();         ///< full edge lengths (m)
 };
 
 /// Text names used in files ("dynamic", "uncertain", "static"; "ground", ..., "noise").

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/perception/types.hpp"
 #include "dynobs/sim/route.hpp"
 #include "dynobs/sim/scenario.hpp"
 
@@ -21,18 +22,6 @@ struct BodyPart {
       Eigen::Vector3d::Zero();  ///< MuJoCo size: box half-extents; sphere r; capsule r, half-length
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();
-};
-
-/// Ground truth of one actor at one instant (world frame), as written to gt.csv.
-struct GtObject {
-  int id = 0;
-  std::string cls;  ///< pedestrian | cuboid
-  bool moving = false;
-  int visible_points = 0;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< true oriented box centre
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< box orientation
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();         ///< full box size
 };
 
 /// Limb poses of a walking person of `height` at route state `s`; `stride` is the fraction of a

@@ -75,9 +75,9 @@ class MotAccumulator {
   /// Throws std::invalid_argument for max_dist < 0 or min_visible_points < 0.
   explicit MotAccumulator(MotOptions options = {});
 
-  /// Scores one frame: `gt` rows of this frame (their frame field is ignored), `tracks` reported
-  /// in it. Throws std::invalid_argument for a non-increasing frame or a repeated id.
-  void add_frame(int frame, double time, const std::vector<io::GtRow>& gt,
+  /// Scores one frame: the ground-truth objects and the tracks reported in it. Throws
+  /// std::invalid_argument for a non-increasing frame or a repeated id.
+  void add_frame(int frame, double time, const std::vector<GtObject>& gt,
                  const std::vector<Track>& tracks);
 
   /// Totals so far.

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "dynobs/io/gt.hpp"
 #include "dynobs/perception/types.hpp"
 
 namespace dynobs::eval {
@@ -25,8 +24,8 @@ struct PointMetrics {
   long num_points = 0;
 };
 
-/// Ids of the actors marked moving in `rows` of frame `frame`, sorted.
-std::vector<int> moving_ids(const std::vector<io::GtRow>& rows, int frame);
+/// Ids of the objects marked moving, sorted.
+std::vector<int> moving_ids(const std::vector<GtObject>& objects);
 
 /// Accumulates point labels over frames.
 class PointMetricsAccumulator {

@@ -3,26 +3,18 @@
 // (world frame; box centre, velocity, orientation, full size).
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <limits>
 #include <string>
 #include <vector>
 
+#include "dynobs/perception/types.hpp"
+
 namespace dynobs::io {
 
-/// One actor in one frame.
+/// One actor in one frame: where and when, and the object.
 struct GtRow {
   int frame = 0;
   double time = 0.0;  ///< s
-  int id = 0;         ///< actor id (>= 1, matches per-point GT labels)
-  std::string cls;    ///< e.g. "pedestrian", "cuboid"
-  bool moving = false;
-  int visible_points = 0;                       ///< LiDAR returns on this actor in this frame
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< box centre, world (m)
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();  ///< velocity, world (m/s)
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full edge lengths (m)
+  GtObject object;    ///< id, class, moving, visible points, box, velocity
 };
 
 /// The exact header write_gt() writes.
