@@ -159,8 +159,11 @@ struct Lidar::Parallel {
 };
 
 Lidar::Lidar(const LidarConfig& config, std::uint64_t seed)
+    : Lidar(config, seed, ScanPattern::rosette(config)) {}
+
+Lidar::Lidar(const LidarConfig& config, std::uint64_t seed, ScanPattern pattern)
     : config_((validate(config), config)),
-      pattern_(ScanPattern::from_config(config)),
+      pattern_(std::move(pattern)),
       seed_(seed),
       parallel_(config.threads > 1 ? std::make_shared<Parallel>(config.threads) : nullptr) {}
 

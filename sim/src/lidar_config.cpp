@@ -87,7 +87,6 @@ params::ParamTable lidar_params(LidarConfig& c) {
   t.real("line_time_offset", c.line_time_offset, Range{-100.0, 100.0}, "a time in [-100, 100] s");
   t.real("omega1_rpm", c.omega1_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
   t.real("omega2_rpm", c.omega2_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
-  t.text("pattern_csv", c.pattern_csv, "a file name");
   t.integer("threads", c.threads, Range{1, 256}, "an integer in [1, 256]");
   return t;
 }

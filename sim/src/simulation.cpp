@@ -7,25 +7,24 @@
 
 namespace dynobs::sim {
 
-LidarConfig scenario_lidar(const Scenario& s) {
-  LidarConfig c = lidar_preset(s.sensor_preset);
-  for (const auto& [k, v] : s.sensor_overrides) set_lidar_param(c, k, v);
-  return c;
+namespace {
+/// `config` if the simulator can run it (else std::invalid_argument naming the configuration).
+const SimConfig& checked(const SimConfig& config) {
+  try {
+    validate(config);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(config.name + ": " + e.what());
+  }
+  return config;
 }
+}  // namespace
 
-Simulation::Simulation(const Scenario& scenario, int threads)
-    : scenario_(scenario),
-      world_(std::make_unique<World>(scenario)),
-      lidar_cfg_(scenario_lidar(scenario)) {
+Simulation::Simulation(const SimConfig& config, int threads)
+    : config_(checked(config)), world_(std::make_unique<World>(config)), lidar_cfg_(config.lidar) {
   if (threads > 0) lidar_cfg_.threads = threads;
-  const double ratio = lidar_cfg_.frame_period / world_->timestep();
-  steps_per_frame_ = static_cast<int>(std::lround(ratio));
-  if (steps_per_frame_ < 1 || std::fabs(ratio - steps_per_frame_) > 1e-6)
-    throw std::invalid_argument(scenario.file + ": the LiDAR frame period (" +
-                                std::to_string(lidar_cfg_.frame_period) +
-                                " s) must be a whole number of physics steps (" +
-                                std::to_string(world_->timestep()) + " s)");
-  lidar_ = std::make_unique<Lidar>(lidar_cfg_, scenario.seed);
+  steps_per_frame_ = static_cast<int>(std::lround(lidar_cfg_.frame_period / world_->timestep()));
+  lidar_ = config.pattern ? std::make_unique<Lidar>(lidar_cfg_, config.seed, *config.pattern)
+                          : std::make_unique<Lidar>(lidar_cfg_, config.seed);
   caster_ = std::make_unique<RayCaster>(world_->model());
   caster_->exclude_body(world_->drone_body());
   caster_->update(world_->data());
@@ -84,8 +83,7 @@ SimFrame Simulation::take_frame() {
 }
 
 bool Simulation::done() const {
-  return static_cast<double>(frame_index_ + 1) * lidar_cfg_.frame_period >
-         scenario_.duration + 1e-9;
+  return static_cast<double>(frame_index_ + 1) * lidar_cfg_.frame_period > config_.duration + 1e-9;
 }
 
 bool Simulation::next_frame(SimFrame& out) {

@@ -38,7 +38,7 @@ std::string part_body_name(int actor_id, const std::string& part) {
 
 }  // namespace
 
-std::string world_mjcf(const Scenario& sc, const std::vector<Actor>& actors) {
+std::string world_mjcf(const SimConfig& sc, const std::vector<Actor>& actors) {
   std::string xml = read_text(sc.scene);
   const auto wb_end = xml.rfind("</worldbody>");
   const auto mj_end = xml.rfind("</mujoco>");
@@ -103,17 +103,17 @@ mjModel* load_mjcf_string(const std::string& xml, const std::string& name) {
   return m;
 }
 
-World::World(const Scenario& scenario) : scenario_(scenario), path_(scenario.drone) {
-  for (std::size_t i = 0; i < scenario.actors.size(); ++i) {
+World::World(const SimConfig& config) : config_(config), path_(config.drone) {
+  for (std::size_t i = 0; i < config.actors.size(); ++i) {
     // Each actor draws its random walk from its own stream: adding an actor leaves the others
     // alone.
     const std::uint64_t seed =
-        scenario.seed * 1000003ULL + static_cast<std::uint64_t>(scenario.actors[i].id);
-    actors_.emplace_back(scenario.actors[i], scenario.duration + 1.0, seed);
+        config.seed * 1000003ULL + static_cast<std::uint64_t>(config.actors[i].id);
+    actors_.emplace_back(config.actors[i], config.duration + 1.0, seed);
   }
-  model_ = load_mjcf_string(world_mjcf(scenario_, actors_), scenario.scene);
+  model_ = load_mjcf_string(world_mjcf(config_, actors_), config.scene);
   data_ = mj_makeData(model_);
-  params_ = QuadrotorParams::from(scenario.drone);
+  params_ = QuadrotorParams::from(config.drone);
   controller_ = std::make_unique<QuadController>(params_, path_.initial_yaw());
 
   drone_body_ = mj_name2id(model_, mjOBJ_BODY, "drone");
@@ -218,7 +218,7 @@ Pose World::sensor_pose() const {
 std::vector<GtObject> World::ground_truth() const {
   std::vector<GtObject> out;
   for (const auto& a : actors_)
-    out.push_back(a.ground_truth(data_->time, scenario_.moving_threshold));
+    out.push_back(a.ground_truth(data_->time, config_.moving_threshold));
   return out;
 }
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "dynobs/app/run.hpp"
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/io/scenario.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,19 +22,14 @@ std::vector<std::string> scenario_files() {
 
 class Regression : public ::testing::TestWithParam<std::string> {};
 
-double get(const std::map<std::string, double>& m, const std::string& k, double fallback) {
-  auto it = m.find(k);
-  return it == m.end() ? fallback : it->second;
-}
-
 }  // namespace
 
 TEST_P(Regression, StaysAboveItsThresholds) {
-  dynobs::sim::Scenario s = dynobs::sim::load_scenario(GetParam());
+  dynobs::io::Scenario s = dynobs::io::load_scenario(GetParam());
   const auto& r = s.regression;
   if (r.empty()) GTEST_SKIP() << GetParam() << " has no regression: block";
-  s.duration = get(r, "duration", s.duration);
-  s.seed = static_cast<std::uint64_t>(get(r, "seed", static_cast<double>(s.seed)));
+  s.sim.duration = r.duration.value_or(s.sim.duration);
+  s.sim.seed = r.seed.value_or(s.sim.seed);
   dynobs::app::RunOptions o;
   o.progress = false;
   o.method = "paper";
@@ -45,28 +40,28 @@ TEST_P(Regression, StaysAboveItsThresholds) {
   std::printf(
       "%s: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic reports "
       "%ld\n",
-      s.name.c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
+      s.name().c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
       e.velocity.mean, res.dynamic_track_frames);
-  if (r.count("mota_min")) {
-    EXPECT_GE(mot.mota, r.at("mota_min"));
+  if (r.mota_min) {
+    EXPECT_GE(mot.mota, *r.mota_min);
   }
-  if (r.count("miss_rate_max")) {
-    EXPECT_LE(mot.miss_rate, r.at("miss_rate_max"));
+  if (r.miss_rate_max) {
+    EXPECT_LE(mot.miss_rate, *r.miss_rate_max);
   }
-  if (r.count("fp_rate_max")) {
-    EXPECT_LE(mot.fp_rate, r.at("fp_rate_max"));
+  if (r.fp_rate_max) {
+    EXPECT_LE(mot.fp_rate, *r.fp_rate_max);
   }
-  if (r.count("position_error_max")) {
-    EXPECT_LE(e.position.mean, r.at("position_error_max"));
+  if (r.position_error_max) {
+    EXPECT_LE(e.position.mean, *r.position_error_max);
   }
-  if (r.count("velocity_error_max")) {
-    EXPECT_LE(e.velocity.mean, r.at("velocity_error_max"));
+  if (r.velocity_error_max) {
+    EXPECT_LE(e.velocity.mean, *r.velocity_error_max);
   }
-  if (r.count("dynamic_reports_max")) {
-    EXPECT_LE(static_cast<double>(res.dynamic_track_frames), r.at("dynamic_reports_max"));
+  if (r.dynamic_reports_max) {
+    EXPECT_LE(res.dynamic_track_frames, *r.dynamic_reports_max);
   }
-  if (r.count("min_matches")) {
-    EXPECT_GE(static_cast<double>(mot.num_matches), r.at("min_matches"));
+  if (r.min_matches) {
+    EXPECT_GE(mot.num_matches, *r.min_matches);
   }
 }
 

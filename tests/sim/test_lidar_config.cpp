@@ -57,13 +57,11 @@ TEST(LidarConfig, OverridesSetFields) {
   set_lidar_param(c, "points_per_frame", "1000");
   set_lidar_param(c, "threads", "2");
   set_lidar_param(c, "range_noise_sigma", "0");
-  set_lidar_param(c, "pattern_csv", "/tmp/x.csv");
   EXPECT_DOUBLE_EQ(c.max_range, 20.0);
   EXPECT_DOUBLE_EQ(c.min_range, 0.5);
   EXPECT_EQ(c.points_per_frame, 1000);
   EXPECT_EQ(c.threads, 2);
   EXPECT_DOUBLE_EQ(c.range_noise_sigma, 0.0);
-  EXPECT_EQ(c.pattern_csv, "/tmp/x.csv");
 }
 
 TEST(LidarConfig, BadOverridesNameKeyAndExpectation) {

@@ -182,3 +182,18 @@ TEST(ScanPattern, FirstAtOrAfterIsExactAtBoundaries) {
 }
 
 }  // namespace
+
+TEST(ScanPatternTable, RepeatsItsRowsAndRefusesBadTables) {
+  using dynobs::sim::ScanSample;
+  const std::vector<ScanSample> rows = {{10.0, 0.1, 0.0, 0}, {10.5, -0.1, 0.2, 1}};
+  const ScanPattern p = ScanPattern::from_table(rows, 2);
+  EXPECT_TRUE(p.is_table());
+  EXPECT_EQ(p.table_size(), 2u);
+  EXPECT_DOUBLE_EQ(p.table_period(), 1.0);  // span 0.5 + one mean row spacing
+  EXPECT_DOUBLE_EQ(p.sample(3).t, 1.5);     // row 1 of the second cycle, times from row 0
+  EXPECT_DOUBLE_EQ(p.sample(3).az, -0.1);
+  EXPECT_THROW(ScanPattern::from_table({rows[0]}, 2), std::invalid_argument);
+  EXPECT_THROW(ScanPattern::from_table({rows[1], rows[0]}, 2), std::invalid_argument);  // time
+  EXPECT_THROW(ScanPattern::from_table({rows[0], rows[0]}, 2), std::invalid_argument);  // span
+  EXPECT_THROW(ScanPattern::from_table(rows, 1), std::invalid_argument);  // line 1 of 1 line
+}

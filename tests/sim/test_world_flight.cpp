@@ -9,8 +9,8 @@
 using namespace dynobs::sim;
 
 namespace {
-Scenario flight(std::vector<Eigen::Vector3d> path, double duration) {
-  Scenario s;
+SimConfig flight(std::vector<Eigen::Vector3d> path, double duration) {
+  SimConfig s;
   s.name = "flight";
   s.scene = std::string(DYNOBS_SOURCE_DIR) + "/scenes/table2_world.xml";
   s.duration = duration;
@@ -87,7 +87,7 @@ TEST(WorldFlight, AccelerationPitchesTheSensor) {
 }
 
 TEST(WorldFlight, ActorsAreMocapBodiesWithGroundTruthLabels) {
-  Scenario s = flight({{0, 0, 2}}, 3);
+  SimConfig s = flight({{0, 0, 2}}, 3);
   ActorSpec a;
   a.id = 4;
   a.kind = "pedestrian";

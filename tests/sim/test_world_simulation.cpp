@@ -10,8 +10,8 @@
 using namespace dynobs::sim;
 
 namespace {
-Scenario small_scene(std::uint64_t seed) {
-  Scenario s;
+SimConfig small_scene(std::uint64_t seed) {
+  SimConfig s;
   s.name = "small";
   s.scene = std::string(DYNOBS_SOURCE_DIR) + "/scenes/table2_world.xml";
   s.duration = 1.0;
@@ -35,7 +35,7 @@ Scenario small_scene(std::uint64_t seed) {
   return s;
 }
 
-std::vector<SimFrame> run(const Scenario& s, int threads = 0) {
+std::vector<SimFrame> run(const SimConfig& s, int threads = 0) {
   Simulation sim(s, threads);
   std::vector<SimFrame> frames;
   SimFrame f;
@@ -69,7 +69,7 @@ TEST(WorldSimulation, FramesHaveTheSensorsRateAndTiming) {
 }
 
 TEST(WorldSimulation, LabelsMatchTheGeometryHit) {
-  const Scenario s = small_scene(1);
+  const SimConfig s = small_scene(1);
   Simulation sim(s);
   dynobs::Trajectory traj;
   std::size_t fed = 0;
@@ -122,7 +122,7 @@ TEST(WorldSimulation, SameSeedSameBytesAnyThreadCount) {
 }
 
 TEST(WorldSimulation, RejectsPeriodNotAMultipleOfTheStep) {
-  Scenario s = small_scene(1);
+  SimConfig s = small_scene(1);
   s.timestep = 0.003;
   EXPECT_THROW(Simulation{s}, std::invalid_argument);
 }
@@ -131,7 +131,7 @@ TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
   // A cuboid crossing the view at 4 m/s moves 0.4 m within one frame. Without noise, every point
   // that hits it lies on its box at the point's own time (motion distortion of the actors), and
   // many would miss the box taken at the end of the frame.
-  Scenario s = small_scene(1);
+  SimConfig s = small_scene(1);
   s.actors.resize(1);
   s.actors[0].id = 1;
   s.actors[0].kind = "cuboid";
@@ -142,8 +142,9 @@ TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
   s.actors[0].motion.start = {-2.0, -3.0};
   s.actors[0].motion.velocity = {0.0, 4.0};
   s.drone.path = {{-6, 0, 1.5}};
-  s.sensor_overrides = {
-      {"range_noise_sigma", "0"}, {"angle_noise_sigma_deg", "0"}, {"range_resolution", "0"}};
+  s.lidar.range_noise_sigma = 0;
+  s.lidar.angle_noise_sigma_deg = 0;
+  s.lidar.range_resolution = 0;
   Simulation sim(s);
   dynobs::Trajectory traj;
   std::size_t fed = 0;

@@ -8,19 +8,19 @@
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/io/recording.hpp"
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/io/scenario.hpp"
 #include "dynobs/sim/simulation.hpp"
 
 namespace {
 
 constexpr double kSimSeconds = 4.0;
 
-dynobs::sim::Scenario scenario(const char* preset) {
-  auto s = dynobs::sim::load_scenario(std::string(DYNOBS_SOURCE_DIR) +
-                                      "/scenarios/table2_pedestrians.yaml");
-  dynobs::sim::set_scenario_value(s, "sensor.preset", preset);
-  s.duration = kSimSeconds;
-  return s;
+dynobs::sim::SimConfig scenario(const char* preset) {
+  auto s = dynobs::io::load_scenario(std::string(DYNOBS_SOURCE_DIR) +
+                                     "/scenarios/table2_pedestrians.yaml");
+  dynobs::io::set_scenario_value(s, "sensor.preset", preset);
+  s.sim.duration = kSimSeconds;
+  return s.sim;
 }
 
 void BM_Simulate(benchmark::State& state, const char* preset) {

@@ -7,28 +7,16 @@
 #include "command.hpp"
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/run.hpp"
+#include "dynobs/io/params_file.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
 #include "dynobs/perception/pipeline.hpp"
-#include "dynobs/sim/yaml_reader.hpp"
 
 namespace fs = std::filesystem;
 
 namespace dynobs::cli {
 namespace {
-
-/// Applies a --params YAML file (nested or dotted keys) to `cfg`; errors name file, line and key.
-void apply_params_file(PipelineConfig& cfg, const std::string& path) {
-  const sim::YamlMap m(sim::load_yaml_file(path), path, "");
-  for (const auto& [k, v] : sim::flatten(m)) {
-    try {
-      set_param(cfg, k, v);
-    } catch (const std::exception& e) {
-      throw sim::ConfigError(path + ": " + k + ": " + e.what());
-    }
-  }
-}
 
 std::string frame_file(const std::string& dir, int frame, const char* what) {
   char name[64];
@@ -83,7 +71,7 @@ int run_perceive(const std::vector<std::string>& argv) {
       .flag("quiet");
   if (!args.parse(argv)) return 0;
   PipelineConfig cfg;
-  if (args.has("params")) apply_params_file(cfg, args.get("params"));
+  if (args.has("params")) io::apply_params_file(cfg, args.get("params"));
   for (const auto& [k, v] : args.key_values("param")) set_param(cfg, k, v);
   if (args.has("method")) set_param(cfg, "method", args.get("method"));
   if (args.has("list-params")) {

@@ -43,10 +43,10 @@ int run_sim(const std::vector<std::string>& argv) {
   if (!args.has("out")) throw UsageError("--out DIR is required");
   const auto scenario = app::load_scenario_with(scenario_path, args.get("seed"),
                                                 args.get("duration"), args.all("set"));
-  sim::Simulation simulation(scenario, static_cast<int>(args.get_int("threads", 0)));
+  sim::Simulation simulation(scenario.sim, static_cast<int>(args.get_int("threads", 0)));
   io::RecordingWriter writer(args.get("out"));
   std::vector<io::GtRow> gt;
-  app::Progress progress("sim " + scenario.name, scenario.duration, !args.has("quiet"));
+  app::Progress progress("sim " + scenario.name(), scenario.sim.duration, !args.has("quiet"));
   sim::SimFrame frame;
   long points = 0;
   while (simulation.next_frame(frame)) {
@@ -64,7 +64,7 @@ int run_sim(const std::vector<std::string>& argv) {
   writer.finish();
   char summary[160];
   std::snprintf(summary, sizeof summary, "%d frames, %ld points, %.1fx real time -> %s",
-                simulation.frames(), points, scenario.duration / progress.elapsed(),
+                simulation.frames(), points, scenario.sim.duration / progress.elapsed(),
                 args.get("out").c_str());
   progress.finish(summary);
   return 0;

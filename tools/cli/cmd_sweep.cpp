@@ -108,12 +108,12 @@ int run_sweep(const std::vector<std::string>& argv) {
   const std::string scenario_path = args.positional(0, "SCENARIO");
   if (!args.has("out")) throw UsageError("--out DIR is required");
   const std::string out = args.get("out");
-  const sim::Scenario base = app::load_scenario_with(scenario_path, "", args.get("duration"), {});
+  const io::Scenario base = app::load_scenario_with(scenario_path, "", args.get("duration"), {});
 
   std::vector<Axis> axes;
-  const auto seeds = args.has("seeds")
-                         ? parse_seeds(args.get("seeds"))
-                         : std::make_pair(static_cast<int>(base.seed), static_cast<int>(base.seed));
+  const auto seeds = args.has("seeds") ? parse_seeds(args.get("seeds"))
+                                       : std::make_pair(static_cast<int>(base.sim.seed),
+                                                        static_cast<int>(base.sim.seed));
   Axis seed_axis{"seed", {}};
   for (int s = seeds.first; s <= seeds.second; ++s) seed_axis.values.push_back(std::to_string(s));
   axes.push_back(seed_axis);
@@ -137,16 +137,16 @@ int run_sweep(const std::vector<std::string>& argv) {
       }
     jobs = std::move(next);
   }
-  std::vector<sim::Scenario> scenarios;
+  std::vector<io::Scenario> scenarios;
   std::vector<std::string> methods;
   for (const auto& j : jobs) {
-    sim::Scenario s = base;
+    io::Scenario s = base;
     std::string method;
     for (const auto& [k, v] : j) {
       if (k == "method") {
         method = v;
       } else {
-        sim::set_scenario_value(s, k, v);
+        io::set_scenario_value(s, k, v);
       }
     }
     app::RunOptions probe;

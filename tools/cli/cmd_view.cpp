@@ -59,7 +59,7 @@ int run_view(const std::vector<std::string>& argv) {
       render::ViewerConfig vc;
       vc.width = size.width;
       vc.height = size.height;
-      vc.title = "dynobs view " + scenario.name;
+      vc.title = "dynobs view " + scenario.name();
       viewer = std::make_unique<render::Viewer>(e.sim.world().model(), camera, vc);
       for (double s = 1.0; s < initial_speed * 0.99; s *= 2) viewer->press_key('=');
     }

@@ -18,7 +18,7 @@ namespace dynobs::cli {
 render::Overlay make_overlay(const app::StepEvent& e, const OverlayOptions& options) {
   render::Overlay o;
   char line[256];
-  std::snprintf(line, sizeof line, "%s  t = %5.2f s", e.sim.world().scenario().name.c_str(),
+  std::snprintf(line, sizeof line, "%s  t = %5.2f s", e.sim.world().config().name.c_str(),
                 e.sim.time());
   o.hud.push_back(line);
   if (e.result) {
@@ -80,7 +80,7 @@ namespace {
 
 class Mp4Hook : public VideoHook {
  public:
-  Mp4Hook(const sim::Scenario& s, const std::string& path, const std::string& camera,
+  Mp4Hook(const io::Scenario& s, const std::string& path, const std::string& camera,
           const std::string& size, int fps, const OverlayOptions& options, std::string still,
           double still_at)
       : camera_(render::parse_camera(camera)),
@@ -89,7 +89,7 @@ class Mp4Hook : public VideoHook {
         options_(options),
         still_(std::move(still)),
         still_at_(still_at),
-        duration_(s.duration) {
+        duration_(s.sim.duration) {
     if (fps < 1 || fps > 240)
       throw std::invalid_argument("--fps " + std::to_string(fps) + ": expected 1..240");
     if (!path.empty())
@@ -141,7 +141,7 @@ class Mp4Hook : public VideoHook {
 
 }  // namespace
 
-std::unique_ptr<VideoHook> make_video_hook(const sim::Scenario& scenario, const std::string& path,
+std::unique_ptr<VideoHook> make_video_hook(const io::Scenario& scenario, const std::string& path,
                                            const std::string& camera, const std::string& size,
                                            int fps, const OverlayOptions& options,
                                            const std::string& still, double still_at) {

@@ -30,7 +30,7 @@ class VideoHook {
 };
 
 /// Opens the renderer and the encoder. `still` (optional) is a PNG written at sim time `still_at`.
-std::unique_ptr<VideoHook> make_video_hook(const sim::Scenario& scenario, const std::string& path,
+std::unique_ptr<VideoHook> make_video_hook(const io::Scenario& scenario, const std::string& path,
                                            const std::string& camera, const std::string& size,
                                            int fps = 30, const OverlayOptions& options = {},
                                            const std::string& still = "", double still_at = 0.0);

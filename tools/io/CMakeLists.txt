@@ -1,6 +1,8 @@
-# dynobs_io: the stable recording formats of DESIGN.md (PCD frames, TUM poses, gt.csv, tracks.csv,
-# frames.csv, meta.yaml). No simulator, renderer or windowing dependencies.
+# dynobs_io: the file formats (PCD frames, TUM poses, gt.csv, tracks.csv, frames.csv, meta.yaml,
+# Livox scan-pattern CSV, perception parameter files) and the scenario file, read into the typed
+# structs of dynobs_sim and dynobs_perception. No renderer or windowing dependencies; YAML stays
+# private.
 file(GLOB DYNOBS_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dynobs_io STATIC ${DYNOBS_IO_SOURCES})
 target_include_directories(dynobs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dynobs_io PUBLIC dynobs_perception Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(dynobs_io PUBLIC dynobs_sim dynobs_perception Eigen3::Eigen PRIVATE yaml-cpp)

@@ -18,7 +18,7 @@ std::vector<io::TrackRow> track_rows(int frame, double time, const std::vector<T
   return rows;
 }
 
-io::Meta recording_meta(const sim::Scenario& s, const sim::LidarConfig& l) {
+io::Meta recording_meta(const io::Scenario& s, const sim::LidarConfig& l) {
   auto num = [](double v) {
     std::ostringstream os;
     os.imbue(std::locale::classic());
@@ -27,15 +27,15 @@ io::Meta recording_meta(const sim::Scenario& s, const sim::LidarConfig& l) {
     return os.str();
   };
   io::Meta m;
-  m["scenario"] = s.name;
+  m["scenario"] = s.name();
   m["scenario_file"] = s.file;
-  m["scene"] = s.scene;
-  m["seed"] = std::to_string(s.seed);
-  m["duration"] = num(s.duration);
-  m["timestep"] = num(s.timestep);
+  m["scene"] = s.sim.scene;
+  m["seed"] = std::to_string(s.sim.seed);
+  m["duration"] = num(s.sim.duration);
+  m["timestep"] = num(s.sim.timestep);
   m["frame_period"] = num(l.frame_period);
   m["start_time"] = "0";
-  m["moving_threshold"] = num(s.moving_threshold);
+  m["moving_threshold"] = num(s.sim.moving_threshold);
   m["sensor_preset"] = l.preset;
   m["sensor_points_per_frame"] = std::to_string(l.points_per_frame);
   m["sensor_min_range"] = num(l.min_range);

@@ -95,12 +95,12 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     int seed;
   };
   std::vector<Job> jobs;
-  std::vector<sim::Scenario> scenarios;
+  std::vector<io::Scenario> scenarios;
   for (const auto& name : o.scenarios) {
-    sim::Scenario s =
+    io::Scenario s =
         load_scenario_with(name, "", o.duration > 0 ? std::to_string(o.duration) : "", o.sets);
     for (const auto& m : o.methods) {
-      result.cells.push_back(ExperimentCell{s.name, m, {}});
+      result.cells.push_back(ExperimentCell{s.name(), m, {}});
       result.cells.back().runs.resize(static_cast<std::size_t>(o.seeds));
       for (int k = 0; k < o.seeds; ++k)
         jobs.push_back(Job{result.cells.size() - 1, o.first_seed + k});
@@ -114,8 +114,8 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   run_parallel(static_cast<int>(jobs.size()), o.jobs, [&](int i) {
     const Job& job = jobs[static_cast<std::size_t>(i)];
     ExperimentCell& cell = result.cells[job.cell];
-    sim::Scenario s = scenarios[job.cell / per_scenario];
-    s.seed = static_cast<std::uint64_t>(job.seed);
+    io::Scenario s = scenarios[job.cell / per_scenario];
+    s.sim.seed = static_cast<std::uint64_t>(job.seed);
     RunOptions ro;
     ro.method = cell.method;
     ro.threads = 1;  // parallelism comes from running several jobs at once
@@ -125,7 +125,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     cell.runs[static_cast<std::size_t>(job.seed - o.first_seed)] = std::move(r);
     ++done;
     progress.update(done, std::to_string(done) + "/" + std::to_string(jobs.size()) +
-                              " runs (last: " + s.name + " " + cell.method + " seed " +
+                              " runs (last: " + s.name() + " " + cell.method + " seed " +
                               std::to_string(job.seed) + ")");
   });
   progress.finish(std::to_string(jobs.size()) + " runs");

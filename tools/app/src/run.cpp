@@ -60,28 +60,21 @@ TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
   return s;
 }
 
-PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options) {
-  PipelineConfig cfg;
-  // The sensor's geometry feeds the FOV validity check (check 1 of §3.2).
-  const sim::LidarConfig lidar = sim::scenario_lidar(scenario);
-  cfg.motion.fov_h_deg = lidar.fov_h_deg;
-  cfg.motion.fov_v_deg = lidar.fov_v_deg;
-  cfg.motion.min_range = lidar.min_range;
-  cfg.motion.max_range = lidar.max_range;
-  for (const auto& [k, v] : scenario.perception) set_param(cfg, k, v);
+PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& options) {
+  PipelineConfig cfg = scenario.perception;
   for (const auto& [k, v] : options.params) set_param(cfg, k, v);
   if (!options.method.empty()) set_param(cfg, "method", options.method);
   return cfg;
 }
 
-RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options) {
+RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
   RunResult result;
-  result.scenario = scenario.name;
-  result.seed = scenario.seed;
+  result.scenario = scenario.name();
+  result.seed = scenario.sim.seed;
   const PipelineConfig cfg = pipeline_config(scenario, options);
   result.method = to_string(cfg.method);
 
-  sim::Simulation simulation(scenario, options.threads);
+  sim::Simulation simulation(scenario.sim, options.threads);
   Pipeline pipeline(cfg);
   Trajectory trajectory;
   std::size_t poses_fed = 0;
@@ -102,8 +95,8 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
   }
 
   Progress progress(
-      scenario.name + " [" + result.method + ", seed " + std::to_string(scenario.seed) + "]",
-      scenario.duration, options.progress);
+      scenario.name() + " [" + result.method + ", seed " + std::to_string(scenario.sim.seed) + "]",
+      scenario.sim.duration, options.progress);
   std::vector<StageTimings> timings;
   sim::SimFrame frame;
   FrameResult out;

@@ -9,7 +9,7 @@
 
 #include "dynobs/perception/types.hpp"
 #include "dynobs/sim/route.hpp"
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/sim/sim_config.hpp"
 
 namespace dynobs::sim {
 

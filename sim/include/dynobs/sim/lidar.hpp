@@ -28,8 +28,10 @@ namespace dynobs::sim {
 /// A LiDAR model: configuration, scan pattern and noise seed.
 class Lidar {
  public:
-  /// Validates `config` (std::invalid_argument) and builds its scan pattern.
+  /// Validates `config` (std::invalid_argument); fires the rosette of `config`.
   Lidar(const LidarConfig& config, std::uint64_t seed);
+  /// Validates `config` (std::invalid_argument); fires `pattern` instead of the rosette.
+  Lidar(const LidarConfig& config, std::uint64_t seed, ScanPattern pattern);
 
   /// Appends to `out` every sample fired in [t0, t1) that hits within range: the point (sensor
   /// frame at its own time), its time relative to out.stamp, its line and the label

@@ -1,5 +1,5 @@
 // Configuration of the simulated Livox AVIA LiDAR: scan pattern, range gate, noise, presets.
-// Facts (DESIGN.md): AVIA spec sheet (FOV 70.4° x 77.2°, 240,000 points/s, range precision 2 cm 1σ,
+// Facts: the Livox AVIA spec sheet (FOV 70.4° x 77.2°, 240,000 points/s, range precision 2 cm 1σ,
 // angular precision < 0.05°, 6 lines); the paper's Table 1 (0.2–12 m, 300 x 40 samples per 0.1 s
 // frame, range resolution 0.002 m); Risley rosette ω1 = 7294 rpm, ω2 = −4664 rpm.
 #pragma once
@@ -28,7 +28,6 @@ struct LidarConfig {
   double line_time_offset = 0.005;       ///< s, line l evaluates the rosette at t + l·this
   double omega1_rpm = 7294.0;            ///< ω1, first prism speed (rpm)
   double omega2_rpm = -4664.0;           ///< ω2, second prism speed (rpm, opposite sense)
-  std::string pattern_csv;               ///< optional Livox-layout CSV replacing the rosette
   int threads = 1;                       ///< ray-casting threads (TBB), 1 or 2 on this machine
 
   /// Samples per second (points_per_frame / frame_period).

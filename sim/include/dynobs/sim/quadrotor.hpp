@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/sim/sim_config.hpp"
 
 namespace dynobs::sim {
 

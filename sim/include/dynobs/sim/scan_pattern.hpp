@@ -1,11 +1,13 @@
 // The AVIA scan pattern: direction, firing time and laser line of every sample, as a function of
 // the ABSOLUTE sample index k (so the pattern never repeats frame to frame), either from the
-// Risley-prism rosette model or from a CSV in the layout of Livox's Gazebo plugin.
+// Risley-prism rosette model or from a table of samples (e.g. a CSV of Livox's Gazebo plugin,
+// read by dynobs/io/scan_pattern_csv.hpp).
 //
-// Rosette (two Risley prisms, DESIGN.md): sample k fires at t_k = k / rate on line l = k mod L.
-// Line l evaluates the rosette at τ = t_k + l·τ0 (τ0 = line_time_offset, default 5 ms: in 5 ms the
-// prisms turn 0.6 and 0.39 revolutions, so the six lines trace clearly distinct curves instead of
-// six copies of one curve; the rosette repeats only every 30 s, so no two lines coincide):
+// Rosette (two Risley prisms, as public AVIA simulators model it): sample k fires at t_k = k / rate
+// on line l = k mod L. Line l evaluates the rosette at τ = t_k + l·τ0 (τ0 = line_time_offset,
+// default 5 ms: in 5 ms the prisms turn 0.6 and 0.39 revolutions, so the six lines trace clearly
+// distinct curves instead of six copies of one curve; the rosette repeats only every 30 s, so no
+// two lines coincide):
 //   (a, b) = (cos ω1τ + cos ω2τ, sin ω1τ + sin ω2τ)       (a point of the disk of radius 2)
 //   az = a/2 · fov_h/2,   el = b/2 · (fov_v/2 − s) + (l − (L−1)/2)·line_spacing
 // where s = (L−1)/2·line_spacing keeps the stacked lines (line L−1 − line 0 = 5 x 1.03° = 5.15°)
@@ -16,12 +18,7 @@
 // reduced to one turn) times a table entry for (r/rate + l·τ0) built once with sincos. The same
 // arithmetic serves sample() and samples(), so both give bit-identical samples for any k.
 //
-// Livox CSV (livox_laser_simulation, scan_mode/*.csv): header `Time/s,Azimuth/deg,Zenith/deg`.
-// The plugin builds each ray as Euler(roll 0, pitch = Zenith − 90°, yaw = Azimuth) applied to +x,
-// i.e. direction (cos p cos y, cos p sin y, −sin p): so our az = Azimuth and el = 90° − Zenith.
-// A loaded file repeats cyclically in time with period T = t_last − t_first + mean row spacing.
-// An optional 4th column `line` gives the laser line (default: row index mod lines). Note the
-// plugin itself only reads 3-column rows, so feed it a file without the `line` column.
+// A table repeats cyclically in time with period T = t_last − t_first + mean row spacing.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,18 +42,15 @@ struct ScanSample {
 /// Unit direction (x forward, y left, z up) of azimuth `az` and elevation `el` (rad).
 Eigen::Vector3d direction_from_az_el(double az, double el);
 
-/// The sample sequence of a LiDAR; cheap to copy for the rosette, holds the table for a CSV.
+/// The sample sequence of a LiDAR; cheap to copy (the tables are shared).
 class ScanPattern {
  public:
   /// The rosette model with the parameters of `config` (rate, FOV, lines, ω1, ω2).
   static ScanPattern rosette(const LidarConfig& config);
-  /// A Livox-layout CSV (see file comment); errors name the file, line and column.
-  static ScanPattern load_csv(const std::string& path, int lines = 6);
-  /// The CSV of config.pattern_csv if set, else the rosette.
-  static ScanPattern from_config(const LidarConfig& config);
-  /// Writes `frames` frames of the rosette of `preset` in the Livox layout plus a `line` column.
-  /// Atomic: writes a temporary file next to `path`, then renames it.
-  static void write_csv(const std::string& path, const LidarConfig& preset, int frames);
+  /// A table of samples fired by `lines` lasers, repeated cyclically (times non-decreasing, at
+  /// least two rows spanning a positive time, lines in [0, lines)); times are taken relative to
+  /// the first row. Throws std::invalid_argument naming the first bad row (0-based).
+  static ScanPattern from_table(std::vector<ScanSample> rows, int lines);
 
   /// Sample k (any sign; k < 0 lies before t = 0).
   ScanSample sample(std::int64_t k) const;
@@ -69,11 +63,11 @@ class ScanPattern {
   std::int64_t first_at_or_after(double t) const;
   /// Number of laser lines.
   int lines() const { return lines_; }
-  /// True if the pattern comes from a CSV table.
-  bool from_table() const { return !table_.empty(); }
-  /// Table rows of a CSV pattern (empty for the rosette).
-  std::size_t table_size() const { return table_.size(); }
-  /// Period after which a CSV pattern repeats (s); 0 for the rosette.
+  /// True if the pattern comes from a table.
+  bool is_table() const { return table_ != nullptr; }
+  /// Rows of a table pattern (0 for the rosette).
+  std::size_t table_size() const { return table_ ? table_->size() : 0; }
+  /// Period after which a table pattern repeats (s); 0 for the rosette.
   double table_period() const { return period_; }
 
  private:
@@ -95,7 +89,7 @@ class ScanPattern {
   std::shared_ptr<const Phasors> phasors_;
   void rosette_block(std::int64_t q, int r0, int r1, std::int64_t k0, ScanSample* out) const;
   // table
-  std::vector<ScanSample> table_;  // times relative to the first row
+  std::shared_ptr<const std::vector<ScanSample>> table_;  // times relative to the first row
   double period_ = 0.0;
 };
 

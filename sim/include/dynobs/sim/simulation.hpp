@@ -23,18 +23,16 @@ struct SimFrame {
   std::vector<GtObject> gt;  ///< every actor at end_time, visible_points counted from the scan
 };
 
-/// The LiDAR configuration of a scenario: its preset with its overrides applied.
-LidarConfig scenario_lidar(const Scenario& scenario);
-
 class Simulation {
  public:
+  /// Validates `config` (std::invalid_argument, see validate()) and builds the world at t = 0.
   /// `threads` > 0 overrides the sensor's thread count (results are identical for any count).
-  explicit Simulation(const Scenario& scenario, int threads = 0);
+  explicit Simulation(const SimConfig& config, int threads = 0);
   /// One physics step; the step that completes a frame casts its rays and returns true.
   bool step();
   /// The frame completed by the last step() that returned true.
   SimFrame take_frame();
-  /// Steps until the next frame is complete; false once the scenario's duration is reached.
+  /// Steps until the next frame is complete; false once the configured duration is reached.
   bool next_frame(SimFrame& out);
   bool done() const;
   double time() const { return world_->time(); }
@@ -47,7 +45,7 @@ class Simulation {
   int frames() const { return frame_index_; }
 
  private:
-  Scenario scenario_;
+  SimConfig config_;
   std::unique_ptr<World> world_;
   LidarConfig lidar_cfg_;
   std::unique_ptr<Lidar> lidar_;

@@ -1,5 +1,5 @@
-// The simulated world: a MuJoCo model assembled from the scenario's scene file, its actors (mocap
-// bodies moved kinematically along their routes) and the quadrotor (a free body flown by its
+// The simulated world: a MuJoCo model assembled from the configuration's scene file, its actors
+// (mocap bodies moved kinematically along their routes) and the quadrotor (a free body flown by its
 // controller). The model is the static description; the data is the changing state.
 #pragma once
 
@@ -13,12 +13,12 @@
 #include "dynobs/perception/types.hpp"
 #include "dynobs/sim/actor.hpp"
 #include "dynobs/sim/quadrotor.hpp"
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/sim/sim_config.hpp"
 
 namespace dynobs::sim {
 
-/// Builds the complete MJCF text of a scenario's world (scene + actors + drone).
-std::string world_mjcf(const Scenario& scenario, const std::vector<Actor>& actors);
+/// Builds the complete MJCF text of a configuration's world (scene + actors + drone).
+std::string world_mjcf(const SimConfig& config, const std::vector<Actor>& actors);
 
 /// Loads MJCF text through MuJoCo's virtual file system (MuJoCo 2.2.2 has no load-from-string).
 /// `name` is used in error messages. Throws std::runtime_error with MuJoCo's message.
@@ -26,7 +26,8 @@ mjModel* load_mjcf_string(const std::string& xml, const std::string& name);
 
 class World {
  public:
-  explicit World(const Scenario& scenario);
+  /// Loads the scene with the actors and the drone, at t = 0; throws naming the scene file.
+  explicit World(const SimConfig& config);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -38,7 +39,7 @@ class World {
 
   const mjModel* model() const { return model_; }
   const mjData* data() const { return data_; }
-  const Scenario& scenario() const { return scenario_; }
+  const SimConfig& config() const { return config_; }
   const std::vector<Actor>& actors() const { return actors_; }
 
   /// Pose of the LiDAR in the world at the current time.
@@ -57,7 +58,7 @@ class World {
 
  private:
   void place_actors(double t);
-  Scenario scenario_;
+  SimConfig config_;
   std::vector<Actor> actors_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;

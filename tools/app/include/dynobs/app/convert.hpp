@@ -5,6 +5,7 @@
 
 #include "dynobs/io/gt.hpp"
 #include "dynobs/io/recording.hpp"
+#include "dynobs/io/scenario.hpp"
 #include "dynobs/io/tracks_csv.hpp"
 #include "dynobs/sim/simulation.hpp"
 
@@ -17,6 +18,6 @@ std::vector<io::GtRow> gt_rows(const sim::SimFrame& frame);
 std::vector<io::TrackRow> track_rows(int frame, double time, const std::vector<Track>& tracks);
 
 /// meta.yaml of a recording of `scenario` (deterministic: no dates, no host names).
-io::Meta recording_meta(const sim::Scenario& scenario, const sim::LidarConfig& lidar);
+io::Meta recording_meta(const io::Scenario& scenario, const sim::LidarConfig& lidar);
 
 }  // namespace dynobs::app

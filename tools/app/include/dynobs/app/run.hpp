@@ -12,6 +12,7 @@
 #include "dynobs/eval/json.hpp"
 #include "dynobs/eval/point_metrics.hpp"
 #include "dynobs/eval/report.hpp"
+#include "dynobs/io/scenario.hpp"
 #include "dynobs/perception/pipeline.hpp"
 #include "dynobs/sim/simulation.hpp"
 
@@ -59,11 +60,11 @@ struct RunResult {
       0;  ///< (track, frame) pairs reported dynamic: the FP count of static_only
 };
 
-/// The perception configuration of a run: defaults, then the scenario's, then the options'.
-PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options);
+/// The perception configuration of a run: the scenario's, then the options' overrides.
+PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& options);
 
 /// Runs `scenario` end to end.
-RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options);
+RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options);
 
 /// The run as JSON: scenario, method, seed, every metric of the report (deterministic).
 eval::Json run_json(const RunResult& result);

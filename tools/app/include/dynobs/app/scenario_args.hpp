@@ -4,13 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "dynobs/sim/scenario.hpp"
+#include "dynobs/io/scenario.hpp"
 
 namespace dynobs::app {
 
 /// Loads SCENARIO, then applies --seed S, --duration D and each "key=value" of --set in order.
-sim::Scenario load_scenario_with(const std::string& path, const std::string& seed,
-                                 const std::string& duration, const std::vector<std::string>& sets);
+io::Scenario load_scenario_with(const std::string& path, const std::string& seed,
+                                const std::string& duration, const std::vector<std::string>& sets);
 
 /// Resolves a scenario argument: a path, or a bare name looked up in the source tree's scenarios/.
 std::string find_scenario(const std::string& arg);

@@ -1,24 +1,32 @@
-#include "dynobs/sim/scenario.hpp"
-
 #include <cmath>
 #include <filesystem>
 #include <set>
-#include <sstream>
 
-#include "dynobs/perception/config.hpp"
-#include "dynobs/sim/lidar_config.hpp"
-#include "dynobs/sim/yaml_reader.hpp"
+#include "dynobs/io/scenario.hpp"
+#include "yaml_reader.hpp"
 
 namespace fs = std::filesystem;
 
-namespace dynobs::sim {
+namespace dynobs::io {
 
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-MotionSpec read_motion(const YamlMap& m) {
-  MotionSpec s;
+/// Reads `key` of `m` through the scenario key `table_key` (its type and range), if present.
+void read_key(const YamlMap& m, const std::string& key, const params::ParamTable& keys,
+              const std::string& table_key) {
+  if (!m.has(key)) return;
+  const std::string text = m.scalar(key);
+  try {
+    keys.set(table_key, text);
+  } catch (const params::ParamError& e) {
+    m.fail(key, "expected " + e.expected + ", got '" + text + "'");
+  }
+}
+
+sim::MotionSpec read_motion(const YamlMap& m) {
+  sim::MotionSpec s;
   const std::string type = m.string("type", "static");
   if (m.has("start")) {
     auto v = m.numbers("start", 2);
@@ -27,9 +35,9 @@ MotionSpec read_motion(const YamlMap& m) {
   }
   s.yaw = m.number("yaw_deg", 0.0) * kDeg;
   if (type == "static") {
-    s.type = MotionSpec::Type::Static;
+    s.type = sim::MotionSpec::Type::Static;
   } else if (type == "waypoints") {
-    s.type = MotionSpec::Type::Waypoints;
+    s.type = sim::MotionSpec::Type::Waypoints;
     for (const auto& r : m.rows("points", 2)) s.points.emplace_back(r[0], r[1]);
     if (s.points.size() < 2) m.fail("points", "expected at least two waypoints");
     s.speed = m.number_in("speed", 1.0, 1e-3, 50.0);
@@ -38,7 +46,7 @@ MotionSpec read_motion(const YamlMap& m) {
       m.fail("mode", "expected once, loop or back_and_forth, got '" + s.mode + "'");
     s.dwell = m.number_in("dwell", 0.0, 0.0, 1e6);
   } else if (type == "random_walk") {
-    s.type = MotionSpec::Type::RandomWalk;
+    s.type = sim::MotionSpec::Type::RandomWalk;
     auto region = m.rows("region", 2);
     if (region.size() != 2) m.fail("region", "expected [[xmin, ymin], [xmax, ymax]]");
     s.region_min = {region[0][0], region[0][1]};
@@ -59,7 +67,7 @@ MotionSpec read_motion(const YamlMap& m) {
     }
     s.min_leg = m.number_in("min_leg", 1.0, 0.0, 1e6);
   } else if (type == "constant_velocity") {
-    s.type = MotionSpec::Type::ConstantVelocity;
+    s.type = sim::MotionSpec::Type::ConstantVelocity;
     auto v = m.numbers("velocity", 2);
     s.velocity = {v[0], v[1]};
     if (s.velocity.norm() > 50) m.fail("velocity", "speed above 50 m/s is not plausible");
@@ -89,8 +97,8 @@ MotionSpec read_motion(const YamlMap& m) {
   return s;
 }
 
-ActorSpec read_actor(const YamlMap& m, int index) {
-  ActorSpec a;
+sim::ActorSpec read_actor(const YamlMap& m, int index) {
+  sim::ActorSpec a;
   a.id = static_cast<int>(m.integer("id", index + 1));
   if (a.id < 1) m.fail("id", "expected an integer >= 1");
   a.kind = m.string("type", "pedestrian");
@@ -117,14 +125,11 @@ ActorSpec read_actor(const YamlMap& m, int index) {
   return a;
 }
 
-DroneSpec read_drone(const YamlMap& m) {
-  DroneSpec d;
-  d.mass = m.number_in("mass", d.mass, 0.2, 20.0);
-  d.arm = m.number_in("arm", d.arm, 0.05, 1.0);
-  d.speed = m.number_in("speed", d.speed, 0.0, 20.0);
-  d.altitude = m.number_in("altitude", d.altitude, 0.2, 100.0);
+/// The drone: its scalar keys through the scenario keys, then the path and the LiDAR mount.
+void read_drone(const YamlMap& m, const params::ParamTable& keys, sim::DroneSpec& d) {
+  for (const char* k : {"mass", "arm", "speed", "altitude", "start_delay"})
+    read_key(m, k, keys, std::string("drone.") + k);
   d.loop = m.boolean("loop", d.loop);
-  d.start_delay = m.number_in("start_delay", d.start_delay, 0.0, 1e6);
   for (const auto& r : m.rows("path", 0)) {
     if (r.size() == 2) {
       d.path.emplace_back(r[0], r[1], d.altitude);
@@ -148,145 +153,110 @@ DroneSpec read_drone(const YamlMap& m) {
     mount.finish();
   }
   m.finish();
-  return d;
+}
+
+/// sensor: {preset: NAME, set: {field: value, ...}}.
+void read_sensor(const YamlMap& m, Scenario& s) {
+  if (m.has("preset")) {
+    try {
+      s.sim.lidar = sim::lidar_preset(m.string("preset"));
+    } catch (const std::invalid_argument& e) {
+      m.fail("preset", e.what());
+    }
+  }
+  if (m.has("set")) {
+    const YamlMap set = m.map("set");
+    for (const auto& [k, v] : flatten(set)) {
+      try {
+        set_sensor_value(s, k, v);
+      } catch (const std::exception& e) {
+        set.fail(k, e.what());
+      }
+    }
+  }
+  m.finish();
+}
+
+/// regression: {duration: S, seed: N, mota_min: X, ...}.
+RegressionSpec read_regression(const YamlMap& m) {
+  RegressionSpec r;
+  if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
+  if (m.has("seed")) {
+    const long seed = m.integer("seed", 0);
+    if (seed < 0) m.fail("seed", "expected an integer >= 0");
+    r.seed = static_cast<std::uint64_t>(seed);
+  }
+  auto number = [&](const char* key, std::optional<double>& out) {
+    if (m.has(key)) out = m.number(key);
+  };
+  auto count = [&](const char* key, std::optional<long>& out) {
+    if (!m.has(key)) return;
+    out = m.integer(key, 0);
+    if (*out < 0) m.fail(key, "expected an integer >= 0");
+  };
+  number("mota_min", r.mota_min);
+  number("miss_rate_max", r.miss_rate_max);
+  number("fp_rate_max", r.fp_rate_max);
+  number("position_error_max", r.position_error_max);
+  number("velocity_error_max", r.velocity_error_max);
+  count("dynamic_reports_max", r.dynamic_reports_max);
+  count("min_matches", r.min_matches);
+  m.finish();
+  return r;
 }
 
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  const YamlMap m(root, path, "");
+  const YamlMap m(load_yaml_file(path), path, "");
   Scenario s;
   s.file = path;
-  s.name = m.string("name", fs::path(path).stem().string());
+  const params::ParamTable keys = scenario_params(s);
+  s.sim.name = m.string("name", fs::path(path).stem().string());
   const std::string scene = m.string("scene");
   fs::path scene_path =
       fs::path(scene).is_absolute() ? fs::path(scene) : fs::path(path).parent_path() / scene;
   std::error_code ec;
   if (!fs::is_regular_file(scene_path, ec))
     m.fail("scene", "scene file '" + scene_path.string() + "' does not exist");
-  s.scene = fs::weakly_canonical(scene_path).string();
-  s.duration = m.number_in("duration", s.duration, 0.1, 36000.0);
-  s.timestep = m.number_in("timestep", s.timestep, 1e-4, 0.05);
-  s.seed = static_cast<std::uint64_t>(m.integer("seed", 1));
-  s.moving_threshold = m.number_in("moving_threshold", s.moving_threshold, 0.0, 10.0);
-
-  if (m.has("sensor")) {
-    YamlMap sensor = m.map("sensor");
-    s.sensor_preset = sensor.string("preset", s.sensor_preset);
-    LidarConfig lidar;
-    try {
-      lidar = lidar_preset(s.sensor_preset);
-    } catch (const std::exception& e) {
-      sensor.fail("preset", e.what());
-    }
-    if (sensor.has("set")) {
-      YamlMap set = sensor.map("set");
-      s.sensor_overrides = flatten(set);
-      for (const auto& [k, v] : s.sensor_overrides) {
-        try {
-          set_lidar_param(lidar, k, v);
-        } catch (const std::exception& e) {
-          set.fail(k, e.what());
-        }
-      }
-    }
-    sensor.finish();
-    const double ratio = lidar.frame_period / s.timestep;
-    if (std::fabs(ratio - std::round(ratio)) > 1e-6)
-      m.fail("timestep", "the LiDAR frame period must be a whole number of physics steps");
-  }
-  s.drone = read_drone(m.map("drone"));
+  s.sim.scene = fs::weakly_canonical(scene_path).string();
+  for (const char* k : {"duration", "timestep", "seed", "moving_threshold"})
+    read_key(m, k, keys, k);
+  if (m.has("sensor")) read_sensor(m.map("sensor"), s);
+  read_drone(m.map("drone"), keys, s.sim.drone);
   if (m.has("actors")) {
     YAML::Node actors = m.node("actors");
     if (!actors.IsSequence()) m.fail("actors", "expected a list of actors");
     std::set<int> ids;
     for (std::size_t i = 0; i < actors.size(); ++i) {
       YamlMap a(actors[i], path, "actors[" + std::to_string(i) + "]");
-      s.actors.push_back(read_actor(a, static_cast<int>(i)));
-      if (!ids.insert(s.actors.back().id).second)
+      s.sim.actors.push_back(read_actor(a, static_cast<int>(i)));
+      if (!ids.insert(s.sim.actors.back().id).second)
         throw ConfigError(a.where(actors[i]) + "actors[" + std::to_string(i) +
-                          "].id: duplicate id " + std::to_string(s.actors.back().id));
+                          "].id: duplicate id " + std::to_string(s.sim.actors.back().id));
     }
   }
   if (m.has("perception")) {
-    YamlMap p = m.map("perception");
-    s.perception = flatten(p);
-    PipelineConfig cfg;
-    for (const auto& [k, v] : s.perception) {
+    const YamlMap p = m.map("perception");
+    for (const auto& [k, v] : flatten(p)) {
       try {
-        set_param(cfg, k, v);
+        set_param(s.perception, k, v);
       } catch (const std::exception& e) {
         p.fail(k, e.what());
       }
+      s.perception_keys.insert(k);
     }
   }
   if (m.has("scoring")) {
-    YamlMap sc = m.map("scoring");
-    s.scoring.max_dist = sc.number_in("max_dist", s.scoring.max_dist, 1e-3, 100.0);
-    s.scoring.min_visible_points =
-        static_cast<int>(sc.integer("min_visible_points", s.scoring.min_visible_points));
+    const YamlMap sc = m.map("scoring");
+    read_key(sc, "max_dist", keys, "scoring.max_dist");
+    read_key(sc, "min_visible_points", keys, "scoring.min_visible_points");
     sc.finish();
   }
-  if (m.has("regression")) {
-    YamlMap r = m.map("regression");
-    for (const auto& k : r.keys()) s.regression[k] = r.number(k);
-  }
+  if (m.has("regression")) s.regression = read_regression(m.map("regression"));
   m.finish();
+  validate(s);
   return s;
 }
 
-void set_scenario_value(Scenario& s, const std::string& key, const std::string& value) {
-  auto num = [&](double lo, double hi) {
-    std::istringstream is(value);
-    is.imbue(std::locale::classic());
-    double v = 0;
-    is >> v;
-    if (is.fail() || !is.eof() || !(v >= lo && v <= hi)) {
-      std::ostringstream os;
-      os << "--set " << key << "=" << value << ": expected a number in [" << lo << ", " << hi
-         << "]";
-      throw ConfigError(os.str());
-    }
-    return v;
-  };
-  const auto starts = [&](const char* p) { return key.rfind(p, 0) == 0; };
-  if (key == "duration") {
-    s.duration = num(0.1, 36000);
-  } else if (key == "seed") {
-    s.seed = static_cast<std::uint64_t>(num(0, 9e15));
-  } else if (key == "timestep") {
-    s.timestep = num(1e-4, 0.05);
-  } else if (key == "moving_threshold") {
-    s.moving_threshold = num(0, 10);
-  } else if (key == "sensor.preset") {
-    lidar_preset(value);  // validates
-    s.sensor_preset = value;
-  } else if (starts("sensor.")) {
-    LidarConfig c = lidar_preset(s.sensor_preset);
-    set_lidar_param(c, key.substr(7), value);
-    s.sensor_overrides.emplace_back(key.substr(7), value);
-  } else if (key == "drone.speed") {
-    s.drone.speed = num(0, 20);
-  } else if (key == "drone.altitude") {
-    const double z = num(0.2, 100);
-    for (auto& p : s.drone.path) p.z() = z;
-    s.drone.altitude = z;
-  } else if (starts("perception.")) {
-    PipelineConfig cfg;
-    set_param(cfg, key.substr(11), value);
-    s.perception.emplace_back(key.substr(11), value);
-  } else if (key == "scoring.max_dist") {
-    s.scoring.max_dist = num(1e-3, 100);
-  } else if (key == "scoring.min_visible_points") {
-    s.scoring.min_visible_points = static_cast<int>(num(0, 1e9));
-  } else {
-    throw ConfigError(
-        "--set " + key +
-        ": unknown key (known: duration, seed, timestep, moving_threshold, "
-        "sensor.preset, sensor.<field>, drone.speed, drone.altitude, perception.<param>, "
-        "scoring.max_dist, scoring.min_visible_points)");
-  }
-}
-
-}  // namespace dynobs::sim
+}  // namespace dynobs::io

@@ -1,15 +1,17 @@
-// A scenario file (YAML): the scene, the actors and their motion, the drone's flight, the sensor,
-// the perception parameters, the scoring options and the regression thresholds.
+// What the simulator takes, as typed values: the scene, the actors and their motion, the drone's
+// flight, the sensor, the time step, the duration and the seed. Reading these from a scenario
+// file is not the simulator's business (see dynobs/io/scenario.hpp).
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <map>
+#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "dynobs/sim/lidar_config.hpp"
 #include "dynobs/sim/route.hpp"
+#include "dynobs/sim/scan_pattern.hpp"
 
 namespace dynobs::sim {
 
@@ -38,35 +40,22 @@ struct DroneSpec {
   Eigen::Vector3d mount_rpy_deg{0.0, 0.0, 0.0};  ///< LiDAR roll, pitch, yaw in the body frame
 };
 
-/// Scoring options (see dynobs score).
-struct ScoringSpec {
-  double max_dist = 1.0;       ///< m, a track matches an object within this centre distance
-  int min_visible_points = 5;  ///< an object counts when at least this many points hit it
-};
-
-/// A whole scenario.
-struct Scenario {
-  std::string file;  ///< the YAML file it was read from ("" if built in code)
-  std::string name;
-  std::string scene;        ///< MJCF scene file (absolute path)
-  double duration = 20.0;   ///< simulated seconds
-  double timestep = 0.005;  ///< physics step (s); the LiDAR frame period must be a multiple
-  std::uint64_t seed = 1;
+/// A whole simulation.
+struct SimConfig {
+  std::string name;               ///< shown in messages and videos
+  std::string scene;              ///< MJCF scene file
+  double duration = 20.0;         ///< simulated seconds
+  double timestep = 0.005;        ///< physics step (s); the LiDAR frame period must be a multiple
+  std::uint64_t seed = 1;         ///< drives the random walks and the sensor noise
   double moving_threshold = 0.2;  ///< m/s: an actor slower than this is not a moving obstacle
-  std::string sensor_preset = "paper";
-  std::vector<std::pair<std::string, std::string>> sensor_overrides;  ///< LidarConfig field = value
   DroneSpec drone;
   std::vector<ActorSpec> actors;
-  std::vector<std::pair<std::string, std::string>> perception;  ///< perception parameter = value
-  ScoringSpec scoring;
-  std::map<std::string, double> regression;  ///< e.g. mota_min, position_error_max
+  LidarConfig lidar = lidar_preset("paper");  ///< the sensor, every field set
+  std::optional<ScanPattern> pattern;  ///< replaces lidar's rosette (e.g. a Livox CSV read by io)
 };
 
-/// Reads and validates a scenario file. Errors are ConfigError("FILE:LINE: key: what is wrong").
-Scenario load_scenario(const std::string& path);
-
-/// Sets one value by dotted key, as `--set` does: duration, seed, timestep, sensor.preset,
-/// sensor.<field>, drone.speed, drone.altitude, perception.<param>, scoring.max_dist, ...
-void set_scenario_value(Scenario& s, const std::string& key, const std::string& value);
+/// Throws std::invalid_argument("FIELD: what is wrong") for a configuration the simulator cannot
+/// run: the sensor's own checks, or a LiDAR frame period that is no whole number of time steps.
+void validate(const SimConfig& config);
 
 }  // namespace dynobs::sim

@@ -1,64 +1,55 @@
-// Livox-layout CSV scan patterns: write/load round trip, the zenith convention, cyclic repetition,
+// Livox-layout CSV scan patterns: write/read round trip, the zenith convention, cyclic repetition,
 // and errors that name the file, line and column.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "dynobs/sim/scan_pattern.hpp"
+#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/io/scan_pattern_csv.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using dynobs::io::read_scan_pattern_csv;
+using dynobs::io::write_scan_pattern_csv;
 using dynobs::sim::lidar_preset;
 using dynobs::sim::ScanPattern;
 using dynobs::sim::ScanSample;
+using dynobs::test::TempDir;
 
 constexpr double kDeg = M_PI / 180.0;
 
 class ScanPatternCsv : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dynobs_scan_pattern_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
+    const std::string p = dir_.file(name);
+    dynobs::test::write_text(p, text);
     return p;
   }
   std::string error_of(const std::string& text) {
     const std::string p = write("bad.csv", text);
-    try {
-      ScanPattern::load_csv(p);
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-    return "no error";
+    return dynobs::test::error_of([&] { read_scan_pattern_csv(p); });
   }
-  fs::path dir_;
+  TempDir dir_;
 };
 
 TEST_F(ScanPatternCsv, WriteThenLoadRoundTrip) {
   const auto cfg = lidar_preset("paper");
-  const std::string path = (dir_ / "paper.csv").string();
-  ScanPattern::write_csv(path, cfg, 2);
+  const std::string path = dir_.file("paper.csv");
+  const ScanPattern model = ScanPattern::rosette(cfg);
+  write_scan_pattern_csv(path, model, model.first_at_or_after(2 * cfg.frame_period));
   {
     std::ifstream in(path);
     std::string header;
     std::getline(in, header);
     EXPECT_EQ(header, "Time/s,Azimuth/deg,Zenith/deg,line");
   }
-  for (const auto& e : fs::directory_iterator(dir_))  // the temporary file was renamed away
-    EXPECT_EQ(e.path().filename(), "paper.csv");
-  const ScanPattern model = ScanPattern::rosette(cfg);
-  const ScanPattern loaded = ScanPattern::load_csv(path);
+  EXPECT_EQ(dir_.entries(), std::vector<std::string>{"paper.csv"});  // the temporary was renamed
+  const ScanPattern loaded = read_scan_pattern_csv(path);
   ASSERT_EQ(loaded.table_size(), 24000u);
   EXPECT_NEAR(loaded.table_period(), 0.2, 1e-8);
   for (std::int64_t k = 0; k < 24000; k += 7) {
@@ -82,7 +73,7 @@ TEST_F(ScanPatternCsv, WriteThenLoadRoundTrip) {
 TEST_F(ScanPatternCsv, ZenithConventionOfTheLivoxPlugin) {
   // The plugin's ray is Euler(0, pitch = zenith − 90°, yaw = azimuth)·x̂
   // = (cos p cos y, cos p sin y, −sin p): zenith 80° looks 10° up.
-  const ScanPattern p = ScanPattern::load_csv(
+  const ScanPattern p = read_scan_pattern_csv(
       write("z.csv", "Time/s,Azimuth/deg,Zenith/deg\n0,10,80\n0.001,-20,100\n0.002,0,90\n"));
   for (int k = 0; k < 3; ++k) {
     const double y[3] = {10, -20, 0}, z[3] = {80, 100, 90};
@@ -119,29 +110,17 @@ TEST_F(ScanPatternCsv, BadFilesNameFileLineAndColumn) {
   EXPECT_NE(e.find("at least 2"), std::string::npos) << e;
   e = error_of("Time/s,Azimuth/deg,Zenith/deg\n0,1,90\n0,2,90\n");
   EXPECT_NE(e.find("same time"), std::string::npos) << e;
-  try {
-    ScanPattern::load_csv((dir_ / "missing.csv").string());
-    FAIL() << "no error for a missing file";
-  } catch (const std::exception& ex) {
-    EXPECT_NE(std::string(ex.what()).find("missing.csv"), std::string::npos);
-  }
+  e = dynobs::test::error_of([&] { read_scan_pattern_csv(dir_.file("missing.csv")); });
+  EXPECT_NE(e.find("missing.csv"), std::string::npos) << e;
 }
 
 TEST_F(ScanPatternCsv, WriteFailureLeavesNoFile) {
-  const std::string path = (dir_ / "no_such_dir" / "x.csv").string();
-  EXPECT_THROW(ScanPattern::write_csv(path, lidar_preset("paper"), 1), std::runtime_error);
+  const ScanPattern p = ScanPattern::rosette(lidar_preset("paper"));
+  const std::string path = dir_.file("no_such_dir/x.csv");
+  EXPECT_THROW(write_scan_pattern_csv(path, p, 10), std::runtime_error);
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_THROW(ScanPattern::write_csv((dir_ / "y.csv").string(), lidar_preset("paper"), 0),
-               std::invalid_argument);
-}
-
-TEST_F(ScanPatternCsv, ConfigPatternCsvReplacesTheRosette) {
-  auto cfg = lidar_preset("avia");
-  cfg.pattern_csv = write("p.csv", "Time/s,Azimuth/deg,Zenith/deg\n0,5,90\n0.5,-5,90\n");
-  const ScanPattern p = ScanPattern::from_config(cfg);
-  EXPECT_TRUE(p.from_table());
-  EXPECT_NEAR(p.sample(3).az / kDeg, -5.0, 1e-12);  // row 1 of the second cycle
-  EXPECT_NEAR(p.sample(3).t, 1.5, 1e-12);
+  EXPECT_THROW(write_scan_pattern_csv(dir_.file("y.csv"), p, 0), std::invalid_argument);
+  EXPECT_TRUE(dir_.entries().empty());
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
-#include "dynobs/sim/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-namespace dynobs::sim {
+#include "dynobs/util/text.hpp"
+
+namespace dynobs::io {
 
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
@@ -51,11 +53,9 @@ YAML::Node YamlMap::get(const std::string& key) const {
 
 static bool parse_double(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) return false;
-  const std::string s = n.Scalar();
-  std::istringstream is(s);
-  is.imbue(std::locale::classic());
-  is >> out;
-  return !is.fail() && is.eof() && std::isfinite(out);
+  const auto v = text::to_double(n.Scalar());
+  if (v) out = *v;
+  return v.has_value();
 }
 
 double YamlMap::number(const std::string& key) const {
@@ -102,6 +102,12 @@ bool YamlMap::boolean(const std::string& key, bool fallback) const {
 std::string YamlMap::string(const std::string& key) const {
   YAML::Node n = get(key);
   if (!n.IsScalar()) fail(key, "expected a text value");
+  return n.Scalar();
+}
+
+std::string YamlMap::scalar(const std::string& key) const {
+  YAML::Node n = get(key);
+  if (!n.IsScalar()) fail(key, "expected a single value, not a list or mapping");
   return n.Scalar();
 }
 
@@ -200,4 +206,4 @@ std::vector<std::pair<std::string, std::string>> flatten(const YamlMap& map) {
   return out;
 }
 
-}  // namespace dynobs::sim
+}  // namespace dynobs::io

@@ -1,21 +1,17 @@
 // Strict YAML reading for scenario and parameter files: every error names the file, the line and
 // the key, and a key nobody asked for is an error (so a typo never silently falls back to a
-// default).
+// default). Internal to dynobs_io: YAML types stay out of its public headers.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace dynobs::sim {
+#include "dynobs/io/config_error.hpp"
 
-/// A bad configuration file: the message starts with "FILE:LINE:".
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace dynobs::io {
 
 /// Loads a YAML file; a missing file or a syntax error becomes a ConfigError naming the file and
 /// line.
@@ -36,6 +32,8 @@ class YamlMap {
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
+  /// The text of a single value (a number, word or quoted text), for parsers of their own.
+  std::string scalar(const std::string& key) const;
   /// A flow sequence of numbers of the given length (0 = any length).
   std::vector<double> numbers(const std::string& key, std::size_t length = 0) const;
   /// A sequence of number sequences, each of `width` numbers (0 = any): e.g. waypoints.
@@ -67,4 +65,4 @@ class YamlMap {
 /// Every scalar of a (nested) mapping as "a.b.c" = "value", in file order (nested maps use dots).
 std::vector<std::pair<std::string, std::string>> flatten(const YamlMap& map);
 
-}  // namespace dynobs::sim
+}  // namespace dynobs::io
