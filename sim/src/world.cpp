@@ -8,17 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynobs/util/file.hpp"
+
 namespace dynobs::sim {
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open scene file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 const char* shape_name(BodyPart::Shape s) {
   switch (s) {
@@ -39,7 +33,7 @@ std::string part_body_name(int actor_id, const std::string& part) {
 }  // namespace
 
 std::string world_mjcf(const SimConfig& sc, const std::vector<Actor>& actors) {
-  std::string xml = read_text(sc.scene);
+  std::string xml = util::read_file(sc.scene);
   const auto wb_end = xml.rfind("</worldbody>");
   const auto mj_end = xml.rfind("</mujoco>");
   if (wb_end == std::string::npos || mj_end == std::string::npos)

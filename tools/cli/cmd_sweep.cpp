@@ -15,6 +15,7 @@
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
 #include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,28 +27,14 @@ struct Axis {
   std::vector<std::string> values;
 };
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::pair<int, int> parse_seeds(const std::string& s) {
   const auto dots = s.find("..");
-  try {
-    if (dots == std::string::npos) {
-      const int a = std::stoi(s);
-      return {a, a};
-    }
-    const int a = std::stoi(s.substr(0, dots)), b = std::stoi(s.substr(dots + 2));
-    if (b < a) throw UsageError("--seeds " + s + ": expected A..B with A <= B");
-    return {a, b};
-  } catch (const std::logic_error&) {
+  const auto a = text::to_int<int>(s.substr(0, dots));
+  const auto b = dots == std::string::npos ? a : text::to_int<int>(s.substr(dots + 2));
+  if (!a || !b || *a < 0)
     throw UsageError("--seeds " + s + ": expected A..B (e.g. 1..5) or a single seed");
-  }
+  if (*b < *a) throw UsageError("--seeds " + s + ": expected A..B with A <= B");
+  return {*a, *b};
 }
 
 /// A file-name-safe job name: "seed=3,dbscan.eps=0.3" -> "seed-3__dbscan.eps-0.3".
@@ -117,12 +104,12 @@ int run_sweep(const std::vector<std::string>& argv) {
   Axis seed_axis{"seed", {}};
   for (int s = seeds.first; s <= seeds.second; ++s) seed_axis.values.push_back(std::to_string(s));
   axes.push_back(seed_axis);
-  axes.push_back(Axis{"method", split_commas(args.get("methods", "paper"))});
+  axes.push_back(Axis{"method", text::split_list(args.get("methods", "paper"))});
   for (const auto& kv : args.all("set")) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw UsageError("--set " + kv + ": expected key=v1,v2,...");
-    axes.push_back(Axis{kv.substr(0, eq), split_commas(kv.substr(eq + 1))});
+    axes.push_back(Axis{kv.substr(0, eq), text::split_list(kv.substr(eq + 1))});
     if (axes.back().values.empty()) throw UsageError("--set " + kv + ": no values");
   }
   // Every combination, validated before any job starts (a typo fails now, not after an hour).

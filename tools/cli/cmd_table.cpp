@@ -7,22 +7,10 @@
 #include "dynobs/app/experiment.hpp"
 #include "dynobs/app/scenario_args.hpp"
 #include "dynobs/eval/report.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::cli {
 namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t a = 0;
-  while (a <= s.size()) {
-    const auto b = s.find(',', a);
-    const std::string item = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    if (!item.empty()) out.push_back(item);
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return out;
-}
 
 /// Plots the paper's Figure 6 (estimated vs true speed) from a table3 run's speed series.
 void plot_speed(const std::string& out_dir, const app::ExperimentResult& res) {
@@ -88,8 +76,8 @@ int run_table(const std::string& name, const std::vector<std::string>& argv) {
   o.seeds = static_cast<int>(args.get_int("seeds", 5));
   if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds must be between 1 and 1000");
   o.first_seed = static_cast<int>(args.get_int("first-seed", 1));
-  if (args.has("methods")) o.methods = split(args.get("methods"));
-  o.scenarios = split(args.get("scenarios", default_scenarios));
+  if (args.has("methods")) o.methods = text::split_list(args.get("methods"));
+  o.scenarios = text::split_list(args.get("scenarios", default_scenarios));
   o.jobs = static_cast<int>(args.get_int("jobs", 0));
   o.duration = args.get_double("duration", 0.0);
   o.sets = args.all("set");

@@ -55,25 +55,4 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   out.commit();
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw std::runtime_error(path + ": cannot open file (" + std::strerror(errno) + ")");
-  const std::streamoff size = in.tellg();
-  std::string bytes;
-  if (size > 0) {
-    bytes.resize(static_cast<std::size_t>(size));
-    in.seekg(0);
-    in.read(bytes.data(), size);
-    if (in.gcount() != size) throw std::runtime_error(path + ": read error");
-  } else {
-    // Not seekable (or empty): read as a stream.
-    in.clear();
-    in.seekg(0);
-    std::ostringstream s;
-    s << in.rdbuf();
-    bytes = s.str();
-  }
-  return bytes;
-}
-
 }  // namespace dynobs::io

@@ -1,54 +1,31 @@
 #include "dynobs/io/csv.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
-namespace {
+namespace {}  // namespace
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  return s.substr(b, e - b);
-}
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(
-        trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-}  // namespace
-
-CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
+CsvTable CsvTable::parse(const std::string& data, const std::string& source) {
   CsvTable t;
   t.source_ = source;
   std::size_t pos = 0;
   int line_no = 0;
   bool have_header = false;
-  while (pos < text.size()) {
-    std::size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) nl = text.size();
-    std::string line = text.substr(pos, nl - pos);
+  while (pos < data.size()) {
+    std::size_t nl = data.find('\n', pos);
+    if (nl == std::string::npos) nl = data.size();
+    std::string line = data.substr(pos, nl - pos);
     pos = nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    std::vector<std::string> fields = split_fields(line);
+    if (text::trim(line).empty()) continue;
+    std::vector<std::string> fields = text::split(line, ',');
     if (!have_header) {
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (fields[i].empty())
@@ -101,22 +78,16 @@ void CsvTable::fail_row(std::size_t row, const std::string& message) const {
 }
 
 double CsvTable::get_double(std::size_t row, std::size_t col, bool allow_nonfinite) const {
-  const std::string& s = rows_[row][col];
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || errno == ERANGE) fail(row, col, "a number");
-  if (!allow_nonfinite && !std::isfinite(v)) fail(row, col, "a finite number");
-  return v;
+  const auto v = text::to_double(rows_[row][col], true);
+  if (!v) fail(row, col, "a number");
+  if (!allow_nonfinite && !std::isfinite(*v)) fail(row, col, "a finite number");
+  return *v;
 }
 
 long CsvTable::get_int(std::size_t row, std::size_t col) const {
-  const std::string& s = rows_[row][col];
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || errno == ERANGE) fail(row, col, "an integer");
-  return v;
+  const auto v = text::to_int<long>(rows_[row][col]);
+  if (!v) fail(row, col, "an integer");
+  return *v;
 }
 
 bool CsvTable::get_bool(std::size_t row, std::size_t col) const {

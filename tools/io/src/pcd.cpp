@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
@@ -215,9 +216,8 @@ struct PcdData {
 }
 
 long parse_long(const std::string& path, const std::string& key, const std::string& s) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0 || v > 2147483647L)
+  const long v = text::to_int<long>(s).value_or(-1);
+  if (v < 0 || v > 2147483647L)
     bad(path, "bad PCD header: " + key + " expects an integer 0..2147483647, got '" + s + "'");
   return v;
 }
@@ -281,11 +281,10 @@ PcdData load_pcd(const std::string& path) {
     pos = nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::string key;
-    if (!(ls >> key) || key[0] == '#') continue;
-    std::vector<std::string> vals;
-    for (std::string v; ls >> v;) vals.push_back(v);
+    std::vector<std::string> vals = text::split_words(line);
+    if (vals.empty() || vals[0][0] == '#') continue;
+    const std::string key = vals[0];
+    vals.erase(vals.begin());
     const std::string where = "bad PCD header line " + std::to_string(line_no) + ": ";
     if (key == "VERSION") {
       continue;
@@ -399,9 +398,7 @@ PcdData load_pcd(const std::string& path) {
       const std::string line = data.substr(pos, nl - pos);
       pos = nl + 1;
       ++line_no;
-      std::istringstream ls(line);
-      std::vector<std::string> tok;
-      for (std::string t; ls >> t;) tok.push_back(t);
+      const std::vector<std::string> tok = text::split_words(line);
       if (tok.empty()) continue;
       if (tok.size() != tokens_per_point)
         bad(path, "line " + std::to_string(line_no) + ": expected " +
@@ -409,12 +406,11 @@ PcdData load_pcd(const std::string& path) {
                       std::to_string(tok.size()));
       std::size_t t = 0;
       for (std::size_t k = 0; k < fields.size(); ++k) {
-        char* end = nullptr;
-        const double v = std::strtod(tok[t].c_str(), &end);
-        if (*end != '\0')
+        const auto v = text::to_double(tok[t], true);  // PCL writes "nan" for invalid points
+        if (!v)
           bad(path, "line " + std::to_string(line_no) + ": field '" + fields[k].name +
                         "': expected a number, got '" + tok[t] + "'");
-        values[k].push_back(v);
+        values[k].push_back(*v);
         t += static_cast<std::size_t>(fields[k].count);
       }
       ++got;

@@ -14,6 +14,7 @@
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/tum.hpp"
+#include "dynobs/util/text.hpp"
 #include "rows_util.hpp"
 
 namespace fs = std::filesystem;
@@ -169,12 +170,11 @@ RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
                              ": no frames.csv, and meta.yaml has no frame_period to time the "
                              "frames with");
   auto number = [&](const std::string& key, const std::string& s) {
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v))
+    const auto v = text::to_double(s);
+    if (!v)
       throw std::runtime_error(dir_ + "/meta.yaml: " + key + ": expected a number, got '" + s +
                                "'");
-    return v;
+    return *v;
   };
   const double period = number("frame_period", it->second);
   if (!(period > 0)) throw std::runtime_error(dir_ + "/meta.yaml: frame_period must be > 0");
@@ -185,7 +185,7 @@ RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
     if (stem.empty() || stem.size() > 6 ||
         stem.find_first_not_of("0123456789") != std::string::npos)
       continue;
-    const int frame = std::atoi(stem.c_str());
+    const int frame = *text::to_int<int>(stem);  // at most 6 digits
     frames_.push_back(FrameInfo{frame, start + frame * period, -1});
   }
   std::sort(frames_.begin(), frames_.end(),

@@ -1,42 +1,38 @@
 #include "dynobs/io/tum.hpp"
 
-#include <cerrno>
-#include <cstdio>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
-std::vector<Pose> parse_tum(const std::string& text, const std::string& source) {
+std::vector<Pose> parse_tum(const std::string& data, const std::string& source) {
   static const char* kNames[8] = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
   std::vector<Pose> poses;
-  std::istringstream in(text);
+  std::istringstream in(data);
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::vector<std::string> tok;
-    for (std::string t; ls >> t;) tok.push_back(t);
+    const std::vector<std::string> tok = text::split_words(line);
     if (tok.empty() || tok[0][0] == '#') continue;
-    const std::string where = source + ":" + std::to_string(line_no) + ": ";
+    const std::string where = text::location(source, line_no) + ": ";
     if (tok.size() != 8)
       throw std::runtime_error(where + "expected 8 fields (timestamp tx ty tz qx qy qz qw), got " +
                                std::to_string(tok.size()));
     double v[8];
     for (int k = 0; k < 8; ++k) {
-      char* end = nullptr;
-      errno = 0;
-      v[k] = std::strtod(tok[k].c_str(), &end);
-      if (*end != '\0' || errno == ERANGE || !std::isfinite(v[k]))
+      const auto x = text::to_double(tok[k]);
+      if (!x)
         throw std::runtime_error(where + "field '" + kNames[k] + "': expected a number, got '" +
                                  tok[k] + "'");
+      v[k] = *x;
     }
     Pose p;
     p.t = v[0];
@@ -65,7 +61,8 @@ std::string format_tum(const std::vector<Pose>& poses) {
   for (const Pose& p : poses) {
     const double v[8] = {p.t, p.p.x(), p.p.y(), p.p.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()};
     // Time with 9 decimals (ns); the pose with 17 significant digits, which round-trips a double
-    // exactly, so `dynobs perceive` on a recording gives the same tracks as `dynobs run` in-process.
+    // exactly, so `dynobs perceive` on a recording gives the same tracks as `dynobs run`
+    // in-process.
     out += format_fixed(v[0], 9);
     for (int k = 1; k < 8; ++k) {
       char buf[40];

@@ -2,42 +2,23 @@
 
 #include <mujoco/mujoco.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <vector>
+
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::render {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 double to_number(const std::string& field, const std::string& what, const std::string& text) {
-  const char* begin = field.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (field.empty() || end != begin + field.size() || errno != 0 || !std::isfinite(v)) {
+  const auto v = dynobs::text::to_double(field);
+  if (!v)
     throw std::invalid_argument("camera \"" + text + "\": " + what + " \"" + field +
                                 "\" is not a number");
-  }
-  return v;
+  return *v;
 }
 
 [[noreturn]] void bad_camera(const std::string& text, const std::string& why) {
@@ -51,8 +32,9 @@ double to_number(const std::string& field, const std::string& what, const std::s
 CameraSpec parse_camera(const std::string& text) {
   const auto colon = text.find(':');
   const std::string mode = text.substr(0, colon);
-  const std::vector<std::string> args =
-      colon == std::string::npos ? std::vector<std::string>{} : split(text.substr(colon + 1), ',');
+  const std::vector<std::string> args = colon == std::string::npos
+                                            ? std::vector<std::string>{}
+                                            : dynobs::text::split(text.substr(colon + 1), ',');
   CameraSpec spec;
   if (mode == "chase") {
     spec.mode = CameraMode::Chase;
@@ -106,13 +88,9 @@ ImageSize parse_size(const std::string& text) {
   if (x == std::string::npos) return fail("no 'x'");
   const std::string ws = text.substr(0, x), hs = text.substr(x + 1);
   auto parse_int = [&](const std::string& s) {
-    if (s.empty() || s.size() > 5) fail("\"" + s + "\" is not a pixel count");
-    int v = 0;
-    for (char c : s) {
-      if (c < '0' || c > '9') fail("\"" + s + "\" is not a pixel count");
-      v = v * 10 + (c - '0');
-    }
-    return v;
+    const auto v = dynobs::text::to_int<int>(s);
+    if (!v || *v < 0) fail("\"" + s + "\" is not a pixel count");
+    return *v;
   };
   ImageSize size{parse_int(ws), parse_int(hs)};
   if (size.width < 16 || size.width > 8192 || size.height < 16 || size.height > 8192) {

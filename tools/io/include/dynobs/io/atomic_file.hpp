@@ -5,13 +5,15 @@
 #include <fstream>
 #include <string>
 
+#include "dynobs/util/file.hpp"
+
 namespace dynobs::io {
 
 /// Writes `bytes` to `path` atomically (temp file in the same directory, then rename).
 void write_file_atomic(const std::string& path, const std::string& bytes);
 
 /// Reads a whole file into a string; throws naming the file if it cannot be read.
-std::string read_file(const std::string& path);
+using util::read_file;
 
 /// A stream to a temporary file that replaces `path` on commit(); if destroyed without commit()
 /// (e.g. during stack unwinding) the temporary file is removed and `path` is left untouched.
