@@ -4,7 +4,7 @@ if(NOT TARGET dynobs)
   return()
 endif()
 add_executable(dynobs_cli_tests test_cli.cpp)
-target_link_libraries(dynobs_cli_tests PRIVATE GTest::gtest_main)
+target_link_libraries(dynobs_cli_tests PRIVATE dynobs_test_support GTest::gtest_main)
 target_compile_definitions(dynobs_cli_tests PRIVATE DYNOBS_BIN="$<TARGET_FILE:dynobs>"
                                                     DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
 add_dependencies(dynobs_cli_tests dynobs)

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -30,24 +32,20 @@ Result sh(const std::string& args) {
   return r;
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+using dynobs::test::read_text;
+
+/// This test's directory (one TempDir per test process).
+const dynobs::test::TempDir& test_dir() {
+  static const dynobs::test::TempDir dir;
+  return dir;
 }
 
-/// A fresh directory for this test: ctest runs the tests in parallel processes, so the name
-/// carries the test's name.
+/// DIR/name inside this test's directory, not yet created.
 fs::path tmp(const std::string& name) {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path d = fs::temp_directory_path() / "dynobs_cli_tests" / (test + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
+  return test_dir().path() / name;
 }
 
-/// A 1.5 s recording of the Table 2 scenario, made once.
+/// A 1.5 s recording of the Table 2 scenario, made once per test process.
 const fs::path& recording() {
   static const fs::path dir = [] {
     const fs::path d = tmp("rec");
@@ -81,12 +79,12 @@ TEST(Cli, SimWritesTheRecordingLayout) {
        {"frames.csv", "poses.txt", "gt.csv", "meta.yaml", "frames/000000.pcd", "frames/000014.pcd"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   EXPECT_FALSE(fs::exists(d / "frames/000015.pcd"));
-  const std::string pcd = read_all(d / "frames/000000.pcd");
+  const std::string pcd = read_text(d / "frames/000000.pcd");
   EXPECT_EQ(pcd.rfind("# .PCD v0.7", 0), 0u);
   EXPECT_NE(pcd.find("FIELDS x y z t line label"), std::string::npos);
   EXPECT_NE(pcd.find("DATA binary"), std::string::npos);
   EXPECT_EQ(
-      read_all(d / "gt.csv")
+      read_text(d / "gt.csv")
           .rfind("frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz",
                  0),
       0u);
@@ -106,14 +104,14 @@ TEST(Cli, SameSeedSameBytes) {
   for (const auto& e : fs::recursive_directory_iterator(recording())) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), recording());
-    EXPECT_EQ(read_all(e.path()), read_all(d2 / rel)) << rel;
+    EXPECT_EQ(read_text(e.path()), read_text(d2 / rel)) << rel;
     ++files;
   }
   EXPECT_GT(files, 15);
   const fs::path d3 = tmp("rec3");
   ASSERT_EQ(sh("sim table2_pedestrians --duration 1.5 --quiet --seed 9 --out " + d3.string()).code,
             0);
-  EXPECT_NE(read_all(recording() / "frames/000003.pcd"), read_all(d3 / "frames/000003.pcd"));
+  EXPECT_NE(read_text(recording() / "frames/000003.pcd"), read_text(d3 / "frames/000003.pcd"));
 }
 
 TEST(Cli, PerceiveAndScoreARecording) {
@@ -123,7 +121,7 @@ TEST(Cli, PerceiveAndScoreARecording) {
       sh("perceive " + recording().string() + " --quiet --out " + (out / "tracks.csv").string() +
          " --labels " + (out / "labels").string() + " --dump-stages " + (out / "stages").string());
   ASSERT_EQ(p.code, 0) << p.out;
-  EXPECT_EQ(read_all(out / "tracks.csv")
+  EXPECT_EQ(read_text(out / "tracks.csv")
                 .rfind("frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz", 0),
             0u);
   EXPECT_TRUE(fs::exists(out / "labels/000010.pcd"));
@@ -133,7 +131,7 @@ TEST(Cli, PerceiveAndScoreARecording) {
                     (out / "tracks.csv").string() + " --json " + (out / "m.json").string());
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("MOTA"), std::string::npos) << s.out;
-  const std::string json = read_all(out / "m.json");
+  const std::string json = read_text(out / "m.json");
   for (const char* k :
        {"\"mota\"", "\"motp\"", "\"miss_rate\"", "\"fp_rate\"", "\"mismatch_rate\"", "\"num_gt\"",
         "\"num_matches\"", "\"num_misses\"", "\"num_fp\"", "\"num_switches\""})
@@ -141,7 +139,7 @@ TEST(Cli, PerceiveAndScoreARecording) {
   // The same tracks from the in-process run: perceive on a recording equals run.
   const fs::path run = tmp("run");
   ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
-  EXPECT_EQ(read_all(run / "tracks.csv"), read_all(out / "tracks.csv"));
+  EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
 }
 
 TEST(Cli, BadRecordingsGiveClearErrors) {
@@ -149,7 +147,7 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
   const fs::path bad = tmp("bad_rec");
   fs::copy(recording(), bad, fs::copy_options::recursive);
   {
-    const std::string pcd = read_all(bad / "frames/000004.pcd");
+    const std::string pcd = read_text(bad / "frames/000004.pcd");
     std::ofstream(bad / "frames/000004.pcd", std::ios::binary) << pcd.substr(0, pcd.size() / 2);
   }
   auto r = sh("perceive " + bad.string() + " --quiet --out " + (bad / "t.csv").string());
@@ -204,14 +202,14 @@ TEST(Cli, SweepRunsJobsAndResumes) {
   int jobs = 0;
   for (const auto& e : fs::directory_iterator(d / "jobs")) jobs += e.path().extension() == ".json";
   EXPECT_EQ(jobs, 4);
-  const std::string csv = read_all(d / "sweep.csv");
+  const std::string csv = read_text(d / "sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   // Interrupted: one result missing (and a stale temporary) -> only that job runs again.
   fs::remove(d / "jobs" / "seed-2__method-paper__perception.dbscan.eps-0.4.json");
   r = sh(cmd);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("4 jobs, 3 already complete"), std::string::npos) << r.out;
-  EXPECT_EQ(read_all(d / "sweep.csv"), csv);  // deterministic jobs: the same merged result
+  EXPECT_EQ(read_text(d / "sweep.csv"), csv);  // deterministic jobs: the same merged result
 }
 
 TEST(Cli, RenderWritesAVideoAndRejectsBadOptions) {
@@ -268,5 +266,5 @@ TEST(Cli, RunRendersWhileItRuns) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("MOTA"), std::string::npos) << r.out;
   EXPECT_GT(fs::file_size(d / "v.mp4"), 1000u);
-  EXPECT_NE(read_all(d / "m.json").find("\"mota\""), std::string::npos);
+  EXPECT_NE(read_text(d / "m.json").find("\"mota\""), std::string::npos);
 }

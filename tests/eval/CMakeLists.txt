@@ -1,6 +1,5 @@
 # Tests of dynobs_eval (prefix Eval): CLEAR MOT reference cases, errors, metrics, JSON.
 file(GLOB DYNOBS_EVAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(dynobs_eval_tests ${DYNOBS_EVAL_TEST_SOURCES})
-target_include_directories(dynobs_eval_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../io)
-target_link_libraries(dynobs_eval_tests PRIVATE dynobs_eval GTest::gtest_main)
+target_link_libraries(dynobs_eval_tests PRIVATE dynobs_eval dynobs_test_support GTest::gtest_main)
 gtest_discover_tests(dynobs_eval_tests)

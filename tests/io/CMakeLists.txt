@@ -1,7 +1,6 @@
 # Tests of dynobs_io (prefix Io): formats, round trips, errors, determinism, atomic writes.
 file(GLOB DYNOBS_IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(dynobs_io_tests ${DYNOBS_IO_TEST_SOURCES})
-target_include_directories(dynobs_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dynobs_io_tests PRIVATE dynobs_io GTest::gtest_main)
+target_link_libraries(dynobs_io_tests PRIVATE dynobs_io dynobs_test_support GTest::gtest_main)
 gtest_discover_tests(dynobs_io_tests)
 target_compile_definitions(dynobs_io_tests PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")

@@ -5,7 +5,7 @@ add_executable(render_tests
   render_overlay_test.cpp
   render_output_test.cpp
 )
-target_link_libraries(render_tests PRIVATE dynobs_render GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE dynobs_render dynobs_test_support GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # Separate binary: the viewer links GLFW, the off-screen tests above must not.

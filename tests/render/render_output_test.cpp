@@ -1,6 +1,5 @@
 // MP4 and PNG output, checked with the independent ffprobe / ffmpeg tools.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 
 #include "dynobs/render/png.hpp"
 #include "dynobs/render/video_writer.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs::render {
 namespace {
@@ -51,21 +51,12 @@ std::map<std::string, std::string> probe(const std::string& file) {
 
 class RenderOutput : public ::testing::Test {
  protected:
-  fs::path dir;
+  dynobs::test::TempDir temp;
+  const fs::path& dir = temp.path();
   void SetUp() override {
     if (!fs::exists("/usr/bin/ffprobe")) GTEST_SKIP() << "ffprobe not installed";
-    std::string tmpl = (fs::temp_directory_path() / "dynobs_render_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
-    dir = tmpl;
   }
-  void TearDown() override {
-    if (!dir.empty()) fs::remove_all(dir);
-  }
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
-    return names;
-  }
+  std::vector<std::string> files() const { return temp.entries(); }
 };
 
 std::vector<std::uint8_t> test_frame(int w, int h, int k) {
