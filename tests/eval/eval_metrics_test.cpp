@@ -9,7 +9,8 @@
 #include "dynobs/eval/motion_error.hpp"
 #include "dynobs/eval/point_metrics.hpp"
 #include "dynobs/eval/report.hpp"
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::GtObject;
@@ -162,7 +163,7 @@ TEST(EvalJson, MetricsFileHasRequiredKeys) {
   dynobs::test::TempDir d;
   const auto report = dynobs::eval::make_report(motion_case());
   dynobs::eval::write_metrics_json(d.file("m.json"), report);
-  const std::string text = dynobs::io::read_file(d.file("m.json"));
+  const std::string text = dynobs::util::read_file(d.file("m.json"));
   for (const char* key : {"mota", "motp", "miss_rate", "fp_rate", "mismatch_rate", "num_gt",
                           "num_matches", "num_misses", "num_fp", "num_switches",
                           "position_error_mean", "velocity_error_mean", "latency_mean"})
@@ -170,7 +171,7 @@ TEST(EvalJson, MetricsFileHasRequiredKeys) {
   EXPECT_NE(text.find("\"mota\": 1.000000"), std::string::npos) << text;
   EXPECT_NE(text.find("\"position_error_mean\": 2.000000"), std::string::npos) << text;
   dynobs::eval::write_metrics_json(d.file("m2.json"), report);
-  EXPECT_EQ(text, dynobs::io::read_file(d.file("m2.json")));
+  EXPECT_EQ(text, dynobs::util::read_file(d.file("m2.json")));
   const std::string table = dynobs::eval::format_report(report);
   EXPECT_NE(table.find("MOTA"), std::string::npos);
   EXPECT_NE(table.find("100.00 %"), std::string::npos) << table;

@@ -4,8 +4,9 @@
 #include <cstring>
 #include <random>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/pcd.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::Scan;
@@ -66,7 +67,7 @@ TEST(IoPcd, HeaderMatchesPclLayoutAndDataIsPacked) {
   s.line = {0, 5};
   s.label = {3, -1};
   dynobs::io::write_pcd(d.file("a.pcd"), s);
-  const std::string bytes = dynobs::io::read_file(d.file("a.pcd"));
+  const std::string bytes = dynobs::util::read_file(d.file("a.pcd"));
   const std::string header =
       "# .PCD v0.7 - Point Cloud Data file format\n"
       "VERSION 0.7\n"
@@ -97,7 +98,7 @@ TEST(IoPcd, WriterIsDeterministic) {
   const Scan s = random_scan(300, 3);
   dynobs::io::write_pcd(d.file("a.pcd"), s);
   dynobs::io::write_pcd(d.file("b.pcd"), s);
-  EXPECT_EQ(dynobs::io::read_file(d.file("a.pcd")), dynobs::io::read_file(d.file("b.pcd")));
+  EXPECT_EQ(dynobs::util::read_file(d.file("a.pcd")), dynobs::util::read_file(d.file("b.pcd")));
 }
 
 TEST(IoPcd, ScanWriterEqualsGenericCloudWriter) {
@@ -113,7 +114,8 @@ TEST(IoPcd, ScanWriterEqualsGenericCloudWriter) {
     if (with_label) c.fields.push_back({"label", 'I', 4, {s.label.begin(), s.label.end()}});
     dynobs::io::write_pcd(d.file("scan.pcd"), s);
     dynobs::io::write_pcd_cloud(d.file("cloud.pcd"), c);
-    EXPECT_EQ(dynobs::io::read_file(d.file("scan.pcd")), dynobs::io::read_file(d.file("cloud.pcd")))
+    EXPECT_EQ(dynobs::util::read_file(d.file("scan.pcd")),
+              dynobs::util::read_file(d.file("cloud.pcd")))
         << with_label;
   }
 }
@@ -154,7 +156,7 @@ TEST(IoPcd, EmptyLabelIsOmittedAndReadBackEmpty) {
   Scan s = random_scan(10, 4);
   s.label.clear();
   dynobs::io::write_pcd(d.file("a.pcd"), s);
-  const std::string bytes = dynobs::io::read_file(d.file("a.pcd"));
+  const std::string bytes = dynobs::util::read_file(d.file("a.pcd"));
   EXPECT_NE(bytes.find("FIELDS x y z t line\n"), std::string::npos);
   expect_same(s, dynobs::io::read_pcd(d.file("a.pcd")));
 }
@@ -162,7 +164,7 @@ TEST(IoPcd, EmptyLabelIsOmittedAndReadBackEmpty) {
 TEST(IoPcd, TruncatedBinaryIsAnError) {
   TempDir d;
   dynobs::io::write_pcd(d.file("a.pcd"), random_scan(10, 5));
-  std::string bytes = dynobs::io::read_file(d.file("a.pcd"));
+  std::string bytes = dynobs::util::read_file(d.file("a.pcd"));
   bytes.resize(bytes.size() - 5);
   write_text(d.file("cut.pcd"), bytes);
   const std::string msg = error_of([&] { dynobs::io::read_pcd(d.file("cut.pcd")); });
@@ -282,8 +284,8 @@ TEST(IoPcd, DamagedFilesThrowAndNeverCrash) {
   const Scan s = random_scan(40, 8);
   dynobs::io::write_pcd(d.file("b.pcd"), s);
   dynobs::io::write_pcd(d.file("a.pcd"), s, PcdEncoding::Ascii);
-  const std::vector<std::string> originals = {dynobs::io::read_file(d.file("b.pcd")),
-                                              dynobs::io::read_file(d.file("a.pcd"))};
+  const std::vector<std::string> originals = {dynobs::util::read_file(d.file("b.pcd")),
+                                              dynobs::util::read_file(d.file("a.pcd"))};
   std::mt19937 rng(99);
   int threw = 0, read = 0;
   for (int trial = 0; trial < 400; ++trial) {
@@ -306,4 +308,13 @@ TEST(IoPcd, DamagedFilesThrowAndNeverCrash) {
   }
   EXPECT_GT(threw, 100);  // most damage is detected
   EXPECT_EQ(threw + read, 400);
+}
+
+TEST(IoPcd, FailingWriterLeavesNoPartialFile) {
+  TempDir d;
+  dynobs::Scan scan;
+  scan.points.assign(3, Eigen::Vector3f(1, 2, 3));
+  scan.time.assign(2, 0.f);  // wrong size: the writer must throw
+  EXPECT_THROW(dynobs::io::write_pcd(d.file("f.pcd"), scan), std::invalid_argument);
+  EXPECT_TRUE(d.entries().empty());
 }

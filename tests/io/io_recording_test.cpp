@@ -2,9 +2,10 @@
 
 #include <filesystem>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/recording.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::Scan;
@@ -50,7 +51,7 @@ std::string slurp_dir(const std::string& dir) {
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     if (e.is_regular_file()) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) all += f.substr(dir.size()) + "\n" + dynobs::io::read_file(f);
+  for (const auto& f : files) all += f.substr(dir.size()) + "\n" + dynobs::util::read_file(f);
   return all;
 }
 
@@ -61,7 +62,7 @@ TEST(IoRecording, WriterReaderRoundTrip) {
   const std::string dir = d.file("rec");
   write_recording(dir);
   EXPECT_TRUE(std::filesystem::exists(dir + "/frames/000003.pcd"));
-  EXPECT_EQ(dynobs::io::read_file(dir + "/frames.csv"),
+  EXPECT_EQ(dynobs::util::read_file(dir + "/frames.csv"),
             "frame,stamp,points\n0,0.000000000,5\n1,0.100000000,6\n3,0.300000000,8\n");
   dynobs::io::RecordingReader r(dir);
   ASSERT_EQ(r.size(), 3u);

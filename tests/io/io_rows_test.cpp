@@ -3,9 +3,10 @@
 
 #include <cmath>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/gt.hpp"
 #include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::io::GtRow;
@@ -43,7 +44,7 @@ TEST(IoGt, RoundTripWithExactHeader) {
   TempDir d;
   const auto rows = some_gt();
   dynobs::io::write_gt(d.file("gt.csv"), rows);
-  const std::string text = dynobs::io::read_file(d.file("gt.csv"));
+  const std::string text = dynobs::util::read_file(d.file("gt.csv"));
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "frame,time,id,class,moving,visible_points,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz");
   const auto back = dynobs::io::read_gt(d.file("gt.csv"));
@@ -62,7 +63,7 @@ TEST(IoGt, RoundTripWithExactHeader) {
     EXPECT_LT((b.size - g.size).norm(), 1e-6);
   }
   dynobs::io::write_gt(d.file("gt2.csv"), back);  // deterministic: same bytes again
-  EXPECT_EQ(text, dynobs::io::read_file(d.file("gt2.csv")));
+  EXPECT_EQ(text, dynobs::util::read_file(d.file("gt2.csv")));
 }
 
 TEST(IoGt, ReadsColumnsByNameWithDefaults) {
@@ -117,7 +118,7 @@ TEST(IoTracks, RoundTripQuaternionFromAxes) {
   rows[2].track.label = dynobs::ObjectLabel::Static;
   rows[2].track.box.axes.col(2) *= -1.0;  // a reflection (e.g. from PCA): same box
   dynobs::io::write_tracks(d.file("tracks.csv"), rows);
-  const std::string text = dynobs::io::read_file(d.file("tracks.csv"));
+  const std::string text = dynobs::util::read_file(d.file("tracks.csv"));
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "frame,time,id,label,x,y,z,vx,vy,vz,qw,qx,qy,qz,sx,sy,sz");
   EXPECT_NE(text.find(",uncertain,"), std::string::npos);
@@ -131,7 +132,7 @@ TEST(IoTracks, RoundTripQuaternionFromAxes) {
     EXPECT_LT((back[i].track.box.axes - r).norm(), 1e-8) << i;  // proper rotation back
   }
   dynobs::io::write_tracks(d.file("t2.csv"), back);
-  EXPECT_EQ(text, dynobs::io::read_file(d.file("t2.csv")));
+  EXPECT_EQ(text, dynobs::util::read_file(d.file("t2.csv")));
 }
 
 TEST(IoTracks, OtherTrackersLayoutAndErrors) {

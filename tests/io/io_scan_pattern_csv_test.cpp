@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/scan_pattern_csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
 #include "temp_dir.hpp"
 
 namespace {

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/tum.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::Pose;
@@ -31,7 +32,8 @@ TEST(IoTum, RoundTripsPosesExactly) {
   }
   // Deterministic bytes, TUM order: timestamp tx ty tz qx qy qz qw.
   dynobs::io::write_tum(d.file("again.txt"), back);
-  EXPECT_EQ(dynobs::io::read_file(d.file("poses.txt")), dynobs::io::read_file(d.file("again.txt")));
+  EXPECT_EQ(dynobs::util::read_file(d.file("poses.txt")),
+            dynobs::util::read_file(d.file("again.txt")));
   Pose one;
   one.t = 0.5;
   one.p = Eigen::Vector3d(1, 2, 3);

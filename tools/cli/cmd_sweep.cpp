@@ -14,7 +14,8 @@
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace fs = std::filesystem;
@@ -165,7 +166,7 @@ int run_sweep(const std::vector<std::string>& argv) {
         eval::Json settings = eval::Json::object();
         for (const auto& [k, v] : jobs[i]) settings.set(k, v);
         j.set("settings", settings);
-        io::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
+        util::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
         progress.update(done, std::to_string(done) + "/" + std::to_string(pending.size()) + " " +
@@ -183,12 +184,12 @@ int run_sweep(const std::vector<std::string>& argv) {
   for (const auto& k : metric_keys) csv << "," << k;
   csv << "\n";
   for (const auto& j : jobs) {
-    const std::string text = io::read_file(out + "/jobs/" + job_name(j) + ".json");
+    const std::string text = util::read_file(out + "/jobs/" + job_name(j) + ".json");
     csv << job_name(j);
     for (const auto& kv : j) csv << "," << kv.second;
     csv << csv_row_from_json(text, metric_keys) << "\n";
   }
-  io::write_file_atomic(out + "/sweep.csv", csv.str());
+  util::write_file_atomic(out + "/sweep.csv", csv.str());
   std::cout << "sweep: " << jobs.size() << " results merged into " << out << "/sweep.csv\n";
   return 0;
 }

@@ -2,7 +2,6 @@
 # dynobs_viewer: the GLFW live viewer, a separate library so off-screen binaries never link
 # GLFW / GLVND (DESIGN.md pitfall: libGL before OSMesa makes glGetString return NULL).
 add_library(dynobs_render STATIC
-  src/atomic_file.cpp
   src/camera.cpp
   src/color.cpp
   src/gl_api.cpp

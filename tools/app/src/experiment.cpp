@@ -11,7 +11,7 @@
 #include "dynobs/app/jobs.hpp"
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::app {
 
@@ -299,9 +299,9 @@ std::string write_experiment(const ExperimentResult& res, const std::string& dir
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/" + res.options.name;
   const std::string md = experiment_markdown(res);
-  io::write_file_atomic(base + ".md", md);
-  io::write_file_atomic(base + ".csv", experiment_csv(res));
-  io::write_file_atomic(base + ".json", experiment_json(res).dump(2) + "\n");
+  util::write_file_atomic(base + ".md", md);
+  util::write_file_atomic(base + ".csv", experiment_csv(res));
+  util::write_file_atomic(base + ".json", experiment_json(res).dump(2) + "\n");
   return md;
 }
 

@@ -8,10 +8,10 @@
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::app {
 
@@ -156,9 +156,9 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     io::write_tracks(options.out_dir + "/tracks.csv", all_tracks);
     eval::write_metrics_json(options.out_dir + "/metrics.json", result.report);
     eval::write_speed_series_csv(options.out_dir + "/speed.csv", result.report.motion.series);
-    io::write_file_atomic(options.out_dir + "/run.json", run_json(result).dump(2) + "\n");
+    util::write_file_atomic(options.out_dir + "/run.json", run_json(result).dump(2) + "\n");
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
-    io::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
+    util::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
   }
   char summary[160];
   std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",

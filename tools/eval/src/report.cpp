@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::eval {
 
@@ -106,7 +106,7 @@ Json to_json(const EvalReport& r) {
 }
 
 void write_metrics_json(const std::string& path, const EvalReport& report) {
-  io::write_file_atomic(path, to_json(report).dump(2) + "\n");
+  util::write_file_atomic(path, to_json(report).dump(2) + "\n");
 }
 
 std::string format_report(const EvalReport& r) {
@@ -175,7 +175,7 @@ void write_speed_series_csv(const std::string& path, const std::vector<SpeedSamp
            io::format_fixed(x.true_speed, 6) + "," + io::format_fixed(x.est_speed, 6) + "," +
            io::format_fixed(x.position_error, 6) + "," + io::format_fixed(x.velocity_error, 6) +
            "\n";
-  io::write_file_atomic(path, out);
+  util::write_file_atomic(path, out);
 }
 
 }  // namespace dynobs::eval

@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
@@ -52,7 +53,7 @@ CsvTable CsvTable::parse(const std::string& data, const std::string& source) {
 }
 
 CsvTable CsvTable::read(const std::string& path) {
-  return parse(read_file(path), path);
+  return parse(util::read_file(path), path);
 }
 
 bool CsvTable::has(const std::string& name) const {

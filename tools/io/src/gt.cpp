@@ -3,8 +3,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "rows_util.hpp"
 
 namespace dynobs::io {
@@ -62,7 +63,7 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
 }
 
 std::vector<GtRow> read_gt(const std::string& path) {
-  return parse_gt(read_file(path), path);
+  return parse_gt(util::read_file(path), path);
 }
 
 std::string format_gt(const std::vector<GtRow>& rows) {
@@ -89,7 +90,7 @@ std::string format_gt(const std::vector<GtRow>& rows) {
 }
 
 void write_gt(const std::string& path, const std::vector<GtRow>& rows) {
-  write_file_atomic(path, format_gt(rows));
+  util::write_file_atomic(path, format_gt(rows));
 }
 
 }  // namespace dynobs::io

@@ -9,7 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
@@ -263,7 +264,7 @@ std::string lzf_decompress(const std::string& path, const char* in, std::size_t 
 
 PcdData load_pcd(const std::string& path) {
   PcdData out;
-  out.bytes = read_file(path);
+  out.bytes = util::read_file(path);
   const std::string& data = out.bytes;
   std::vector<HeaderField> fields;
   std::vector<std::string> sizes, types, counts;
@@ -497,7 +498,7 @@ void write_pcd_cloud(const std::string& path, const PcdCloud& cloud, PcdEncoding
       out += '\n';
     }
   }
-  write_file_atomic(path, out);
+  util::write_file_atomic(path, out);
 }
 
 void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) {
@@ -525,7 +526,7 @@ void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) 
       p[16] = static_cast<char>(scan.line.empty() ? 0 : scan.line[i]);
       if (!scan.label.empty()) std::memcpy(p + 17, &scan.label[i], 4);
     }
-    write_file_atomic(path, out);
+    util::write_file_atomic(path, out);
     return;
   }
   PcdCloud c;

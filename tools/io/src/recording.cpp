@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/tum.hpp"
+#include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/text.hpp"
 #include "rows_util.hpp"
 
@@ -64,7 +64,7 @@ void write_meta(const std::string& path, const Meta& meta) {
   for (const auto& [k, v] : meta) e << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
   e << YAML::EndMap;
   if (!e.good()) throw std::invalid_argument(path + ": cannot emit YAML: " + e.GetLastError());
-  write_file_atomic(path, std::string(e.c_str()) + "\n");
+  util::write_file_atomic(path, std::string(e.c_str()) + "\n");
 }
 
 std::vector<FrameInfo> read_frame_index(const std::string& path) {
@@ -94,7 +94,7 @@ void write_frame_index(const std::string& path, const std::vector<FrameInfo>& fr
   for (const FrameInfo& f : frames)
     out += std::to_string(f.frame) + "," + format_fixed(f.stamp, 9) + "," +
            std::to_string(f.points) + "\n";
-  write_file_atomic(path, out);
+  util::write_file_atomic(path, out);
 }
 
 // ---------------------------------------------------------------- writer

@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
@@ -26,7 +27,7 @@ sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines) {
   if (lines < 1) throw std::invalid_argument("read_scan_pattern_csv: lines must be >= 1");
   const std::string data = [&] {
     try {
-      return read_file(path);
+      return util::read_file(path);
     } catch (const std::exception&) {
       throw std::runtime_error(path + ": cannot open scan pattern CSV");
     }
@@ -102,7 +103,7 @@ sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines) {
 void write_scan_pattern_csv(const std::string& path, const sim::ScanPattern& pattern,
                             std::int64_t samples) {
   if (samples < 1) throw std::invalid_argument("write_scan_pattern_csv: samples must be >= 1");
-  AtomicOfstream out(path);
+  util::AtomicOfstream out(path);
   out.stream() << "Time/s,Azimuth/deg,Zenith/deg,line\n";
   char buf[128];
   for (std::int64_t k = 0; k < samples; ++k) {

@@ -3,8 +3,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "rows_util.hpp"
 
 namespace dynobs::io {
@@ -74,7 +75,7 @@ std::vector<TrackRow> parse_tracks(const std::string& text, const std::string& s
 }
 
 std::vector<TrackRow> read_tracks(const std::string& path) {
-  return parse_tracks(read_file(path), path);
+  return parse_tracks(util::read_file(path), path);
 }
 
 std::string format_tracks(const std::vector<TrackRow>& rows) {
@@ -99,7 +100,7 @@ std::string format_tracks(const std::vector<TrackRow>& rows) {
 }
 
 void write_tracks(const std::string& path, const std::vector<TrackRow>& rows) {
-  write_file_atomic(path, format_tracks(rows));
+  util::write_file_atomic(path, format_tracks(rows));
 }
 
 }  // namespace dynobs::io

@@ -5,8 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
@@ -53,7 +54,7 @@ std::vector<Pose> parse_tum(const std::string& data, const std::string& source) 
 }
 
 std::vector<Pose> read_tum(const std::string& path) {
-  return parse_tum(read_file(path), path);
+  return parse_tum(util::read_file(path), path);
 }
 
 std::string format_tum(const std::vector<Pose>& poses) {
@@ -80,7 +81,7 @@ void write_tum(const std::string& path, const std::vector<Pose>& poses) {
     if (!std::isfinite(p.t) || !p.p.allFinite() || !p.q.coeffs().allFinite())
       throw std::invalid_argument(path + ": pose " + std::to_string(i) + " is not finite");
   }
-  write_file_atomic(path, format_tum(poses));
+  util::write_file_atomic(path, format_tum(poses));
 }
 
 }  // namespace dynobs::io

@@ -7,10 +7,11 @@ extern "C" {
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
 #include "av_util.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::render {
 namespace {
@@ -37,7 +38,12 @@ void write_png(const std::string& path, int width, int height, const std::uint8_
                                 std::to_string(height) + " is not in 1..16384");
   }
   if (rgb == nullptr) throw std::invalid_argument("write_png: " + path + ": null pixel buffer");
-  detail::check_writable_target("write_png", path);
+  std::optional<util::AtomicFile> file;
+  try {
+    file.emplace(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("write_png: ") + e.what());
+  }
 
   const AVCodec* enc = avcodec_find_encoder(AV_CODEC_ID_PNG);
   if (enc == nullptr) fail("libavcodec has no PNG encoder", 0);
@@ -68,16 +74,13 @@ void write_png(const std::string& path, int width, int height, const std::uint8_
   rc = avcodec_receive_packet(ctx.get(), packet.get());
   if (rc < 0) fail("the PNG encoder produced no image", rc);
 
-  const std::string temp = detail::temp_name_for(path);
+  const std::string& temp = file->temp_path();
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (f == nullptr) fail("cannot open " + temp + " for writing", 0);
   const size_t n = static_cast<size_t>(packet->size);
   const bool ok = std::fwrite(packet->data, 1, n, f) == n;
-  if (std::fclose(f) != 0 || !ok) {
-    std::remove(temp.c_str());
-    fail("writing " + temp + " failed", 0);
-  }
-  detail::commit_file("write_png", temp, path);
+  if (std::fclose(f) != 0 || !ok) fail("writing " + temp + " failed", 0);
+  file->commit();
 }
 
 void write_png(const std::string& path, int width, int height,

@@ -10,13 +10,14 @@ extern "C" {
 #include <cstdio>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
 #include "av_util.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::render {
 
 struct VideoWriter::Impl {
-  std::string path, temp, codec_name;
+  std::string path, codec_name;
+  std::unique_ptr<util::AtomicFile> file;  // the MP4 is written to file->temp_path()
   int width = 0, height = 0, fps = 0, frames = 0;
   bool closed = false;
   AVFormatContext* format = nullptr;
@@ -82,9 +83,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     throw std::invalid_argument("VideoWriter: " + path + ": fps " + std::to_string(fps) +
                                 " is not in 1..240");
   }
-  detail::check_writable_target("VideoWriter", path);
+  try {
+    s.file = std::make_unique<util::AtomicFile>(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("VideoWriter: ") + e.what());
+  }
   if (config.quiet) av_log_set_level(AV_LOG_ERROR);
-  s.temp = detail::temp_name_for(path);
+  const std::string& temp = s.file->temp_path();
 
   try {
     const AVCodec* enc = config.prefer_h264 ? avcodec_find_encoder_by_name("libx264") : nullptr;
@@ -92,7 +97,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     if (enc == nullptr) s.fail("neither libx264 nor the MPEG-4 encoder is available", 0);
     s.codec_name = avcodec_get_name(enc->id);
 
-    int rc = avformat_alloc_output_context2(&s.format, nullptr, "mp4", s.temp.c_str());
+    int rc = avformat_alloc_output_context2(&s.format, nullptr, "mp4", temp.c_str());
     if (rc < 0 || s.format == nullptr) s.fail("cannot create an MP4 muxer", rc);
     s.stream = avformat_new_stream(s.format, nullptr);
     s.codec = avcodec_alloc_context3(enc);
@@ -126,8 +131,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     if (rc < 0) s.fail("cannot set stream parameters", rc);
     s.stream->time_base = s.codec->time_base;
 
-    rc = avio_open(&s.format->pb, s.temp.c_str(), AVIO_FLAG_WRITE);
-    if (rc < 0) s.fail("cannot open " + s.temp + " for writing", rc);
+    rc = avio_open(&s.format->pb, temp.c_str(), AVIO_FLAG_WRITE);
+    if (rc < 0) s.fail("cannot open " + temp + " for writing", rc);
     AVDictionary* mux_opts = nullptr;
     if (config.faststart) av_dict_set(&mux_opts, "movflags", "+faststart", 0);
     rc = avformat_write_header(s.format, &mux_opts);
@@ -144,16 +149,14 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     if (s.sws == nullptr) s.fail("cannot create the RGB to YUV converter", 0);
   } catch (...) {
     s.release();
-    std::remove(s.temp.c_str());
+    s.file->discard();
     throw;
   }
 }
 
 VideoWriter::~VideoWriter() {
   if (!impl_) return;
-  const bool committed = impl_->closed;
-  impl_->release();
-  if (!committed) std::remove(impl_->temp.c_str());
+  impl_->release();  // then the AtomicFile removes the temporary unless it was committed
 }
 
 void VideoWriter::write(const std::uint8_t* rgb) {
@@ -179,10 +182,10 @@ void VideoWriter::close() {
     if (rc < 0) s.fail("cannot finish the MP4", rc);
     avio_closep(&s.format->pb);
     s.release();
-    detail::commit_file("VideoWriter", s.temp, s.path);
+    s.file->commit();
   } catch (...) {
     s.release();
-    std::remove(s.temp.c_str());
+    s.file->discard();
     s.closed = true;  // nothing left to write; the destructor must not retry
     throw;
   }
