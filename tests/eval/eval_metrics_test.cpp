@@ -146,17 +146,26 @@ TEST(EvalPoints, HandCase) {
   EXPECT_EQ(dynobs::eval::moving_ids({a, b, c}), (std::vector<int>{2, 5}));
 }
 
-TEST(EvalJson, DeterministicEscapedFixedPrecision) {
+TEST(EvalJson, DeterministicOrderedRounded) {
   using dynobs::eval::Json;
+  using dynobs::eval::rounded;
   Json j = Json::object();
-  j.set("b", Json(1.0 / 3.0)).set("a", Json(2.0, 2)).set("n", Json(NAN)).set("i", Json(42L));
-  j.set("s", Json("q\"\\\n\x01")).set("t", Json(true)).set("l", Json::array().push(Json(1)));
-  j.set("b", Json(0.5));  // replacing keeps the first position
-  EXPECT_EQ(j.dump(0),
-            "{\"b\":0.500000,\"a\":2.00,\"n\":null,\"i\":42,\"s\":\"q\\\"\\\\\\n\\u0001\","
-            "\"t\":true,\"l\":[1]}");
-  EXPECT_EQ(Json::object().dump(2), "{}");
-  EXPECT_EQ(Json::array().push(Json(1)).dump(2), "[\n  1\n]");
+  j["b"] = rounded(1.0 / 3.0);
+  j["a"] = rounded(2.0049, 2);
+  j["n"] = rounded(NAN);
+  j["i"] = 42L;
+  j["s"] = "q\"\\\n\x01";
+  j["t"] = true;
+  j["l"] = Json::array({1});
+  j["z"] = rounded(-1e-9);  // rounds to zero: never "-0.0"
+  j["b"] = rounded(0.5);    // replacing keeps the first position
+  EXPECT_EQ(j.dump(),
+            "{\"b\":0.5,\"a\":2.0,\"n\":null,\"i\":42,\"s\":\"q\\\"\\\\\\n\\u0001\","
+            "\"t\":true,\"l\":[1],\"z\":0.0}");
+  EXPECT_EQ(rounded(1.0 / 3.0).dump(), "0.333333");  // the decimals it is reported with
+  EXPECT_EQ(rounded(0.1 + 0.2, 4).dump(), "0.3");
+  EXPECT_EQ(dynobs::eval::json_text(Json::object()), "{}\n");
+  EXPECT_EQ(dynobs::eval::json_text(Json::array({1})), "[\n  1\n]\n");
 }
 
 TEST(EvalJson, MetricsFileHasRequiredKeys) {
@@ -168,8 +177,9 @@ TEST(EvalJson, MetricsFileHasRequiredKeys) {
                           "num_matches", "num_misses", "num_fp", "num_switches",
                           "position_error_mean", "velocity_error_mean", "latency_mean"})
     EXPECT_NE(text.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
-  EXPECT_NE(text.find("\"mota\": 1.000000"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"position_error_mean\": 2.000000"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"mota\": 1.0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"position_error_mean\": 2.0,"), std::string::npos) << text;
+  EXPECT_EQ(dynobs::eval::Json::parse(text).at("num_gt"), report.mot.num_gt) << text;
   dynobs::eval::write_metrics_json(d.file("m2.json"), report);
   EXPECT_EQ(text, dynobs::util::read_file(d.file("m2.json")));
   const std::string table = dynobs::eval::format_report(report);

@@ -70,7 +70,7 @@ int run_run(const std::vector<std::string>& argv) {
             << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
             << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
             << r.timings.p95.total << " ms\n";
-  if (args.has("json")) util::write_file_atomic(args.get("json"), app::run_json(r).dump(2) + "\n");
+  if (args.has("json")) eval::write_json(args.get("json"), app::run_json(r));
   return 0;
 }
 

@@ -14,6 +14,7 @@
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
+#include "dynobs/io/csv.hpp"
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
@@ -50,19 +51,30 @@ std::string job_name(const std::vector<std::pair<std::string, std::string>>& set
   return n;
 }
 
-/// Pulls "key": value pairs of the top-level "metrics" numbers out of a job JSON (our own format).
-std::string csv_row_from_json(const std::string& text, const std::vector<std::string>& keys) {
+/// The CSV cells of the "metrics" `keys` of a job file: reals with the 6 decimals they are
+/// reported with, counts as integers, undefined metrics as null, absent ones empty.
+std::string csv_row_from_json(const std::string& path, const std::vector<std::string>& keys) {
+  eval::Json job;
+  try {
+    job = eval::Json::parse(util::read_file(path));
+  } catch (const eval::Json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  const eval::Json metrics = job.value("metrics", eval::Json::object());
   std::string row;
   for (const auto& k : keys) {
-    const std::string pat = "\"" + k + "\": ";
-    const auto p = text.find(pat);
-    std::string v;
-    if (p != std::string::npos) {
-      auto e = text.find_first_of(",\n}", p + pat.size());
-      v = text.substr(p + pat.size(), e - p - pat.size());
-      if (!v.empty() && v.front() == '"') v = v.substr(1, v.size() - 2);
+    row += ",";
+    if (!metrics.contains(k)) continue;
+    const eval::Json& v = metrics[k];
+    if (v.is_null()) {
+      row += "null";
+    } else if (v.is_number_float()) {
+      row += io::format_fixed(v.get<double>(), 6);
+    } else if (v.is_number()) {
+      row += std::to_string(v.get<long long>());
+    } else if (v.is_string()) {
+      row += v.get<std::string>();
     }
-    row += "," + v;
   }
   return row;
 }
@@ -164,9 +176,9 @@ int run_sweep(const std::vector<std::string>& argv) {
         const app::RunResult r = app::run_scenario(scenarios[i], ro);
         eval::Json j = app::run_json(r);
         eval::Json settings = eval::Json::object();
-        for (const auto& [k, v] : jobs[i]) settings.set(k, v);
-        j.set("settings", settings);
-        util::write_file_atomic(out + "/jobs/" + job_name(jobs[i]) + ".json", j.dump(2) + "\n");
+        for (const auto& [k, v] : jobs[i]) settings[k] = v;
+        j["settings"] = settings;
+        eval::write_json(out + "/jobs/" + job_name(jobs[i]) + ".json", j);
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
         progress.update(done, std::to_string(done) + "/" + std::to_string(pending.size()) + " " +
@@ -184,10 +196,9 @@ int run_sweep(const std::vector<std::string>& argv) {
   for (const auto& k : metric_keys) csv << "," << k;
   csv << "\n";
   for (const auto& j : jobs) {
-    const std::string text = util::read_file(out + "/jobs/" + job_name(j) + ".json");
     csv << job_name(j);
     for (const auto& kv : j) csv << "," << kv.second;
-    csv << csv_row_from_json(text, metric_keys) << "\n";
+    csv << csv_row_from_json(out + "/jobs/" + job_name(j) + ".json", metric_keys) << "\n";
   }
   util::write_file_atomic(out + "/sweep.csv", csv.str());
   std::cout << "sweep: " << jobs.size() << " results merged into " << out << "/sweep.csv\n";

@@ -246,33 +246,33 @@ std::string experiment_csv(const ExperimentResult& res) {
 eval::Json experiment_json(const ExperimentResult& res) {
   using eval::Json;
   Json j = Json::object();
-  j.set("table", res.options.name);
-  j.set("seeds", res.options.seeds);
-  j.set("first_seed", res.options.first_seed);
+  j["table"] = res.options.name;
+  j["seeds"] = res.options.seeds;
+  j["first_seed"] = res.options.first_seed;
   Json pubs = Json::array();
   for (const auto& p : published(res.options.name)) {
     Json q = Json::object();
-    q.set("label", p.label);
-    q.set("miss_rate", Json(p.miss / 100, 4));
-    q.set("fp_rate", Json(p.fp / 100, 4));
-    q.set("mismatch_rate", Json(p.mismatch / 100, 4));
-    q.set("mota", Json(p.mota / 100, 4));
-    q.set("position_error", Json(p.pos, 3));
-    q.set("velocity_error", Json(p.vel, 3));
-    pubs.push(q);
+    q["label"] = p.label;
+    q["miss_rate"] = eval::rounded(p.miss / 100, 4);
+    q["fp_rate"] = eval::rounded(p.fp / 100, 4);
+    q["mismatch_rate"] = eval::rounded(p.mismatch / 100, 4);
+    q["mota"] = eval::rounded(p.mota / 100, 4);
+    q["position_error"] = eval::rounded(p.pos, 3);
+    q["velocity_error"] = eval::rounded(p.vel, 3);
+    pubs.push_back(q);
   }
-  j.set("published", pubs);
+  j["published"] = pubs;
   Json cells = Json::array();
   for (const auto& c : res.cells) {
     Json cj = Json::object();
-    cj.set("scenario", c.scenario);
-    cj.set("method", c.method);
+    cj["scenario"] = c.scenario;
+    cj["method"] = c.method;
     auto add = [&](const char* key, const MeanStd& s) {
       Json v = Json::object();
-      v.set("mean", Json(s.mean, 6));
-      v.set("std", Json(s.std, 6));
-      v.set("n", s.n);
-      cj.set(key, v);
+      v["mean"] = eval::rounded(s.mean, 6);
+      v["std"] = eval::rounded(s.std, 6);
+      v["n"] = s.n;
+      cj[key] = v;
     };
     add("mota", over_runs(c, [](const RunResult& r) { return r.report.mot.mota; }));
     add("miss_rate", over_runs(c, [](const RunResult& r) { return r.report.mot.miss_rate; }));
@@ -287,11 +287,11 @@ eval::Json experiment_json(const ExperimentResult& res) {
     add("dynamic_iou", over_runs(c, dyn_iou));
     add("latency", over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }));
     Json runs = Json::array();
-    for (const auto& r : c.runs) runs.push(run_json(r));
-    cj.set("runs", runs);
-    cells.push(cj);
+    for (const auto& r : c.runs) runs.push_back(run_json(r));
+    cj["runs"] = runs;
+    cells.push_back(cj);
   }
-  j.set("cells", cells);
+  j["cells"] = cells;
   return j;
 }
 
@@ -301,7 +301,7 @@ std::string write_experiment(const ExperimentResult& res, const std::string& dir
   const std::string md = experiment_markdown(res);
   util::write_file_atomic(base + ".md", md);
   util::write_file_atomic(base + ".csv", experiment_csv(res));
-  util::write_file_atomic(base + ".json", experiment_json(res).dump(2) + "\n");
+  eval::write_json(base + ".json", experiment_json(res));
   return md;
 }
 

@@ -156,9 +156,9 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     io::write_tracks(options.out_dir + "/tracks.csv", all_tracks);
     eval::write_metrics_json(options.out_dir + "/metrics.json", result.report);
     eval::write_speed_series_csv(options.out_dir + "/speed.csv", result.report.motion.series);
-    util::write_file_atomic(options.out_dir + "/run.json", run_json(result).dump(2) + "\n");
+    eval::write_json(options.out_dir + "/run.json", run_json(result));
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
-    util::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
+    eval::write_json(options.out_dir + "/timings.json", timings_json(result));
   }
   char summary[160];
   std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
@@ -170,33 +170,33 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
 
 eval::Json run_json(const RunResult& r) {
   eval::Json j = eval::Json::object();
-  j.set("scenario", r.scenario);
-  j.set("method", r.method);
-  j.set("seed", static_cast<long long>(r.seed));
-  j.set("frames", r.frames);
-  j.set("points", r.points);
-  j.set("sim_time", eval::Json(r.sim_time, 3));
-  j.set("dynamic_track_frames", r.dynamic_track_frames);
-  j.set("metrics", eval::to_json(r.report));
+  j["scenario"] = r.scenario;
+  j["method"] = r.method;
+  j["seed"] = static_cast<long long>(r.seed);
+  j["frames"] = r.frames;
+  j["points"] = r.points;
+  j["sim_time"] = eval::rounded(r.sim_time, 3);
+  j["dynamic_track_frames"] = r.dynamic_track_frames;
+  j["metrics"] = eval::to_json(r.report);
   return j;
 }
 
 eval::Json timings_json(const RunResult& r) {
   eval::Json t = eval::Json::object();
-  t.set("scenario", r.scenario);
-  t.set("method", r.method);
-  t.set("seed", static_cast<long long>(r.seed));
-  t.set("wall_sim_s", eval::Json(r.wall_sim, 3));
-  t.set("wall_perception_s", eval::Json(r.wall_perception, 3));
-  t.set("median_total_ms", eval::Json(r.timings.median.total, 3));
-  t.set("p95_total_ms", eval::Json(r.timings.p95.total, 3));
-  t.set("median_accumulate_ms", eval::Json(r.timings.median.accumulate, 3));
-  t.set("median_voxel_ms", eval::Json(r.timings.median.voxel, 3));
-  t.set("median_ground_ms", eval::Json(r.timings.median.ground, 3));
-  t.set("median_cluster_ms", eval::Json(r.timings.median.cluster, 3));
-  t.set("median_motion_ms", eval::Json(r.timings.median.motion, 3));
-  t.set("median_obb_ms", eval::Json(r.timings.median.obb, 3));
-  t.set("median_track_ms", eval::Json(r.timings.median.track, 3));
+  t["scenario"] = r.scenario;
+  t["method"] = r.method;
+  t["seed"] = static_cast<long long>(r.seed);
+  t["wall_sim_s"] = eval::rounded(r.wall_sim, 3);
+  t["wall_perception_s"] = eval::rounded(r.wall_perception, 3);
+  t["median_total_ms"] = eval::rounded(r.timings.median.total, 3);
+  t["p95_total_ms"] = eval::rounded(r.timings.p95.total, 3);
+  t["median_accumulate_ms"] = eval::rounded(r.timings.median.accumulate, 3);
+  t["median_voxel_ms"] = eval::rounded(r.timings.median.voxel, 3);
+  t["median_ground_ms"] = eval::rounded(r.timings.median.ground, 3);
+  t["median_cluster_ms"] = eval::rounded(r.timings.median.cluster, 3);
+  t["median_motion_ms"] = eval::rounded(r.timings.median.motion, 3);
+  t["median_obb_ms"] = eval::rounded(r.timings.median.obb, 3);
+  t["median_track_ms"] = eval::rounded(r.timings.median.track, 3);
   return t;
 }
 

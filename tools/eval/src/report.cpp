@@ -12,8 +12,10 @@ namespace {
 
 Json stats_json(const ErrorStats& s) {
   Json j = Json::object();
-  j.set("mean", Json(s.mean)).set("rmse", Json(s.rmse)).set("max", Json(s.max));
-  j.set("count", Json(s.count));
+  j["mean"] = rounded(s.mean);
+  j["rmse"] = rounded(s.rmse);
+  j["max"] = rounded(s.max);
+  j["count"] = s.count;
   return j;
 }
 
@@ -48,65 +50,80 @@ EvalReport evaluate(const std::vector<io::GtRow>& gt, const std::vector<io::Trac
 Json to_json(const EvalReport& r) {
   const MotMetrics& m = r.mot;
   Json j = Json::object();
-  j.set("mota", Json(m.mota)).set("motp", Json(m.motp));
-  j.set("miss_rate", Json(m.miss_rate)).set("fp_rate", Json(m.fp_rate));
-  j.set("mismatch_rate", Json(m.mismatch_rate));
-  j.set("num_gt", Json(m.num_gt)).set("num_matches", Json(m.num_matches));
-  j.set("num_detections", Json(m.num_detections)).set("num_misses", Json(m.num_misses));
-  j.set("num_fp", Json(m.num_fp)).set("num_switches", Json(m.num_switches));
-  j.set("num_frames", Json(m.num_frames)).set("num_hypotheses", Json(m.num_hypotheses));
-  j.set("num_ignored", Json(m.num_ignored)).set("num_objects", Json(m.num_objects));
+  j["mota"] = rounded(m.mota);
+  j["motp"] = rounded(m.motp);
+  j["miss_rate"] = rounded(m.miss_rate);
+  j["fp_rate"] = rounded(m.fp_rate);
+  j["mismatch_rate"] = rounded(m.mismatch_rate);
+  j["num_gt"] = m.num_gt;
+  j["num_matches"] = m.num_matches;
+  j["num_detections"] = m.num_detections;
+  j["num_misses"] = m.num_misses;
+  j["num_fp"] = m.num_fp;
+  j["num_switches"] = m.num_switches;
+  j["num_frames"] = m.num_frames;
+  j["num_hypotheses"] = m.num_hypotheses;
+  j["num_ignored"] = m.num_ignored;
+  j["num_objects"] = m.num_objects;
   const MotionErrorSummary& e = r.motion.overall;
-  j.set("position_error_mean", Json(e.position.mean));
-  j.set("position_error_rmse", Json(e.position.rmse));
-  j.set("position_error_max", Json(e.position.max));
-  j.set("velocity_error_mean", Json(e.velocity.mean));
-  j.set("velocity_error_rmse", Json(e.velocity.rmse));
-  j.set("velocity_error_max", Json(e.velocity.max));
-  j.set("num_velocity_pairs", Json(e.velocity.count));
-  j.set("latency_mean", Json(r.latency.mean)).set("latency_max", Json(r.latency.max));
-  j.set("num_detected_objects", Json(r.latency.num_detected));
-  j.set("num_never_detected", Json(r.latency.num_never_detected));
+  j["position_error_mean"] = rounded(e.position.mean);
+  j["position_error_rmse"] = rounded(e.position.rmse);
+  j["position_error_max"] = rounded(e.position.max);
+  j["velocity_error_mean"] = rounded(e.velocity.mean);
+  j["velocity_error_rmse"] = rounded(e.velocity.rmse);
+  j["velocity_error_max"] = rounded(e.velocity.max);
+  j["num_velocity_pairs"] = e.velocity.count;
+  j["latency_mean"] = rounded(r.latency.mean);
+  j["latency_max"] = rounded(r.latency.max);
+  j["num_detected_objects"] = r.latency.num_detected;
+  j["num_never_detected"] = r.latency.num_never_detected;
 
   Json opt = Json::object();
-  opt.set("max_dist", Json(r.options.max_dist))
-      .set("min_visible_points", Json(r.options.min_visible_points));
-  opt.set("count_uncertain", Json(r.options.count_uncertain));
-  opt.set("ignore_near_occluded", Json(r.options.ignore_near_occluded));
-  j.set("options", std::move(opt));
+  opt["max_dist"] = rounded(r.options.max_dist);
+  opt["min_visible_points"] = r.options.min_visible_points;
+  opt["count_uncertain"] = r.options.count_uncertain;
+  opt["ignore_near_occluded"] = r.options.ignore_near_occluded;
+  j["options"] = std::move(opt);
 
   Json per = Json::array();
   for (const ObjectLatency& o : r.latency.objects) {
     Json x = Json::object();
-    x.set("id", Json(o.gt_id)).set("first_frame", Json(o.first_frame));
-    x.set("first_time", Json(o.first_time));
-    x.set("detected_frame", o.detected_frame >= 0 ? Json(o.detected_frame) : Json());
-    x.set("latency", Json(o.latency));
+    x["id"] = o.gt_id;
+    x["first_frame"] = o.first_frame;
+    x["first_time"] = rounded(o.first_time);
+    x["detected_frame"] = o.detected_frame >= 0 ? Json(o.detected_frame) : Json();
+    x["latency"] = rounded(o.latency);
     auto it = r.motion.per_object.find(o.gt_id);
     if (it != r.motion.per_object.end()) {
-      x.set("position_error", stats_json(it->second.position));
-      x.set("velocity_error", stats_json(it->second.velocity));
+      x["position_error"] = stats_json(it->second.position);
+      x["velocity_error"] = stats_json(it->second.velocity);
     }
-    per.push(std::move(x));
+    per.push_back(std::move(x));
   }
-  j.set("per_object", std::move(per));
+  j["per_object"] = std::move(per);
 
   if (r.points) {
     const PointMetrics& p = *r.points;
     Json pj = Json::object();
-    pj.set("tp", Json(p.tp)).set("fp", Json(p.fp)).set("fn", Json(p.fn)).set("tn", Json(p.tn));
-    pj.set("dynamic_precision", Json(p.dynamic_precision));
-    pj.set("dynamic_recall", Json(p.dynamic_recall)).set("dynamic_iou", Json(p.dynamic_iou));
-    pj.set("static_precision", Json(p.static_precision));
-    pj.set("static_recall", Json(p.static_recall)).set("static_iou", Json(p.static_iou));
-    pj.set("accuracy", Json(p.accuracy)).set("num_points", Json(p.num_points));
-    j.set("point_metrics", std::move(pj));
+    pj["tp"] = p.tp;
+    pj["fp"] = p.fp;
+    pj["fn"] = p.fn;
+    pj["tn"] = p.tn;
+    pj["dynamic_precision"] = rounded(p.dynamic_precision);
+    pj["dynamic_recall"] = rounded(p.dynamic_recall);
+    pj["dynamic_iou"] = rounded(p.dynamic_iou);
+    pj["static_precision"] = rounded(p.static_precision);
+    pj["static_recall"] = rounded(p.static_recall);
+    pj["static_iou"] = rounded(p.static_iou);
+    pj["accuracy"] = rounded(p.accuracy);
+    pj["num_points"] = p.num_points;
+    j["point_metrics"] = std::move(pj);
   }
   return j;
 }
 
 void write_metrics_json(const std::string& path, const EvalReport& report) {
-  util::write_file_atomic(path, to_json(report).dump(2) + "\n");
+  write_json(path, to_json(report));
 }
 
 std::string format_report(const EvalReport& r) {
