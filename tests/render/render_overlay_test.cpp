@@ -48,33 +48,50 @@ TEST(RenderOverlay, SensorPointsAreTransformedToTheWorld) {
                std::invalid_argument);
 }
 
-TEST(RenderOverlay, TracksBecomeBoxesArrowsAndIds) {
+TEST(RenderOverlay, TracksAreDrawnAsVideosShowThem) {
   Track moving;
   moving.id = 4;
   moving.label = ObjectLabel::Dynamic;
   moving.box.center = {2.0, 0.0, 0.9};
   moving.box.size = {0.5, 0.5, 1.8};
   moving.velocity = {1.5, 0.0, 0.0};
+  Track unsure = moving;
+  unsure.id = 5;
+  unsure.label = ObjectLabel::Uncertain;
   Track still = moving;
-  still.id = 5;
+  still.id = 6;
   still.label = ObjectLabel::Static;
-  still.velocity.setZero();
   Track lost = moving;
-  lost.id = 6;
+  lost.id = 7;
   lost.lost = true;
   Overlay ov;
-  add_tracks(&ov, {moving, still, lost}, /*arrow_seconds=*/2.0);
-  ASSERT_EQ(ov.boxes.size(), 2u);
-  ASSERT_EQ(ov.arrows.size(), 1u);  // a static track has no arrow, the lost one is skipped
-  EXPECT_TRUE(ov.arrows[0].to.isApprox(Eigen::Vector3f(5.0f, 0.0f, 0.9f), 1e-6f));
-  EXPECT_TRUE(same(ov.arrows[0].color, colors::kDynamic));
-  ASSERT_EQ(ov.labels.size(), 2u);
-  EXPECT_EQ(ov.labels[0].text, "id 4");
-  EXPECT_EQ(ov.labels[1].text, "id 5");
-  EXPECT_GT(ov.labels[0].position.z(), 1.8f);  // above the box top
+  add_tracks(&ov, {moving, unsure, still, lost});
+  ASSERT_EQ(ov.boxes.size(), 3u);  // static tracks are not drawn
   EXPECT_TRUE(same(ov.boxes[0].color, colors::kBox));
-  add_tracks(&ov, {lost}, 1.0, /*include_lost=*/true);
-  EXPECT_EQ(ov.boxes.size(), 3u);
+  EXPECT_TRUE(same(ov.boxes[1].color, colors::kUncertain));
+  EXPECT_TRUE(same(ov.boxes[2].color, Rgb{150, 150, 150}));  // lost: grey
+  ASSERT_EQ(ov.arrows.size(), 3u);
+  EXPECT_TRUE(ov.arrows[0].from.isApprox(Eigen::Vector3f(2.0f, 0.0f, 0.9f), 1e-6f));
+  EXPECT_TRUE(ov.arrows[0].to.isApprox(Eigen::Vector3f(3.5f, 0.0f, 0.9f), 1e-6f));  // 1 s ahead
+  EXPECT_TRUE(same(ov.arrows[0].color, colors::kVelocity));
+  ASSERT_EQ(ov.labels.size(), 3u);
+  EXPECT_EQ(ov.labels[0].text, "#4 1.5 m/s");
+  EXPECT_EQ(ov.labels[2].text, "#7 1.5 m/s (lost)");
+  EXPECT_GT(ov.labels[0].position.z(), 1.8f);  // above the box top
+}
+
+TEST(RenderOverlay, MovingGroundTruthBecomesBoxes) {
+  dynobs::GtObject walker;
+  walker.moving = true;
+  walker.center = {1, 2, 0.9};
+  walker.size = {0.5, 0.4, 1.8};
+  dynobs::GtObject standing = walker;
+  standing.moving = false;
+  Overlay ov;
+  add_ground_truth(&ov, {walker, standing});
+  ASSERT_EQ(ov.gt_boxes.size(), 1u);
+  EXPECT_EQ(ov.gt_boxes[0].center, walker.center);
+  EXPECT_EQ(ov.gt_boxes[0].size, walker.size);
 }
 
 }  // namespace

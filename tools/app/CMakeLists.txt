@@ -1,7 +1,14 @@
-# dynobs_app: what the commands share — scenario runs (sim -> perceive -> score in one process),
-# experiment tables, sweeps, progress reporting.
+# dynobs_app: the use cases the commands run — scenario runs (sim -> perceive -> score in one
+# process), recordings, perceiving and scoring files, experiment tables, sweeps, scan patterns,
+# progress reporting. No rendering: tests and tools that link it never load OSMesa or GLFW.
 file(GLOB DYNOBS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dynobs_app STATIC ${DYNOBS_APP_SOURCES})
 target_include_directories(dynobs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dynobs_app PUBLIC dynobs_sim dynobs_perception dynobs_io dynobs_eval)
 target_compile_definitions(dynobs_app PRIVATE DYNOBS_VERSION="${PROJECT_VERSION}" DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
+
+# dynobs_app_view: the use cases that draw — videos and stills of a run, the live view, and the
+# one overlay they share.
+file(GLOB DYNOBS_APP_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/view/*.cpp)
+add_library(dynobs_app_view STATIC ${DYNOBS_APP_VIEW_SOURCES})
+target_link_libraries(dynobs_app_view PUBLIC dynobs_app dynobs_render dynobs_viewer)

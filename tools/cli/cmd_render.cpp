@@ -4,7 +4,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "video_hook.hpp"
+#include "dynobs/app/video.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -54,20 +54,20 @@ int run_render(const std::vector<std::string>& argv) {
                                                 args.get("duration"), args.all("set"));
   if (!args.has("out") && !args.has("still"))
     throw UsageError("--out video.mp4 (or --still F.png) is required");
-  OverlayOptions oo;
-  oo.ground_truth = args.has("gt");
-  oo.ground_points = !args.has("no-ground");
-  auto hook =
-      make_video_hook(scenario, args.get("out"), args.get("camera", "chase"),
-                      args.get("size", "1280x720"), static_cast<int>(args.get_int("fps", 30)), oo,
-                      args.get("still"), args.get_double("still-at", 5.0));
+  app::VideoOptions video;
+  video.path = args.get("out");
+  video.camera = args.get("camera", "chase");
+  video.size = args.get("size", "1280x720");
+  video.fps = static_cast<int>(args.get_int("fps", 30));
+  video.overlay.ground_truth = args.has("gt");
+  video.overlay.ground_points = !args.has("no-ground");
+  video.still = args.get("still");
+  video.still_at = args.get_double("still-at", 5.0);
   app::RunOptions ro;
   ro.method = args.get("method");
   ro.params = args.key_values("param");
   ro.progress = !args.has("quiet");
-  ro.on_step = [&](const app::StepEvent& e) { hook->step(e); };
-  const auto r = app::run_scenario(scenario, ro);
-  hook->close();
+  const auto r = app::run_with_video(scenario, ro, video);
   std::cout << "rendered " << r.scenario << " (" << r.frames << " LiDAR frames)";
   if (args.has("out")) std::cout << " -> " << args.get("out");
   if (args.has("still")) std::cout << ", still -> " << args.get("still");

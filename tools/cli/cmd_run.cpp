@@ -5,9 +5,7 @@
 #include "command.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/eval/report.hpp"
-#include "dynobs/util/atomic_file.hpp"
-#include "video_hook.hpp"
+#include "dynobs/app/video.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -56,21 +54,14 @@ int run_run(const std::vector<std::string>& argv) {
   ro.threads = static_cast<int>(args.get_int("threads", 0));
   ro.progress = !args.has("quiet");
   ro.count_uncertain = args.has("count-uncertain");
-  std::unique_ptr<VideoHook> video;
-  if (args.has("video")) {
-    video = make_video_hook(scenario, args.get("video"), args.get("camera", "chase"),
-                            args.get("size", "1280x720"));
-    ro.on_step = [&](const app::StepEvent& e) { video->step(e); };
-  }
-  const auto r = app::run_scenario(scenario, ro);
-  if (video) video->close();
-  std::cout << "scenario " << r.scenario << ", method " << r.method << ", seed " << r.seed << ", "
-            << r.frames << " frames\n"
-            << eval::format_report(r.report)
-            << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
-            << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
-            << r.timings.p95.total << " ms\n";
-  if (args.has("json")) eval::write_json(args.get("json"), app::run_json(r));
+  app::VideoOptions video;
+  video.path = args.get("video");
+  video.camera = args.get("camera", "chase");
+  video.size = args.get("size", "1280x720");
+  const auto r = args.has("video") ? app::run_with_video(scenario, ro, video)
+                                   : app::run_scenario(scenario, ro);
+  std::cout << app::run_summary(r);
+  if (args.has("json")) app::write_run_json(args.get("json"), r);
   return 0;
 }
 

@@ -4,10 +4,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
-#include "dynobs/io/scan_pattern_csv.hpp"
-#include "dynobs/io/scenario.hpp"
-#include "dynobs/sim/lidar_config.hpp"
-#include "dynobs/sim/scan_pattern.hpp"
+#include "dynobs/app/scan_pattern.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -27,39 +24,32 @@ int run_scan_pattern(const std::vector<std::string>& argv) {
   args.option("preset").option("frames").option("out").option("set").flag("list-params");
   if (!args.parse(argv)) return 0;
   if (args.has("list-params")) {
-    for (const auto& k : io::sensor_keys()) std::cout << k << "\n";
+    for (const auto& k : app::sensor_keys()) std::cout << k << "\n";
     return 0;
   }
   if (!args.positionals().empty())
     throw UsageError("unexpected argument '" + args.positionals().front() + "'");
   if (!args.has("out")) throw UsageError("missing --out F.csv");
-  io::Scenario sensor;
-  try {
-    io::set_sensor_value(sensor, "preset", args.get("preset", "avia"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--preset: ") + e.what());
-  }
+  app::ScanPatternOptions o;
+  o.preset = args.get("preset", "avia");
   for (const auto& kv : args.all("set")) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw UsageError("--set expects key=value, got '" + kv + "'");
-    try {
-      io::set_sensor_value(sensor, kv.substr(0, eq), kv.substr(eq + 1));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--set: ") + e.what());
-    }
+    o.settings.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
-  const sim::LidarConfig& cfg = sensor.sim.lidar;
   const long frames = args.get_int("frames", 1);
   if (frames < 1 || frames > 100000) throw UsageError("--frames expects an integer in [1, 100000]");
-  const std::string out = args.get("out");
-  const sim::ScanPattern pattern = sensor.pattern_csv.empty()
-                                       ? sim::ScanPattern::rosette(cfg)
-                                       : io::read_scan_pattern_csv(sensor.pattern_csv, cfg.lines);
-  const auto n = pattern.first_at_or_after(static_cast<double>(frames) * cfg.frame_period);
-  io::write_scan_pattern_csv(out, pattern, n);
-  std::cout << "wrote " << n << " samples (" << frames << " frames of " << cfg.frame_period
-            << " s, preset " << cfg.preset << ") to " << out << "\n";
+  o.frames = static_cast<int>(frames);
+  o.out = args.get("out");
+  app::ScanPatternResult r;
+  try {
+    r = app::write_scan_pattern(o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());  // a bad --preset or --set
+  }
+  std::cout << "wrote " << r.samples << " samples (" << frames << " frames of " << r.frame_period
+            << " s, preset " << r.preset << ") to " << o.out << "\n";
   return 0;
 }
 

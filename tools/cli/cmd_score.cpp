@@ -3,9 +3,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
-#include "dynobs/eval/report.hpp"
-#include "dynobs/io/gt.hpp"
-#include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/app/score.hpp"
 
 namespace {
 
@@ -40,7 +38,9 @@ int run_score(const std::vector<std::string>& argv) {
   if (!args.has("gt")) throw dynobs::cli::UsageError("missing --gt FILE");
   if (!args.has("tracks")) throw dynobs::cli::UsageError("missing --tracks FILE");
 
-  dynobs::eval::MotOptions opt;
+  dynobs::app::ScoreOptions opt;
+  opt.gt_csv = args.get("gt");
+  opt.tracks_csv = args.get("tracks");
   opt.max_dist = args.get_double("max-dist", opt.max_dist);
   if (!(opt.max_dist > 0)) throw dynobs::cli::UsageError("--max-dist must be > 0");
   const long k = args.get_int("min-visible-points", opt.min_visible_points);
@@ -48,14 +48,10 @@ int run_score(const std::vector<std::string>& argv) {
   opt.min_visible_points = static_cast<int>(k);
   opt.count_uncertain = args.has("count-uncertain");
   opt.ignore_near_occluded = !args.has("no-ignore-occluded");
-
-  const auto gt = dynobs::io::read_gt(args.get("gt"));
-  const auto tracks = dynobs::io::read_tracks(args.get("tracks"));
-  const dynobs::eval::EvalReport report = dynobs::eval::evaluate(gt, tracks, opt);
-  if (args.has("json")) dynobs::eval::write_metrics_json(args.get("json"), report);
-  if (args.has("series"))
-    dynobs::eval::write_speed_series_csv(args.get("series"), report.motion.series);
-  if (!args.has("quiet")) std::cout << dynobs::eval::format_report(report);
+  opt.json = args.get("json");
+  opt.series = args.get("series");
+  const auto report = dynobs::app::score_files(opt);
+  if (!args.has("quiet")) std::cout << dynobs::app::report_text(report);
   return 0;
 }
 

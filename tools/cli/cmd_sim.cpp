@@ -1,14 +1,8 @@
 // dynobs sim SCENARIO --out DIR: simulate a scenario and write a recording directory.
-#include <cstdio>
-#include <iostream>
-
 #include "args.hpp"
 #include "command.hpp"
-#include "dynobs/app/convert.hpp"
-#include "dynobs/app/progress.hpp"
+#include "dynobs/app/record.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/io/recording.hpp"
-#include "dynobs/sim/simulation.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -43,30 +37,11 @@ int run_sim(const std::vector<std::string>& argv) {
   if (!args.has("out")) throw UsageError("--out DIR is required");
   const auto scenario = app::load_scenario_with(scenario_path, args.get("seed"),
                                                 args.get("duration"), args.all("set"));
-  sim::Simulation simulation(scenario.sim, static_cast<int>(args.get_int("threads", 0)));
-  io::RecordingWriter writer(args.get("out"));
-  std::vector<io::GtRow> gt;
-  app::Progress progress("sim " + scenario.name(), scenario.sim.duration, !args.has("quiet"));
-  sim::SimFrame frame;
-  long points = 0;
-  while (simulation.next_frame(frame)) {
-    writer.write_frame(frame.scan);
-    points += static_cast<long>(frame.scan.points.size());
-    for (auto& r : app::gt_rows(frame)) gt.push_back(std::move(r));
-    progress.update(frame.end_time,
-                    "frame " + std::to_string(frame.scan.index) + ", " +
-                        std::to_string(static_cast<int>(frame.end_time / progress.elapsed())) +
-                        "x real time");
-  }
-  writer.write_poses(simulation.sensor_poses());
-  writer.write_gt(gt);
-  writer.write_meta(app::recording_meta(scenario, simulation.lidar_config()));
-  writer.finish();
-  char summary[160];
-  std::snprintf(summary, sizeof summary, "%d frames, %ld points, %.1fx real time -> %s",
-                simulation.frames(), points, scenario.sim.duration / progress.elapsed(),
-                args.get("out").c_str());
-  progress.finish(summary);
+  app::RecordOptions o;
+  o.out_dir = args.get("out");
+  o.threads = static_cast<int>(args.get_int("threads", 0));
+  o.progress = !args.has("quiet");
+  app::record_scenario(scenario, o);
   return 0;
 }
 

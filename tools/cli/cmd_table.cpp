@@ -1,31 +1,13 @@
 // dynobs table2 / dynobs table3: the paper's experiments over seeds and methods.
-#include <cstdlib>
 #include <iostream>
 
 #include "args.hpp"
 #include "command.hpp"
 #include "dynobs/app/experiment.hpp"
-#include "dynobs/app/scenario_args.hpp"
-#include "dynobs/eval/report.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::cli {
 namespace {
-
-/// Plots the paper's Figure 6 (estimated vs true speed) from a table3 run's speed series.
-void plot_speed(const std::string& out_dir, const app::ExperimentResult& res) {
-  for (const auto& c : res.cells) {
-    if (c.runs.empty()) continue;
-    eval::write_speed_series_csv(out_dir + "/table3_speed_" + c.scenario + "_" + c.method + ".csv",
-                                 c.runs.front().report.motion.series);
-  }
-  const std::string script = std::string(DYNOBS_SOURCE_DIR) + "/tools/plot_speed.py";
-  const std::string cmd =
-      "/usr/bin/python3 '" + script + "' '" + out_dir + "' '" + out_dir + "/table3_speed.png'";
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "dynobs table3: warning: the speed plot was not made (needs /usr/bin/python3 with "
-                 "matplotlib)\n";
-}
 
 int run_table(const std::string& name, const std::vector<std::string>& argv) {
   const std::string default_scenarios =
@@ -86,7 +68,9 @@ int run_table(const std::string& name, const std::vector<std::string>& argv) {
   const auto res = app::run_experiment(o);
   const std::string out = args.get("out", "results");
   std::cout << app::write_experiment(res, out);
-  if (name == "table3") plot_speed(out, res);
+  if (name == "table3" && !app::plot_speed_figure(out, res))
+    std::cerr << "dynobs table3: warning: the speed plot was not made (needs /usr/bin/python3 with "
+                 "matplotlib)\n";
   std::cout << "\nwritten: " << out << "/" << name << ".md, .json, .csv"
             << (name == "table3" ? ", table3_speed.png" : "") << "\n";
   return 0;

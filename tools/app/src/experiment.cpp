@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -293,6 +294,18 @@ eval::Json experiment_json(const ExperimentResult& res) {
   }
   j["cells"] = cells;
   return j;
+}
+
+bool plot_speed_figure(const std::string& out_dir, const ExperimentResult& res) {
+  for (const auto& c : res.cells) {
+    if (c.runs.empty()) continue;
+    eval::write_speed_series_csv(out_dir + "/table3_speed_" + c.scenario + "_" + c.method + ".csv",
+                                 c.runs.front().report.motion.series);
+  }
+  const std::string script = std::string(DYNOBS_SOURCE_DIR) + "/tools/plot_speed.py";
+  const std::string cmd =
+      "/usr/bin/python3 '" + script + "' '" + out_dir + "' '" + out_dir + "/table3_speed.png'";
+  return std::system(cmd.c_str()) == 0;
 }
 
 std::string write_experiment(const ExperimentResult& res, const std::string& dir) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
@@ -179,6 +180,21 @@ eval::Json run_json(const RunResult& r) {
   j["dynamic_track_frames"] = r.dynamic_track_frames;
   j["metrics"] = eval::to_json(r.report);
   return j;
+}
+
+void write_run_json(const std::string& path, const RunResult& result) {
+  eval::write_json(path, run_json(result));
+}
+
+std::string run_summary(const RunResult& r) {
+  std::ostringstream os;
+  os << "scenario " << r.scenario << ", method " << r.method << ", seed " << r.seed << ", "
+     << r.frames << " frames\n"
+     << eval::format_report(r.report)
+     << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
+     << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
+     << r.timings.p95.total << " ms\n";
+  return os.str();
 }
 
 eval::Json timings_json(const RunResult& r) {

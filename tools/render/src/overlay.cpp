@@ -1,5 +1,6 @@
 #include "dynobs/render/overlay.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -38,19 +39,32 @@ void add_world_points(Overlay* overlay, const std::vector<Eigen::Vector3f>& worl
   }
 }
 
-void add_tracks(Overlay* overlay, const std::vector<Track>& tracks, double arrow_seconds,
-                bool include_lost) {
+void add_tracks(Overlay* overlay, const std::vector<Track>& tracks) {
+  constexpr Rgb kLost{150, 150, 150};
   for (const Track& t : tracks) {
-    if (t.lost && !include_lost) continue;
-    overlay->boxes.push_back({t.box, colors::kBox});
+    if (t.label == ObjectLabel::Static) continue;
+    const Rgb box = t.lost                            ? kLost
+                    : t.label == ObjectLabel::Dynamic ? colors::kBox
+                                                      : colors::kUncertain;
+    overlay->boxes.push_back({t.box, box});
     const Eigen::Vector3f c = t.box.center.cast<float>();
-    if (t.velocity.norm() * arrow_seconds > 1e-3) {
-      overlay->arrows.push_back(
-          {c, c + (t.velocity * arrow_seconds).cast<float>(), color_for(t.label)});
-    }
-    const float top = static_cast<float>(0.5 * t.box.size.z()) + 0.15f;
-    overlay->labels.push_back(
-        {c + Eigen::Vector3f(0, 0, top), "id " + std::to_string(t.id), color_for(t.label)});
+    overlay->arrows.push_back({c, c + t.velocity.cast<float>(), colors::kVelocity});
+    char text[64];
+    std::snprintf(text, sizeof text, "#%d %.1f m/s%s", t.id, t.velocity.norm(),
+                  t.lost ? " (lost)" : "");
+    const float above = 0.6f * static_cast<float>(t.box.size.z()) + 0.2f;
+    overlay->labels.push_back({c + Eigen::Vector3f(0, 0, above), text, Rgb{255, 255, 255}});
+  }
+}
+
+void add_ground_truth(Overlay* overlay, const std::vector<GtObject>& objects) {
+  for (const GtObject& g : objects) {
+    if (!g.moving) continue;
+    Obb b;
+    b.center = g.center;
+    b.axes = g.q.toRotationMatrix();
+    b.size = g.size;
+    overlay->gt_boxes.push_back(b);
   }
 }
 

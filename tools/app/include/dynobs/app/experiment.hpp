@@ -52,4 +52,9 @@ eval::Json experiment_json(const ExperimentResult& result);
 /// Writes DIR/NAME.md, .json, .csv atomically (creates DIR); returns the Markdown.
 std::string write_experiment(const ExperimentResult& result, const std::string& dir);
 
+/// The paper's Figure 6 (estimated vs true speed) from the first run of each cell: writes
+/// DIR/table3_speed_<scenario>_<method>.csv and plots them into DIR/table3_speed.png with
+/// /usr/bin/python3 and matplotlib; false if the plot could not be made.
+bool plot_speed_figure(const std::string& dir, const ExperimentResult& result);
+
 }  // namespace dynobs::app

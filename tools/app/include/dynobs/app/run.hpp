@@ -69,6 +69,12 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options);
 /// The run as JSON: scenario, method, seed, every metric of the report (deterministic).
 eval::Json run_json(const RunResult& result);
 
+/// Writes run_json(result) to `path` atomically.
+void write_run_json(const std::string& path, const RunResult& result);
+
+/// What `dynobs run` prints: the run, the metrics table, dynamic reports, latency.
+std::string run_summary(const RunResult& result);
+
 /// Wall-clock figures of the run (median / p95 per stage, simulator and perception seconds).
 eval::Json timings_json(const RunResult& result);
 

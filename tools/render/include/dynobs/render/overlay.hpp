@@ -72,10 +72,12 @@ void add_sensor_points(Overlay* overlay, const std::vector<Eigen::Vector3f>& sen
 void add_world_points(Overlay* overlay, const std::vector<Eigen::Vector3f>& world_points,
                       const std::vector<PointLabel>& labels = {});
 
-/// Appends each track as the paper draws it: a white OBB wireframe, a velocity arrow (from the
-/// centre, `arrow_seconds` of motion long) in the track label's colour and an "id N" label above.
-/// Lost tracks are skipped unless `include_lost`.
-void add_tracks(Overlay* overlay, const std::vector<Track>& tracks, double arrow_seconds = 1.0,
-                bool include_lost = false);
+/// Appends the tracks as videos and the viewer show them: each track that is not static as an OBB
+/// wireframe (white if dynamic, as the paper draws them; yellow if uncertain; grey while lost), a
+/// velocity arrow from its centre (1 s of motion) and a label "#ID SPEED m/s" above it.
+void add_tracks(Overlay* overlay, const std::vector<Track>& tracks);
+
+/// Appends the box of every moving ground-truth object (drawn in colors::kGroundTruth).
+void add_ground_truth(Overlay* overlay, const std::vector<GtObject>& objects);
 
 }  // namespace dynobs::render

@@ -1,0 +1,28 @@
+// Scoring any tracker's tracks.csv against a gt.csv (dynobs score): CLEAR MOT, motion errors,
+// detection latency.
+#pragma once
+
+#include <string>
+
+#include "dynobs/eval/report.hpp"
+
+namespace dynobs::app {
+
+/// What to score, how, and where the results go.
+struct ScoreOptions {
+  std::string gt_csv, tracks_csv;
+  double max_dist = 1.0;             ///< T (m)
+  int min_visible_points = 1;        ///< K
+  bool count_uncertain = false;      ///< tracks labelled uncertain are hypotheses too
+  bool ignore_near_occluded = true;  ///< unmatched tracks near occluded actors are excused
+  std::string json;                  ///< metrics JSON to write ("": none)
+  std::string series;                ///< per-match speed series CSV to write ("": none)
+};
+
+/// Reads both files, scores them and writes the requested outputs.
+eval::EvalReport score_files(const ScoreOptions& options);
+
+/// The readable table of a report.
+std::string report_text(const eval::EvalReport& report);
+
+}  // namespace dynobs::app

@@ -1,0 +1,106 @@
+#include "dynobs/app/perceive.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "dynobs/app/progress.hpp"
+#include "dynobs/io/params_file.hpp"
+#include "dynobs/io/pcd.hpp"
+#include "dynobs/io/recording.hpp"
+#include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/perception/pipeline.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dynobs::app {
+
+namespace {
+
+std::string stage_file(const std::string& dir, int frame, const char* what) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/%06d_%s.pcd", frame, what);
+  return dir + name;
+}
+
+}  // namespace
+
+PipelineConfig perception_config(const std::string& params_file,
+                                 const std::vector<std::pair<std::string, std::string>>& params,
+                                 const std::string& method) {
+  PipelineConfig cfg;
+  if (!params_file.empty()) io::apply_params_file(cfg, params_file);
+  for (const auto& [k, v] : params) set_param(cfg, k, v);
+  if (!method.empty()) set_param(cfg, "method", method);
+  return cfg;
+}
+
+std::vector<std::pair<std::string, std::string>> perception_params(const PipelineConfig& config) {
+  return list_params(config);
+}
+
+void write_stage_clouds(const std::string& dir, const FrameResult& r) {
+  std::vector<std::int32_t> ground, cluster, label;
+  for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+    ground.push_back(r.point_label[i] == PointLabel::Ground ? 1 : 0);
+    cluster.push_back(r.cluster_id[i]);
+    label.push_back(static_cast<std::int32_t>(r.point_label[i]));
+  }
+  io::write_pcd_labels(stage_file(dir, r.index, "filtered"), r.cloud, {});
+  io::write_pcd_labels(stage_file(dir, r.index, "ground"), r.cloud, {{"ground", ground}});
+  io::write_pcd_labels(stage_file(dir, r.index, "clusters"), r.cloud, {{"cluster", cluster}});
+  io::write_pcd_labels(stage_file(dir, r.index, "dynamic"), r.cloud, {{"label", label}});
+}
+
+PerceiveResult perceive_recording(const PerceiveOptions& o) {
+  const std::string& dir = o.recording;
+  const io::RecordingReader rec(dir);
+  if (rec.size() == 0) throw std::runtime_error(dir + ": the recording has no frames");
+  Trajectory trajectory;
+  for (const auto& p : rec.poses()) {
+    try {
+      trajectory.push(p);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(dir + "/poses.txt: " + e.what());
+    }
+  }
+  for (const std::string& d : {o.labels_dir, o.stages_dir})
+    if (!d.empty()) fs::create_directories(d);
+  const auto dropped = rec.dropped_frames();
+  if (!dropped.empty())
+    std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir
+              << " (first: " << dropped.front() << "); the pipeline bridges the gaps\n";
+
+  Pipeline pipeline(o.config);
+  std::vector<io::TrackRow> rows;
+  std::vector<StageTimings> timings;
+  Progress progress("perceive " + dir, static_cast<double>(rec.size()), o.progress);
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    const Scan scan = rec.frame(i);
+    FrameResult r;
+    try {
+      r = pipeline.process(scan, trajectory);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(io::frame_path(dir, scan.index) + ": " + e.what());
+    }
+    timings.push_back(r.timings);
+    for (const auto& t : r.tracks) rows.push_back(io::TrackRow{scan.index, r.time, t});
+    if (!o.labels_dir.empty()) write_point_labels(o.labels_dir, r);
+    if (!o.stages_dir.empty()) write_stage_clouds(o.stages_dir, r);
+    progress.update(static_cast<double>(i + 1), "frame " + std::to_string(scan.index));
+  }
+  io::write_tracks(o.tracks_csv, rows);
+  PerceiveResult result;
+  result.frames = rec.size();
+  result.track_rows = rows.size();
+  result.timings = summarize_timings(timings);
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "%zu frames, %zu track rows, median %.2f ms/frame -> %s",
+                result.frames, result.track_rows, result.timings.median.total,
+                o.tracks_csv.c_str());
+  progress.finish(summary);
+  return result;
+}
+
+}  // namespace dynobs::app

@@ -1,0 +1,28 @@
+#include "dynobs/app/scan_pattern.hpp"
+
+#include "dynobs/io/scan_pattern_csv.hpp"
+#include "dynobs/io/scenario.hpp"
+
+namespace dynobs::app {
+
+std::vector<std::string> sensor_keys() {
+  return io::sensor_keys();
+}
+
+ScanPatternResult write_scan_pattern(const ScanPatternOptions& o) {
+  io::Scenario sensor;
+  io::set_sensor_value(sensor, "preset", o.preset);
+  for (const auto& [k, v] : o.settings) io::set_sensor_value(sensor, k, v);
+  const sim::LidarConfig& cfg = sensor.sim.lidar;
+  const sim::ScanPattern pattern = sensor.pattern_csv.empty()
+                                       ? sim::ScanPattern::rosette(cfg)
+                                       : io::read_scan_pattern_csv(sensor.pattern_csv, cfg.lines);
+  ScanPatternResult r;
+  r.samples = pattern.first_at_or_after(static_cast<double>(o.frames) * cfg.frame_period);
+  r.frame_period = cfg.frame_period;
+  r.preset = cfg.preset;
+  io::write_scan_pattern_csv(o.out, pattern, r.samples);
+  return r;
+}
+
+}  // namespace dynobs::app
