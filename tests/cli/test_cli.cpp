@@ -73,6 +73,29 @@ TEST(Cli, EveryCommandHasHelp) {
   EXPECT_EQ(sh("sim --no-such-option x").code, 2);
 }
 
+TEST(Cli, FlagsAreCheckedAndRepeatable) {
+  // A repeated --set takes one value each time and leaves the positionals alone.
+  const fs::path csv = tmp("p.csv");
+  auto r = sh("scan-pattern --set points_per_frame=600 --out " + csv.string() +
+              " --set lines=3 --frames 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote 1200 samples"), std::string::npos) << r.out;
+  r = sh("sim --set duration=0.2 table2_cuboid --quiet --set seed=3 --out " + tmp("rec").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(tmp("rec") / "frames/000001.pcd"));
+  EXPECT_FALSE(fs::exists(tmp("rec") / "frames/000002.pcd"));
+  // Values that are no number, out of range, or missing: exit code 2, naming the flag.
+  for (const char* bad :
+       {"run table2_cuboid --threads many", "table2 --seeds 0", "view table2_cuboid --speed 0",
+        "score --gt a.csv", "scan-pattern --frames 0 --out x.csv"}) {
+    SCOPED_TRACE(bad);
+    r = sh(bad);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--help)"), std::string::npos) << r.out;
+  }
+}
+
 TEST(Cli, SimWritesTheRecordingLayout) {
   const fs::path& d = recording();
   for (const char* f :

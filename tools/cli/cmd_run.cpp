@@ -1,7 +1,7 @@
 // dynobs run SCENARIO: simulate, perceive and score in one process.
 #include <iostream>
+#include <memory>
 
-#include "args.hpp"
 #include "command.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
@@ -10,62 +10,60 @@
 namespace dynobs::cli {
 namespace {
 
-int run_run(const std::vector<std::string>& argv) {
-  Args args(
-      "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out DIR] "
-      "[--video F.mp4]\n"
-      "                  [--seed N] [--duration S] [--set key=value]... [--param key=value]... "
-      "[--json F]\n\n"
-      "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
-      "metrics.\n\n"
-      "options:\n"
-      "  --method M         perception method (default: the scenario's, else paper)\n"
-      "  --out DIR          keep everything: recording, tracks.csv, labels/, metrics.json, "
-      "run.json\n"
-      "  --video F.mp4      render the run to an MP4 while it runs (see dynobs render)\n"
-      "  --camera C         video camera: chase | top | fixed (default chase)\n"
-      "  --size WxH         video size (default 1280x720)\n"
-      "  --seed N, --duration S, --set key=value   scenario overrides (see dynobs sim)\n"
-      "  --param key=value  perception parameter override (e.g. dbscan.eps=0.35); repeatable\n"
-      "  --count-uncertain  score uncertain tracks as hypotheses too\n"
-      "  --json F           write the run's metrics as JSON\n"
-      "  --threads N        ray-casting threads\n"
-      "  --quiet            no progress line\n");
-  args.option("method")
-      .option("out")
-      .option("video")
-      .option("camera")
-      .option("size")
-      .option("seed")
-      .option("duration")
-      .option("set")
-      .option("param")
-      .option("json")
-      .option("threads")
-      .flag("count-uncertain")
-      .flag("quiet");
-  if (!args.parse(argv)) return 0;
-  const auto scenario = app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"),
-                                                args.get("duration"), args.all("set"));
-  app::RunOptions ro;
-  ro.method = args.get("method");
-  ro.params = args.key_values("param");
-  ro.out_dir = args.get("out");
-  ro.threads = static_cast<int>(args.get_int("threads", 0));
-  ro.progress = !args.has("quiet");
-  ro.count_uncertain = args.has("count-uncertain");
-  app::VideoOptions video;
-  video.path = args.get("video");
-  video.camera = args.get("camera", "chase");
-  video.size = args.get("size", "1280x720");
-  const auto r = args.has("video") ? app::run_with_video(scenario, ro, video)
-                                   : app::run_scenario(scenario, ro);
-  std::cout << app::run_summary(r);
-  if (args.has("json")) app::write_run_json(args.get("json"), r);
-  return 0;
+Action setup(CLI::App& app) {
+  describe(app,
+           "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out "
+           "DIR] [--video F.mp4]\n"
+           "                  [--seed N] [--duration S] [--set key=value]... [--param "
+           "key=value]... [--json F]",
+           "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
+           "metrics.\n");
+  struct Flags {
+    ScenarioFlags scenario;
+    app::RunOptions run;
+    app::VideoOptions video;
+    std::vector<std::string> params;
+    std::string json;
+    bool quiet = false;
+  };
+  auto f = std::make_shared<Flags>();
+  add_scenario_flags(app, f->scenario);
+  app.add_option("--method", f->run.method,
+                 "perception method (default: the scenario's, else paper)")
+      ->type_name("M");
+  app.add_option("--out", f->run.out_dir,
+                 "keep everything: recording, tracks.csv, labels/, metrics.json, run.json")
+      ->type_name("DIR");
+  app.add_option("--video", f->video.path,
+                 "render the run to an MP4 while it runs (see dynobs render)")
+      ->type_name("F.mp4");
+  app.add_option("--camera", f->video.camera, "video camera: chase | top | fixed (default chase)")
+      ->type_name("C");
+  app.add_option("--size", f->video.size, "video size (default 1280x720)")->type_name("WxH");
+  repeatable(app.add_option("--param", f->params,
+                            "perception parameter override (e.g. dbscan.eps=0.35); repeatable")
+                 ->type_name("key=value"));
+  app.add_flag("--count-uncertain", f->run.count_uncertain,
+               "score uncertain tracks as hypotheses too");
+  app.add_option("--json", f->json, "write the run's metrics as JSON")->type_name("F");
+  app.add_option("--threads", f->run.threads, "ray-casting threads")
+      ->type_name("N")
+      ->check(unnamed(CLI::Range(0, 256)));
+  app.add_flag("--quiet", f->quiet, "no progress line");
+  return [f] {
+    const auto& s = f->scenario;
+    const auto scenario = app::load_scenario_with(s.scenario, s.seed, s.duration, s.sets);
+    f->run.params = key_values(f->params, "param");
+    f->run.progress = !f->quiet;
+    const auto r = f->video.path.empty() ? app::run_scenario(scenario, f->run)
+                                         : app::run_with_video(scenario, f->run, f->video);
+    std::cout << app::run_summary(r);
+    if (!f->json.empty()) app::write_run_json(f->json, r);
+    return 0;
+  };
 }
 
-const Command kRun("run", "simulate, perceive and score a scenario in one process", run_run);
+const Command kRun("run", "simulate, perceive and score a scenario in one process", setup);
 
 }  // namespace
 }  // namespace dynobs::cli

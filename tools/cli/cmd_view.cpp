@@ -1,7 +1,7 @@
 // dynobs view SCENARIO: the run live in a GLFW window (pause, step, speed, orbit, zoom, layers).
 #include <iostream>
+#include <memory>
 
-#include "args.hpp"
 #include "command.hpp"
 #include "dynobs/app/scenario_args.hpp"
 #include "dynobs/app/view.hpp"
@@ -9,46 +9,41 @@
 namespace dynobs::cli {
 namespace {
 
-int run_view(const std::vector<std::string>& argv) {
-  Args args(
-      "usage: dynobs view SCENARIO [--camera C] [--size WxH] [--method M] [--speed X] "
-      "[--max-frames N] [--seed N] ...\n\n"
-      "Shows the run live in a window, with the same overlay as dynobs render.\n"
-      "controls: space pause, N or Right single step (while paused), + / - speed up / down,\n"
-      "          left drag orbit, scroll zoom, P points, B boxes, G ground truth, I LiDAR inset, H "
-      "HUD, Esc quit\n\n"
-      "options:\n"
-      "  --camera C       as for dynobs render (default chase)\n"
-      "  --size WxH       window size (default 1280x720)\n"
-      "  --method M       perception method (default paper)\n"
-      "  --speed X        initial playback speed (1 = real time)\n"
-      "  --max-frames N   close after showing N frames (for scripted use)\n"
-      "  --seed N, --duration S, --set key=value   scenario overrides\n");
-  args.option("camera")
-      .option("size")
-      .option("method")
-      .option("speed")
-      .option("max-frames")
-      .option("seed")
-      .option("duration")
-      .option("set");
-  if (!args.parse(argv)) return 0;
-  const auto scenario = app::load_scenario_with(args.positional(0, "SCENARIO"), args.get("seed"),
-                                                args.get("duration"), args.all("set"));
-  app::ViewOptions view;
-  view.camera = args.get("camera", "chase");
-  view.size = args.get("size", "1280x720");
-  view.max_frames = args.get_int("max-frames", 0);
-  view.speed = args.get_double("speed", 1.0);
-  if (!(view.speed > 0)) throw UsageError("--speed must be > 0");
-  app::RunOptions ro;
-  ro.method = args.get("method");
-  ro.progress = false;
-  std::cout << "view: showed " << app::view_run(scenario, ro, view) << " frames\n";
-  return 0;
+Action setup(CLI::App& app) {
+  describe(app,
+           "usage: dynobs view SCENARIO [--camera C] [--size WxH] [--method M] [--speed X] "
+           "[--max-frames N] [--seed N] ...",
+           "Shows the run live in a window, with the same overlay as dynobs render.\n"
+           "controls: space pause, N or Right single step (while paused), + / - speed up / down,\n"
+           "          left drag orbit, scroll zoom, P points, B boxes, G ground truth, I LiDAR "
+           "inset, H HUD, Esc quit\n");
+  struct Flags {
+    ScenarioFlags scenario;
+    app::ViewOptions view;
+    app::RunOptions run;
+  };
+  auto f = std::make_shared<Flags>();
+  add_scenario_flags(app, f->scenario);
+  app.add_option("--camera", f->view.camera, "as for dynobs render (default chase)")
+      ->type_name("C");
+  app.add_option("--size", f->view.size, "window size (default 1280x720)")->type_name("WxH");
+  app.add_option("--method", f->run.method, "perception method (default paper)")->type_name("M");
+  app.add_option("--speed", f->view.speed, "initial playback speed (1 = real time)")
+      ->type_name("X")
+      ->check(positive());
+  app.add_option("--max-frames", f->view.max_frames,
+                 "close after showing N frames (for scripted use)")
+      ->type_name("N");
+  return [f] {
+    const auto& s = f->scenario;
+    const auto scenario = app::load_scenario_with(s.scenario, s.seed, s.duration, s.sets);
+    f->run.progress = false;
+    std::cout << "view: showed " << app::view_run(scenario, f->run, f->view) << " frames\n";
+    return 0;
+  };
 }
 
-const Command kView("view", "show a run live in a window (GLFW)", run_view);
+const Command kView("view", "show a run live in a window (GLFW)", setup);
 
 }  // namespace
 }  // namespace dynobs::cli

@@ -1,68 +1,64 @@
-// dynobs: one executable, git-style subcommands (see `dynobs --help`).
-#include <algorithm>
+// dynobs: one executable, git-style subcommands (see `dynobs --help`), parsed by CLI11.
 #include <exception>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
-#include "args.hpp"
 #include "command.hpp"
 
-namespace dynobs::cli {
-
-namespace {
-std::vector<const Command*>& registry() {
-  static std::vector<const Command*> r;
-  return r;
-}
-}  // namespace
-
-Command::Command(std::string n, std::string s,
-                 std::function<int(const std::vector<std::string>&)> r)
-    : name(std::move(n)), summary(std::move(s)), run(std::move(r)) {
-  registry().push_back(this);
-}
-
-std::vector<const Command*> commands() {
-  auto r = registry();
-  std::sort(r.begin(), r.end(),
-            [](const Command* a, const Command* b) { return a->name < b->name; });
-  return r;
-}
-
-}  // namespace dynobs::cli
-
-namespace {
-void print_help() {
-  std::cout << "usage: dynobs <command> [options]   (dynobs <command> --help for its options)\n\n"
-               "LiDAR dynamic-obstacle perception bench (Xia, Song, Peng, Drones 2025).\n\n"
-               "commands:\n";
-  for (const auto* c : dynobs::cli::commands()) {
-    std::string pad(c->name.size() < 14 ? 14 - c->name.size() : 1, ' ');
-    std::cout << "  " << c->name << pad << c->summary << "\n";
-  }
-}
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    print_help();
+  using dynobs::cli::Action;
+  CLI::App top("LiDAR dynamic-obstacle perception bench (Xia, Song, Peng, Drones 2025).", "dynobs");
+  dynobs::cli::describe(
+      top, "usage: dynobs <command> [options]   (dynobs <command> --help for its options)",
+      "LiDAR dynamic-obstacle perception bench (Xia, Song, Peng, Drones 2025).");
+  // A repeated single-value option keeps its last value, as `--seed 1 --seed 2` always did.
+  top.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  std::map<std::string, Action> actions;
+  for (const auto* c : dynobs::cli::commands())
+    actions[c->name] = c->setup(*top.add_subcommand(c->name, c->summary));
+
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "help") {
+    std::cout << top.help();
     return args.empty() ? 2 : 0;
   }
-  for (const auto* c : dynobs::cli::commands()) {
-    if (c->name != args[0]) continue;
-    try {
-      return c->run(std::vector<std::string>(args.begin() + 1, args.end()));
-    } catch (const dynobs::cli::UsageError& e) {
-      std::cerr << "dynobs " << c->name << ": " << e.what() << "\n(see dynobs " << c->name
-                << " --help)\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "dynobs " << c->name << ": error: " << e.what() << "\n";
-      return 1;
-    }
+  if (args[0][0] != '-' && !actions.count(args[0])) {
+    std::cerr << "dynobs: unknown command '" << args[0] << "' (see dynobs --help)\n";
+    return 2;
   }
-  std::cerr << "dynobs: unknown command '" << args[0] << "' (see dynobs --help)\n";
-  return 2;
+  const auto name = [&]() -> std::string {
+    const auto subs = top.get_subcommands();
+    return subs.empty() ? std::string() : subs.front()->get_name();
+  };
+  const auto hint = [&](const std::string& cmd) {
+    return cmd.empty() ? "(see dynobs --help)" : "(see dynobs " + cmd + " --help)";
+  };
+  try {
+    top.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
+      std::cout << top.help();  // the help of the subcommand that asked for it
+      return 0;
+    }
+    const std::string cmd = name();
+    std::cerr << (cmd.empty() ? "dynobs" : "dynobs " + cmd) << ": " << e.what() << "\n"
+              << hint(cmd) << "\n";
+    return 2;
+  }
+  const std::string cmd = name();
+  if (cmd.empty()) {
+    std::cout << top.help();
+    return 2;
+  }
+  try {
+    return actions.at(cmd)();
+  } catch (const dynobs::cli::UsageError& e) {
+    std::cerr << "dynobs " << cmd << ": " << e.what() << "\n" << hint(cmd) << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dynobs " << cmd << ": error: " << e.what() << "\n";
+    return 1;
+  }
 }
