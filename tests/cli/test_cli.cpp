@@ -19,8 +19,10 @@ struct Result {
   std::string out;  // stdout and stderr
 };
 
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(DYNOBS_BIN) + " " + args + " 2>&1";
+/// Runs `prefix` + BINARY + " " + args (stdout and stderr); `binary` defaults to the built one.
+Result sh(const std::string& args, const std::string& binary = DYNOBS_BIN,
+          const std::string& prefix = "") {
+  const std::string cmd = prefix + binary + " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -94,6 +96,41 @@ TEST(Cli, FlagsAreCheckedAndRepeatable) {
     EXPECT_NE(r.out.find("--"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--help)"), std::string::npos) << r.out;
   }
+}
+
+TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
+  // An installed layout: PREFIX/bin/dynobs finds PREFIX/share/dynobs/scenarios/NAME.yaml, whose
+  // scene is ../scenes/...; the build tree's sources are nowhere on its way.
+  const fs::path prefix = tmp("prefix"), share = prefix / "share/dynobs";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(share / "scenarios");
+  fs::copy_file(DYNOBS_BIN, prefix / "bin/dynobs");
+  fs::copy(fs::path(DYNOBS_SOURCE_DIR) / "scenes", share / "scenes");
+  std::string yaml = read_text(fs::path(DYNOBS_SOURCE_DIR) / "scenarios/table2_cuboid.yaml");
+  dynobs::test::write_text((share / "scenarios/installed.yaml").string(), yaml);
+  auto r = sh("sim installed --duration 0.2 --quiet --out " + tmp("a").string(),
+              (prefix / "bin/dynobs").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string meta = read_text(tmp("a") / "meta.yaml");
+  EXPECT_NE(meta.find((fs::canonical(share) / "scenarios/installed.yaml").string()),
+            std::string::npos)
+      << meta;
+  // $DYNOBS_SCENARIO_PATH comes first.
+  const fs::path mine = tmp("mine");
+  fs::create_directories(mine);
+  const std::string scene = std::string("scene: ") + DYNOBS_SOURCE_DIR + "/scenes/cuboid_world.xml";
+  yaml.replace(yaml.find("scene: "), yaml.find('\n', yaml.find("scene: ")) - yaml.find("scene: "),
+               scene);
+  dynobs::test::write_text((mine / "installed.yaml").string(), yaml);
+  r = sh("sim installed --duration 0.2 --quiet --out " + tmp("b").string(),
+         (prefix / "bin/dynobs").string(), "DYNOBS_SCENARIO_PATH=" + mine.string() + " ");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(read_text(tmp("b") / "meta.yaml").find((mine / "installed.yaml").string()),
+            std::string::npos);
+  // An unknown name says where it was looked for.
+  r = sh("sim nowhere --out " + tmp("c").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("share/dynobs/scenarios"), std::string::npos) << r.out;
 }
 
 TEST(Cli, SimWritesTheRecordingLayout) {

@@ -5,3 +5,17 @@ add_executable(dynobs main.cpp command.cpp ${DYNOBS_COMMANDS})
 target_link_libraries(dynobs PRIVATE dynobs_app_view dynobs_app CLI11::CLI11)
 # build/dynobs: the path the README uses.
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The data the executable finds beside itself (app/data_files.hpp): in the build tree
+# build/share/dynobs/* link to the sources, installed they are copies under PREFIX/share/dynobs.
+include(GNUInstallDirs)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/dynobs)
+foreach(item scenarios scenes tools/plot_speed.py)
+  get_filename_component(name ${item} NAME)
+  file(CREATE_LINK ${DYNOBS_SOURCE_DIR}/${item} ${CMAKE_BINARY_DIR}/share/dynobs/${name} SYMBOLIC)
+endforeach()
+install(TARGETS dynobs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs
+        FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
+install(PROGRAMS ${DYNOBS_SOURCE_DIR}/tools/plot_speed.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "dynobs/app/data_files.hpp"
 #include "dynobs/app/jobs.hpp"
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/scenario_args.hpp"
@@ -302,7 +303,8 @@ bool plot_speed_figure(const std::string& out_dir, const ExperimentResult& res) 
     eval::write_speed_series_csv(out_dir + "/table3_speed_" + c.scenario + "_" + c.method + ".csv",
                                  c.runs.front().report.motion.series);
   }
-  const std::string script = std::string(DYNOBS_SOURCE_DIR) + "/tools/plot_speed.py";
+  const std::string script = find_data_file("plot_speed.py");
+  if (script.empty()) return false;
   const std::string cmd =
       "/usr/bin/python3 '" + script + "' '" + out_dir + "' '" + out_dir + "/table3_speed.png'";
   return std::system(cmd.c_str()) == 0;

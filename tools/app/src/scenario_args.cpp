@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "dynobs/app/data_files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace dynobs::app {
@@ -9,10 +11,14 @@ namespace dynobs::app {
 std::string find_scenario(const std::string& arg) {
   std::error_code ec;
   if (fs::exists(arg, ec)) return arg;
-  for (const std::string& cand : {std::string(DYNOBS_SOURCE_DIR) + "/scenarios/" + arg,
-                                  std::string(DYNOBS_SOURCE_DIR) + "/scenarios/" + arg + ".yaml"})
-    if (fs::exists(cand, ec)) return cand;
-  throw io::ConfigError(arg + ": no such scenario file (nor scenarios/" + arg + ".yaml)");
+  std::string searched;
+  for (const auto& dir : scenario_dirs()) {
+    for (const fs::path& cand : {fs::path(dir) / arg, fs::path(dir) / (arg + ".yaml")})
+      if (fs::is_regular_file(cand, ec)) return fs::canonical(cand).string();
+    searched += (searched.empty() ? "" : ", ") + dir;
+  }
+  throw io::ConfigError(arg + ": no such scenario file, nor " + arg + "[.yaml] in " +
+                        (searched.empty() ? std::string("any scenario directory") : searched));
 }
 
 io::Scenario load_scenario_with(const std::string& path, const std::string& seed,

@@ -12,7 +12,8 @@ namespace dynobs::app {
 io::Scenario load_scenario_with(const std::string& path, const std::string& seed,
                                 const std::string& duration, const std::vector<std::string>& sets);
 
-/// Resolves a scenario argument: a path, or a bare name looked up in the source tree's scenarios/.
+/// Resolves a scenario argument: an existing path as given, else NAME or NAME.yaml in the first of
+/// scenario_dirs() that has it (as its canonical path, links resolved).
 std::string find_scenario(const std::string& arg);
 
 }  // namespace dynobs::app
