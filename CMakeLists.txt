@@ -15,9 +15,8 @@ if(DYNOBS_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Perception: Eigen + nanoflann only (no simulator, renderer or windowing headers).
+# Perception: Eigen only (no simulator, renderer or windowing headers).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nanoflann REQUIRED)
 # Simulator, sensor, renderer, video, configuration.
 find_package(mujoco REQUIRED)
 find_package(embree 3 REQUIRED)
