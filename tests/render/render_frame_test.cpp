@@ -248,7 +248,7 @@ TEST_F(RenderFrame, RenderingIsDeterministic) {
 }
 
 TEST(RenderFrameStandalone, OffscreenBinaryDoesNotLinkGlvnd) {
-  // DESIGN.md pitfall: GLVND's libGL before OSMesa breaks glGetString. This binary links only
+  // A known pitfall: GLVND's libGL before OSMesa breaks glGetString. This binary links only
   // dynobs_render, so its GL must come from libOSMesa alone.
   char exe[4096] = {0};
   ASSERT_GT(readlink("/proc/self/exe", exe, sizeof exe - 1), 0);

@@ -1,6 +1,6 @@
 # dynobs_render: off-screen frames (OSMesa + MuJoCo), overlay, PNG stills and MP4 video.
 # dynobs_viewer: the GLFW live viewer, a separate library so off-screen binaries never link
-# GLFW / GLVND (DESIGN.md pitfall: libGL before OSMesa makes glGetString return NULL).
+# GLFW / GLVND (libGL before OSMesa makes glGetString return NULL).
 add_library(dynobs_render STATIC
   src/camera.cpp
   src/color.cpp

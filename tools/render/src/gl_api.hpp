@@ -1,6 +1,6 @@
 // The few legacy OpenGL 1.x entry points the overlay uses, loaded through the context's own
 // GetProcAddress. Calling through this table (instead of linking gl* symbols) keeps the drawing
-// code independent of which GL library the final binary links first (DESIGN.md pitfall: GLVND's
+// code independent of which GL library the final binary links first (a known pitfall: GLVND's
 // libGL before OSMesa makes glGetString return NULL).
 #pragma once
 

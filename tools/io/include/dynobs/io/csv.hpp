@@ -1,6 +1,7 @@
 // Comma-separated tables with a header row: columns are found by name (any order, extra columns
 // ignored), fields are read through typed getters whose errors name the file, line and column.
-// Quoting is not supported (the formats of DESIGN.md never need it); writers refuse such text.
+// Quoting is not supported (the formats of README "File formats" never need it); writers refuse
+// such text.
 #pragma once
 
 #include <cstddef>

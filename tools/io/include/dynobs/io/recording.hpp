@@ -1,4 +1,4 @@
-// A recording directory (DESIGN.md "File formats"):
+// A recording directory (README "File formats"):
 //   frames/NNNNNN.pcd  one binary PCD per LiDAR frame (6-digit frame number)
 //   frames.csv         frame,stamp,points: the frame index (start time, point count per frame)
 //   poses.txt          TUM sensor poses in the world
