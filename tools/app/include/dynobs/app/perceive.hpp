@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "dynobs/app/run.hpp"
+#include "dynobs/app/frame_outputs.hpp"
 #include "dynobs/perception/config.hpp"
 
 namespace dynobs::app {

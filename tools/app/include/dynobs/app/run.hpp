@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "dynobs/app/frame_outputs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/eval/json.hpp"
 #include "dynobs/eval/point_metrics.hpp"
@@ -37,12 +38,6 @@ struct RunOptions {
   bool progress = true;  ///< progress line on stderr
   bool count_uncertain = false;                   ///< score uncertain tracks as hypotheses too
   std::function<void(const StepEvent&)> on_step;  ///< called after every physics step
-};
-
-/// Median and 95th percentile of the per-frame stage timings (ms).
-struct TimingSummary {
-  StageTimings median, p95;
-  double mean_total = 0;
 };
 
 /// What a run produced.
@@ -77,12 +72,5 @@ std::string run_summary(const RunResult& result);
 
 /// Wall-clock figures of the run (median / p95 per stage, simulator and perception seconds).
 eval::Json timings_json(const RunResult& result);
-
-/// Writes DIR/NNNNNN.pcd: the frame's filtered world cloud with per-point `label` (PointLabel:
-/// 0 ground, 1 static, 2 dynamic, 3 uncertain, 4 noise), `cluster` and, if known, `gt_label`.
-void write_point_labels(const std::string& dir, const FrameResult& result);
-
-/// Summary of per-frame timings.
-TimingSummary summarize_timings(const std::vector<StageTimings>& frames);
 
 }  // namespace dynobs::app
