@@ -23,9 +23,9 @@ using Action = std::function<int()>;
 struct Command {
   /// Registers the command; `setup` declares its flags on the subcommand and returns its action.
   Command(std::string name, std::string summary, std::function<Action(CLI::App&)> setup);
-  std::string name;
-  std::string summary;
-  std::function<Action(CLI::App&)> setup;
+  std::string name;                        ///< `dynobs NAME`
+  std::string summary;                     ///< one line in `dynobs --help`
+  std::function<Action(CLI::App&)> setup;  ///< declares the flags, returns the action
 };
 
 /// All registered commands, sorted by name.

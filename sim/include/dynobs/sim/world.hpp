@@ -34,12 +34,18 @@ class World {
 
   /// Advances one physics step: control at t, integrate to t + dt, place actors at t + dt.
   void step();
+  /// Simulated time (s).
   double time() const { return data_->time; }
+  /// The physics step (s).
   double timestep() const { return model_->opt.timestep; }
 
+  /// The MuJoCo model (static description).
   const mjModel* model() const { return model_; }
+  /// The MuJoCo data (changing state).
   const mjData* data() const { return data_; }
+  /// The configuration the world was built from.
   const SimConfig& config() const { return config_; }
+  /// The actors, in configuration order.
   const std::vector<Actor>& actors() const { return actors_; }
 
   /// Pose of the LiDAR in the world at the current time.

@@ -252,11 +252,4 @@ class ParamTable {
   std::vector<Param> params_;
 };
 
-/// Copies the value of each of `keys` from the table `from` to the table `to` (both must have
-/// them), exactly (through show()/parse()).
-inline void copy_values(const ParamTable& from, const ParamTable& to,
-                        const std::vector<std::string>& keys) {
-  for (const auto& k : keys) to.set(k, from.find(k) ? from.find(k)->show() : std::string());
-}
-
 }  // namespace dynobs::params
