@@ -20,7 +20,6 @@ struct Config {
   std::uint32_t seed = 1;
   bool on = true;
   Mode mode = Mode::Fast;
-  std::string name = "x";
 };
 
 ParamTable table(Config& c) {
@@ -30,7 +29,6 @@ ParamTable table(Config& c) {
   t.integer("seed", c.seed, Range{0, 4294967295.0}, "an unsigned 32-bit integer");
   t.boolean("on", c.on);
   t.choice("mode", c.mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "fast|exact");
-  t.text("name", c.name);
   return t;
 }
 
@@ -51,13 +49,11 @@ TEST(ParamTable, SetsEveryKindOfField) {
   t.set("seed", "4000000000");
   t.set("on", "false");
   t.set("mode", "exact");
-  t.set("name", "walker 2");
   EXPECT_EQ(c.gain, 0.25);
   EXPECT_EQ(c.count, 100);
   EXPECT_EQ(c.seed, 4000000000u);
   EXPECT_FALSE(c.on);
   EXPECT_EQ(c.mode, Mode::Exact);
-  EXPECT_EQ(c.name, "walker 2");
 }
 
 TEST(ParamTable, RefusedValuesLeaveTheFieldUnchanged) {
@@ -84,9 +80,8 @@ TEST(ParamTable, UnknownKeysListTheKnownOnes) {
     FAIL() << "no error";
   } catch (const ParamError& e) {
     EXPECT_EQ(e.kind, ParamError::Kind::UnknownKey);
-    EXPECT_STREQ(e.what(),
-                 "unknown parameter 'gian' (expected one of: gain count seed on mode name)");
-    EXPECT_EQ(e.expected, "gain, count, seed, on, mode, name");
+    EXPECT_STREQ(e.what(), "unknown parameter 'gian' (expected one of: gain count seed on mode)");
+    EXPECT_EQ(e.expected, "gain, count, seed, on, mode");
   }
 }
 
@@ -122,7 +117,7 @@ TEST(ParamTable, ValuesRoundTripExactly) {
   c.gain = 0.1 + 0.2;  // not a short decimal
   c.mode = Mode::Exact;
   const auto listed = table(c).values();
-  ASSERT_EQ(listed.size(), 6u);
+  ASSERT_EQ(listed.size(), 5u);
   EXPECT_EQ(listed[0].first, "gain");
   Config d;
   const ParamTable t = table(d);

@@ -69,9 +69,8 @@ std::size_t CsvTable::column(const std::string& name) const {
 }
 
 void CsvTable::fail(std::size_t row, std::size_t col, const std::string& expected) const {
-  throw std::runtime_error(source_ + ":" + std::to_string(lines_[row]) + ": column '" +
-                           header_[col] + "': expected " + expected + ", got '" + rows_[row][col] +
-                           "'");
+  text::fail(text::location(source_, lines_[row]) + ": column '" + header_[col] + "'", expected,
+             rows_[row][col]);
 }
 
 void CsvTable::fail_row(std::size_t row, const std::string& message) const {

@@ -409,8 +409,9 @@ PcdData load_pcd(const std::string& path) {
       for (std::size_t k = 0; k < fields.size(); ++k) {
         const auto v = text::to_double(tok[t], true);  // PCL writes "nan" for invalid points
         if (!v)
-          bad(path, "line " + std::to_string(line_no) + ": field '" + fields[k].name +
-                        "': expected a number, got '" + tok[t] + "'");
+          text::fail(
+              path + ": line " + std::to_string(line_no) + ": field '" + fields[k].name + "'",
+              "a number", tok[t]);
         values[k].push_back(*v);
         t += static_cast<std::size_t>(fields[k].count);
       }

@@ -30,9 +30,7 @@ std::vector<Pose> parse_tum(const std::string& data, const std::string& source) 
     double v[8];
     for (int k = 0; k < 8; ++k) {
       const auto x = text::to_double(tok[k]);
-      if (!x)
-        throw std::runtime_error(where + "field '" + kNames[k] + "': expected a number, got '" +
-                                 tok[k] + "'");
+      if (!x) text::fail(where + "field '" + kNames[k] + "'", "a number", tok[k]);
       v[k] = *x;
     }
     Pose p;

@@ -184,17 +184,6 @@ class ParamTable {
     return add(std::move(p));
   }
 
-  /// A text field (any text is accepted).
-  ParamTable& text(std::string key, std::string& field, std::string expected = "a text") {
-    Param p{std::move(key), std::move(expected), false, Range{}, {}, {}, {}};
-    p.parse = [&field](std::string_view s) {
-      field = std::string(s);
-      return std::string();
-    };
-    p.show = [&field] { return field; };
-    return add(std::move(p));
-  }
-
   /// A key with its own parse/show (e.g. one whose limits depend on another field).
   ParamTable& add(Param p) {
     params_.push_back(std::move(p));
@@ -241,8 +230,6 @@ class ParamTable {
       if (p.numeric && !p.range.contains(p.number())) return &p;
     return nullptr;
   }
-  /// Every key.
-  const std::vector<Param>& params() const { return params_; }
 
  private:
   static Param numeric(std::string key, std::string expected, Range range) {

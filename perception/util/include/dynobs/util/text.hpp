@@ -19,8 +19,8 @@
 namespace dynobs::text {
 
 /// A text that is not what it should be; what() names the place and what was expected.
-struct ParseError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+struct ParseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// `s` without leading and trailing blanks (space, tab, CR, LF).
@@ -122,20 +122,6 @@ inline std::string location(std::string_view source, int line) {
 [[noreturn]] inline void fail(std::string_view where, std::string_view what, std::string_view got) {
   throw ParseError(std::string(where) + ": expected " + std::string(what) + ", got '" +
                    std::string(got) + "'");
-}
-
-/// The number `s` spells, else ParseError naming `where` (see fail()).
-inline double parse_double(std::string_view s, std::string_view where,
-                           bool allow_nonfinite = false) {
-  if (const auto v = to_double(s, allow_nonfinite)) return *v;
-  fail(where, to_double(s, true) ? "a finite number" : "a number", s);
-}
-
-/// The decimal integer `s` spells if it fits in Int, else ParseError naming `where`.
-template <typename Int>
-Int parse_int(std::string_view s, std::string_view where) {
-  if (const auto v = to_int<Int>(s)) return *v;
-  fail(where, "an integer", s);
 }
 
 }  // namespace dynobs::text
