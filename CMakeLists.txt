@@ -15,14 +15,15 @@ if(DYNOBS_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Perception: Eigen + nanoflann only (no simulator, renderer or windowing headers).
+# Perception: Eigen only (no simulator, renderer or windowing headers).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nanoflann REQUIRED)
 # Simulator, sensor, renderer, video, configuration.
 find_package(mujoco REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -9,25 +9,26 @@
 #include "dynobs/eval/motion_error.hpp"
 #include "dynobs/eval/point_metrics.hpp"
 #include "dynobs/eval/report.hpp"
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "temp_dir.hpp"
 
+using dynobs::GtObject;
 using dynobs::ObjectLabel;
 using dynobs::PointLabel;
 using dynobs::Track;
 using dynobs::eval::MotAccumulator;
 using dynobs::eval::MotOptions;
-using dynobs::io::GtRow;
 
 namespace {
 
-GtRow obj(int id, Eigen::Vector3d p, Eigen::Vector3d v, bool moving = true, int visible = 10) {
-  GtRow g;
+GtObject obj(int id, Eigen::Vector3d p, Eigen::Vector3d v, bool moving = true, int visible = 10) {
+  GtObject g;
   g.id = id;
   g.moving = moving;
   g.visible_points = visible;
-  g.p = p;
-  g.v = v;
+  g.center = p;
+  g.velocity = v;
   return g;
 }
 
@@ -91,7 +92,7 @@ TEST(EvalLatency, HandCase) {
   MotAccumulator acc(opt);
   const Eigen::Vector3d z = Eigen::Vector3d::Zero(), far(50, 0, 0), st(-30, 0, 0);
   for (int f = 0; f <= 5; ++f) {
-    std::vector<GtRow> gt = {obj(1, z, z, true, f < 2 ? 0 : 20), obj(3, st, z, false)};
+    std::vector<GtObject> gt = {obj(1, z, z, true, f < 2 ? 0 : 20), obj(3, st, z, false)};
     if (f >= 1) gt.push_back(obj(2, far, z));
     std::vector<Track> tr;
     if (f >= 2) tr.push_back(trk(7, z, z, f < 4 ? ObjectLabel::Uncertain : ObjectLabel::Dynamic));
@@ -141,37 +142,46 @@ TEST(EvalPoints, HandCase) {
   EXPECT_EQ(unc.metrics().tn, 1);
   EXPECT_THROW(acc.add_frame({1}, {}, {}), std::invalid_argument);
   const Eigen::Vector3d z = Eigen::Vector3d::Zero();
-  GtRow a = obj(5, z, z), b = obj(6, z, z, false);
-  b.frame = a.frame = 2;
-  EXPECT_EQ(dynobs::eval::moving_ids({a, b}, 2), std::vector<int>{5});
+  const GtObject a = obj(5, z, z), b = obj(6, z, z, false), c = obj(2, z, z);
+  EXPECT_EQ(dynobs::eval::moving_ids({a, b, c}), (std::vector<int>{2, 5}));
 }
 
-TEST(EvalJson, DeterministicEscapedFixedPrecision) {
+TEST(EvalJson, DeterministicOrderedRounded) {
   using dynobs::eval::Json;
+  using dynobs::eval::rounded;
   Json j = Json::object();
-  j.set("b", Json(1.0 / 3.0)).set("a", Json(2.0, 2)).set("n", Json(NAN)).set("i", Json(42L));
-  j.set("s", Json("q\"\\\n\x01")).set("t", Json(true)).set("l", Json::array().push(Json(1)));
-  j.set("b", Json(0.5));  // replacing keeps the first position
-  EXPECT_EQ(j.dump(0),
-            "{\"b\":0.500000,\"a\":2.00,\"n\":null,\"i\":42,\"s\":\"q\\\"\\\\\\n\\u0001\","
-            "\"t\":true,\"l\":[1]}");
-  EXPECT_EQ(Json::object().dump(2), "{}");
-  EXPECT_EQ(Json::array().push(Json(1)).dump(2), "[\n  1\n]");
+  j["b"] = rounded(1.0 / 3.0);
+  j["a"] = rounded(2.0049, 2);
+  j["n"] = rounded(NAN);
+  j["i"] = 42L;
+  j["s"] = "q\"\\\n\x01";
+  j["t"] = true;
+  j["l"] = Json::array({1});
+  j["z"] = rounded(-1e-9);  // rounds to zero: never "-0.0"
+  j["b"] = rounded(0.5);    // replacing keeps the first position
+  EXPECT_EQ(j.dump(),
+            "{\"b\":0.5,\"a\":2.0,\"n\":null,\"i\":42,\"s\":\"q\\\"\\\\\\n\\u0001\","
+            "\"t\":true,\"l\":[1],\"z\":0.0}");
+  EXPECT_EQ(rounded(1.0 / 3.0).dump(), "0.333333");  // the decimals it is reported with
+  EXPECT_EQ(rounded(0.1 + 0.2, 4).dump(), "0.3");
+  EXPECT_EQ(dynobs::eval::json_text(Json::object()), "{}\n");
+  EXPECT_EQ(dynobs::eval::json_text(Json::array({1})), "[\n  1\n]\n");
 }
 
 TEST(EvalJson, MetricsFileHasRequiredKeys) {
   dynobs::test::TempDir d;
   const auto report = dynobs::eval::make_report(motion_case());
   dynobs::eval::write_metrics_json(d.file("m.json"), report);
-  const std::string text = dynobs::io::read_file(d.file("m.json"));
+  const std::string text = dynobs::util::read_file(d.file("m.json"));
   for (const char* key : {"mota", "motp", "miss_rate", "fp_rate", "mismatch_rate", "num_gt",
                           "num_matches", "num_misses", "num_fp", "num_switches",
                           "position_error_mean", "velocity_error_mean", "latency_mean"})
     EXPECT_NE(text.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
-  EXPECT_NE(text.find("\"mota\": 1.000000"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"position_error_mean\": 2.000000"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"mota\": 1.0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"position_error_mean\": 2.0,"), std::string::npos) << text;
+  EXPECT_EQ(dynobs::eval::Json::parse(text).at("num_gt"), report.mot.num_gt) << text;
   dynobs::eval::write_metrics_json(d.file("m2.json"), report);
-  EXPECT_EQ(text, dynobs::io::read_file(d.file("m2.json")));
+  EXPECT_EQ(text, dynobs::util::read_file(d.file("m2.json")));
   const std::string table = dynobs::eval::format_report(report);
   EXPECT_NE(table.find("MOTA"), std::string::npos);
   EXPECT_NE(table.find("100.00 %"), std::string::npos) << table;

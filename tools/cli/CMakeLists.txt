@@ -1,14 +1,21 @@
-# The dynobs executable: main + one cmd_<name>.cpp per subcommand (each registers itself).
+# The dynobs executable: main + one cmd_<name>.cpp per subcommand (each registers itself), flags
+# parsed by CLI11. Commands call dynobs_app only (and dynobs_app_view for videos and the view).
 file(GLOB DYNOBS_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_library(dynobs_cli_args STATIC args.cpp)
-target_include_directories(dynobs_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-add_executable(dynobs main.cpp video_hook.cpp ${DYNOBS_COMMANDS})
-target_link_libraries(dynobs PRIVATE dynobs_cli_args)
-foreach(lib dynobs_app dynobs_render dynobs_viewer dynobs_eval dynobs_io dynobs_sim dynobs_perception)
-  if(TARGET ${lib})
-    target_link_libraries(dynobs PRIVATE ${lib})
-  endif()
-endforeach()
-target_compile_definitions(dynobs PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
+add_executable(dynobs main.cpp command.cpp ${DYNOBS_COMMANDS})
+target_link_libraries(dynobs PRIVATE dynobs_app_view dynobs_app CLI11::CLI11)
 # build/dynobs: the path the README uses.
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The data the executable finds beside itself (app/data_files.hpp): in the build tree
+# build/share/dynobs/* link to the sources, installed they are copies under PREFIX/share/dynobs.
+include(GNUInstallDirs)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/dynobs)
+foreach(item scenarios scenes tools/plot_speed.py)
+  get_filename_component(name ${item} NAME)
+  file(CREATE_LINK ${DYNOBS_SOURCE_DIR}/${item} ${CMAKE_BINARY_DIR}/share/dynobs/${name} SYMBOLIC)
+endforeach()
+install(TARGETS dynobs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs
+        FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
+install(PROGRAMS ${DYNOBS_SOURCE_DIR}/tools/plot_speed.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)

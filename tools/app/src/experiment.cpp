@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <mutex>
 #include <sstream>
 
+#include "dynobs/app/data_files.hpp"
 #include "dynobs/app/jobs.hpp"
 #include "dynobs/app/progress.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::app {
 
@@ -101,12 +103,12 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     int seed;
   };
   std::vector<Job> jobs;
-  std::vector<sim::Scenario> scenarios;
+  std::vector<io::Scenario> scenarios;
   for (const auto& name : o.scenarios) {
-    sim::Scenario s =
+    io::Scenario s =
         load_scenario_with(name, "", o.duration > 0 ? std::to_string(o.duration) : "", o.sets);
     for (const auto& m : o.methods) {
-      result.cells.push_back(ExperimentCell{s.name, m, {}});
+      result.cells.push_back(ExperimentCell{s.name(), m, {}});
       result.cells.back().runs.resize(static_cast<std::size_t>(o.seeds));
       for (int k = 0; k < o.seeds; ++k)
         jobs.push_back(Job{result.cells.size() - 1, o.first_seed + k});
@@ -120,8 +122,8 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   run_parallel(static_cast<int>(jobs.size()), o.jobs, [&](int i) {
     const Job& job = jobs[static_cast<std::size_t>(i)];
     ExperimentCell& cell = result.cells[job.cell];
-    sim::Scenario s = scenarios[job.cell / per_scenario];
-    s.seed = static_cast<std::uint64_t>(job.seed);
+    io::Scenario s = scenarios[job.cell / per_scenario];
+    s.sim.seed = static_cast<std::uint64_t>(job.seed);
     RunOptions ro;
     ro.method = cell.method;
     ro.threads = 1;  // parallelism comes from running several jobs at once
@@ -131,7 +133,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     cell.runs[static_cast<std::size_t>(job.seed - o.first_seed)] = std::move(r);
     ++done;
     progress.update(done, std::to_string(done) + "/" + std::to_string(jobs.size()) +
-                              " runs (last: " + s.name + " " + cell.method + " seed " +
+                              " runs (last: " + s.name() + " " + cell.method + " seed " +
                               std::to_string(job.seed) + ")");
   });
   progress.finish(std::to_string(jobs.size()) + " runs");
@@ -260,33 +262,33 @@ std::string experiment_csv(const ExperimentResult& res) {
 eval::Json experiment_json(const ExperimentResult& res) {
   using eval::Json;
   Json j = Json::object();
-  j.set("table", res.options.name);
-  j.set("seeds", res.options.seeds);
-  j.set("first_seed", res.options.first_seed);
+  j["table"] = res.options.name;
+  j["seeds"] = res.options.seeds;
+  j["first_seed"] = res.options.first_seed;
   Json pubs = Json::array();
   for (const auto& p : published(res.options.name)) {
     Json q = Json::object();
-    q.set("label", p.label);
-    q.set("miss_rate", Json(p.miss / 100, 4));
-    q.set("fp_rate", Json(p.fp / 100, 4));
-    q.set("mismatch_rate", Json(p.mismatch / 100, 4));
-    q.set("mota", Json(p.mota / 100, 4));
-    q.set("position_error", Json(p.pos, 3));
-    q.set("velocity_error", Json(p.vel, 3));
-    pubs.push(q);
+    q["label"] = p.label;
+    q["miss_rate"] = eval::rounded(p.miss / 100, 4);
+    q["fp_rate"] = eval::rounded(p.fp / 100, 4);
+    q["mismatch_rate"] = eval::rounded(p.mismatch / 100, 4);
+    q["mota"] = eval::rounded(p.mota / 100, 4);
+    q["position_error"] = eval::rounded(p.pos, 3);
+    q["velocity_error"] = eval::rounded(p.vel, 3);
+    pubs.push_back(q);
   }
-  j.set("published", pubs);
+  j["published"] = pubs;
   Json cells = Json::array();
   for (const auto& c : res.cells) {
     Json cj = Json::object();
-    cj.set("scenario", c.scenario);
-    cj.set("method", c.method);
+    cj["scenario"] = c.scenario;
+    cj["method"] = c.method;
     auto add = [&](const char* key, const MeanStd& s) {
       Json v = Json::object();
-      v.set("mean", Json(s.mean, 6));
-      v.set("std", Json(s.std, 6));
-      v.set("n", s.n);
-      cj.set(key, v);
+      v["mean"] = eval::rounded(s.mean, 6);
+      v["std"] = eval::rounded(s.std, 6);
+      v["n"] = s.n;
+      cj[key] = v;
     };
     add("mota", over_runs(c, [](const RunResult& r) { return r.report.mot.mota; }));
     add("miss_rate", over_runs(c, [](const RunResult& r) { return r.report.mot.miss_rate; }));
@@ -302,21 +304,34 @@ eval::Json experiment_json(const ExperimentResult& res) {
     add("dynamic_fraction", over_runs(c, dyn_fraction));
     add("latency", over_runs(c, [](const RunResult& r) { return r.report.latency.mean; }));
     Json runs = Json::array();
-    for (const auto& r : c.runs) runs.push(run_json(r));
-    cj.set("runs", runs);
-    cells.push(cj);
+    for (const auto& r : c.runs) runs.push_back(run_json(r));
+    cj["runs"] = runs;
+    cells.push_back(cj);
   }
-  j.set("cells", cells);
+  j["cells"] = cells;
   return j;
+}
+
+bool plot_speed_figure(const std::string& out_dir, const ExperimentResult& res) {
+  for (const auto& c : res.cells) {
+    if (c.runs.empty()) continue;
+    eval::write_speed_series_csv(out_dir + "/table3_speed_" + c.scenario + "_" + c.method + ".csv",
+                                 c.runs.front().report.motion.series);
+  }
+  const std::string script = find_data_file("plot_speed.py");
+  if (script.empty()) return false;
+  const std::string cmd =
+      "/usr/bin/python3 '" + script + "' '" + out_dir + "' '" + out_dir + "/table3_speed.png'";
+  return std::system(cmd.c_str()) == 0;
 }
 
 std::string write_experiment(const ExperimentResult& res, const std::string& dir) {
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/" + res.options.name;
   const std::string md = experiment_markdown(res);
-  io::write_file_atomic(base + ".md", md);
-  io::write_file_atomic(base + ".csv", experiment_csv(res));
-  io::write_file_atomic(base + ".json", experiment_json(res).dump(2) + "\n");
+  util::write_file_atomic(base + ".md", md);
+  util::write_file_atomic(base + ".csv", experiment_csv(res));
+  eval::write_json(base + ".json", experiment_json(res));
   return md;
 }
 

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
 
 namespace dynobs::app {
 
@@ -21,67 +22,23 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
-}
 }  // namespace
 
-void write_point_labels(const std::string& dir, const FrameResult& r) {
-  std::vector<std::int32_t> label, cluster(r.cluster_id.begin(), r.cluster_id.end());
-  label.reserve(r.point_label.size());
-  for (PointLabel l : r.point_label) label.push_back(static_cast<std::int32_t>(l));
-  std::vector<std::pair<std::string, std::vector<std::int32_t>>> fields = {{"label", label},
-                                                                           {"cluster", cluster}};
-  if (!r.gt_label.empty()) fields.emplace_back("gt_label", r.gt_label);
-  char name[32];
-  std::snprintf(name, sizeof name, "/%06d.pcd", r.index);
-  io::write_pcd_labels(dir + name, r.cloud, fields);
-}
-
-TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
-  TimingSummary s;
-  auto field = [&](double StageTimings::*m, double q) {
-    std::vector<double> v;
-    v.reserve(frames.size());
-    for (const auto& f : frames) v.push_back(f.*m);
-    return quantile(v, q);
-  };
-  for (double StageTimings::*m :
-       {&StageTimings::accumulate, &StageTimings::voxel, &StageTimings::ground,
-        &StageTimings::cluster, &StageTimings::motion, &StageTimings::obb, &StageTimings::track,
-        &StageTimings::total}) {
-    s.median.*m = field(m, 0.5);
-    s.p95.*m = field(m, 0.95);
-  }
-  for (const auto& f : frames) s.mean_total += f.total / static_cast<double>(frames.size());
-  return s;
-}
-
-PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options) {
-  PipelineConfig cfg;
-  // The sensor's geometry feeds the FOV validity check (check 1 of §3.2).
-  const sim::LidarConfig lidar = sim::scenario_lidar(scenario);
-  cfg.motion.fov_h_deg = lidar.fov_h_deg;
-  cfg.motion.fov_v_deg = lidar.fov_v_deg;
-  cfg.motion.min_range = lidar.min_range;
-  cfg.motion.max_range = lidar.max_range;
-  for (const auto& [k, v] : scenario.perception) set_param(cfg, k, v);
+PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& options) {
+  PipelineConfig cfg = scenario.perception;
   for (const auto& [k, v] : options.params) set_param(cfg, k, v);
   if (!options.method.empty()) set_param(cfg, "method", options.method);
   return cfg;
 }
 
-RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options) {
+RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
   RunResult result;
-  result.scenario = scenario.name;
-  result.seed = scenario.seed;
+  result.scenario = scenario.name();
+  result.seed = scenario.sim.seed;
   const PipelineConfig cfg = pipeline_config(scenario, options);
   result.method = to_string(cfg.method);
 
-  sim::Simulation simulation(scenario, options.threads);
+  sim::Simulation simulation(scenario.sim, options.threads);
   Pipeline pipeline(cfg);
   Trajectory trajectory;
   std::size_t poses_fed = 0;
@@ -102,8 +59,8 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
   }
 
   Progress progress(
-      scenario.name + " [" + result.method + ", seed " + std::to_string(scenario.seed) + "]",
-      scenario.duration, options.progress);
+      scenario.name() + " [" + result.method + ", seed " + std::to_string(scenario.sim.seed) + "]",
+      scenario.sim.duration, options.progress);
   std::vector<StageTimings> timings;
   sim::SimFrame frame;
   FrameResult out;
@@ -124,17 +81,16 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
       result.wall_perception += seconds_since(t_per);
       timings.push_back(out.timings);
 
-      const auto gt = gt_rows(frame);
-      mot.add_frame(frame.scan.index, out.time, gt, out.tracks);
+      mot.add_frame(frame.scan.index, out.time, frame.gt, out.tracks);
       if (!out.gt_label.empty())
-        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(gt, frame.scan.index));
+        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(frame.gt));
       for (const auto& t : out.tracks)
         if (t.label == ObjectLabel::Dynamic) ++result.dynamic_track_frames;
       result.points += static_cast<long>(frame.scan.points.size());
       ++result.frames;
       if (writer) {
         writer->write_frame(frame.scan);
-        for (const auto& r : gt) all_gt.push_back(r);
+        for (auto& r : gt_rows(frame)) all_gt.push_back(std::move(r));
         for (auto& r : track_rows(frame.scan.index, out.time, out.tracks))
           all_tracks.push_back(std::move(r));
         write_point_labels(options.out_dir + "/labels", out);
@@ -164,9 +120,9 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
     io::write_tracks(options.out_dir + "/tracks.csv", all_tracks);
     eval::write_metrics_json(options.out_dir + "/metrics.json", result.report);
     eval::write_speed_series_csv(options.out_dir + "/speed.csv", result.report.motion.series);
-    io::write_file_atomic(options.out_dir + "/run.json", run_json(result).dump(2) + "\n");
+    eval::write_json(options.out_dir + "/run.json", run_json(result));
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
-    io::write_file_atomic(options.out_dir + "/timings.json", timings_json(result).dump(2) + "\n");
+    eval::write_json(options.out_dir + "/timings.json", timings_json(result));
   }
   char summary[160];
   std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
@@ -178,33 +134,48 @@ RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options)
 
 eval::Json run_json(const RunResult& r) {
   eval::Json j = eval::Json::object();
-  j.set("scenario", r.scenario);
-  j.set("method", r.method);
-  j.set("seed", static_cast<long long>(r.seed));
-  j.set("frames", r.frames);
-  j.set("points", r.points);
-  j.set("sim_time", eval::Json(r.sim_time, 3));
-  j.set("dynamic_track_frames", r.dynamic_track_frames);
-  j.set("metrics", eval::to_json(r.report));
+  j["scenario"] = r.scenario;
+  j["method"] = r.method;
+  j["seed"] = static_cast<long long>(r.seed);
+  j["frames"] = r.frames;
+  j["points"] = r.points;
+  j["sim_time"] = eval::rounded(r.sim_time, 3);
+  j["dynamic_track_frames"] = r.dynamic_track_frames;
+  j["metrics"] = eval::to_json(r.report);
   return j;
+}
+
+void write_run_json(const std::string& path, const RunResult& result) {
+  eval::write_json(path, run_json(result));
+}
+
+std::string run_summary(const RunResult& r) {
+  std::ostringstream os;
+  os << "scenario " << r.scenario << ", method " << r.method << ", seed " << r.seed << ", "
+     << r.frames << " frames\n"
+     << eval::format_report(r.report)
+     << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
+     << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
+     << r.timings.p95.total << " ms\n";
+  return os.str();
 }
 
 eval::Json timings_json(const RunResult& r) {
   eval::Json t = eval::Json::object();
-  t.set("scenario", r.scenario);
-  t.set("method", r.method);
-  t.set("seed", static_cast<long long>(r.seed));
-  t.set("wall_sim_s", eval::Json(r.wall_sim, 3));
-  t.set("wall_perception_s", eval::Json(r.wall_perception, 3));
-  t.set("median_total_ms", eval::Json(r.timings.median.total, 3));
-  t.set("p95_total_ms", eval::Json(r.timings.p95.total, 3));
-  t.set("median_accumulate_ms", eval::Json(r.timings.median.accumulate, 3));
-  t.set("median_voxel_ms", eval::Json(r.timings.median.voxel, 3));
-  t.set("median_ground_ms", eval::Json(r.timings.median.ground, 3));
-  t.set("median_cluster_ms", eval::Json(r.timings.median.cluster, 3));
-  t.set("median_motion_ms", eval::Json(r.timings.median.motion, 3));
-  t.set("median_obb_ms", eval::Json(r.timings.median.obb, 3));
-  t.set("median_track_ms", eval::Json(r.timings.median.track, 3));
+  t["scenario"] = r.scenario;
+  t["method"] = r.method;
+  t["seed"] = static_cast<long long>(r.seed);
+  t["wall_sim_s"] = eval::rounded(r.wall_sim, 3);
+  t["wall_perception_s"] = eval::rounded(r.wall_perception, 3);
+  t["median_total_ms"] = eval::rounded(r.timings.median.total, 3);
+  t["p95_total_ms"] = eval::rounded(r.timings.p95.total, 3);
+  t["median_accumulate_ms"] = eval::rounded(r.timings.median.accumulate, 3);
+  t["median_voxel_ms"] = eval::rounded(r.timings.median.voxel, 3);
+  t["median_ground_ms"] = eval::rounded(r.timings.median.ground, 3);
+  t["median_cluster_ms"] = eval::rounded(r.timings.median.cluster, 3);
+  t["median_motion_ms"] = eval::rounded(r.timings.median.motion, 3);
+  t["median_obb_ms"] = eval::rounded(r.timings.median.obb, 3);
+  t["median_track_ms"] = eval::rounded(r.timings.median.track, 3);
   return t;
 }
 

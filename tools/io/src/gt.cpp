@@ -1,9 +1,11 @@
 #include "dynobs/io/gt.hpp"
 
+#include <limits>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "rows_util.hpp"
 
 namespace dynobs::io {
@@ -30,21 +32,22 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
   rows.reserve(t.rows());
   DuplicateCheck dup;
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    GtRow g;
-    g.frame = get_int32(t, r, c_frame);
-    if (g.frame < 0) t.fail(r, c_frame, "a frame number >= 0");
+    GtRow row;
+    GtObject& g = row.object;
+    row.frame = get_int32(t, r, c_frame);
+    if (row.frame < 0) t.fail(r, c_frame, "a frame number >= 0");
     g.id = get_int32(t, r, c_id);
-    dup.check(t, r, c_id, g.frame, g.id);
+    dup.check(t, r, c_id, row.frame, g.id);
     g.moving = t.get_bool(r, c_moving);
-    if (c_time >= 0) g.time = t.get_double(r, static_cast<std::size_t>(c_time));
+    if (c_time >= 0) row.time = t.get_double(r, static_cast<std::size_t>(c_time));
     if (c_cls >= 0) g.cls = t.text(r, static_cast<std::size_t>(c_cls));
     g.visible_points = std::numeric_limits<int>::max();
     if (c_vis >= 0) {
       g.visible_points = get_int32(t, r, static_cast<std::size_t>(c_vis));
       if (g.visible_points < 0) t.fail(r, static_cast<std::size_t>(c_vis), "a count >= 0");
     }
-    g.p = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
-    g.v = get_vec3(t, r, c_v, nan3, true);
+    g.center = get_vec3(t, r, c_p, Eigen::Vector3d::Zero(), false);
+    g.velocity = get_vec3(t, r, c_v, nan3, true);
     g.size = get_vec3(t, r, c_s, Eigen::Vector3d::Zero(), false);
     if (c_q[0] >= 0) {
       double q[4];
@@ -54,26 +57,27 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
         t.fail(r, static_cast<std::size_t>(c_q[0]), "a non-zero quaternion (qw,qx,qy,qz)");
       g.q.normalize();
     }
-    rows.push_back(std::move(g));
+    rows.push_back(std::move(row));
   }
   return rows;
 }
 
 std::vector<GtRow> read_gt(const std::string& path) {
-  return parse_gt(read_file(path), path);
+  return parse_gt(util::read_file(path), path);
 }
 
 std::string format_gt(const std::vector<GtRow>& rows) {
   using detail::put;
   std::string out = std::string(kGtHeader) + "\n";
-  for (const GtRow& g : rows) {
+  for (const GtRow& row : rows) {
+    const GtObject& g = row.object;
     check_csv_text(g.cls, "gt.csv class of id " + std::to_string(g.id));
-    out += std::to_string(g.frame);
-    put(out, g.time, 9);
+    out += std::to_string(row.frame);
+    put(out, row.time, 9);
     out += ',' + std::to_string(g.id) + ',' + g.cls + ',' + (g.moving ? "1" : "0") + ',' +
            std::to_string(g.visible_points);
-    for (int a = 0; a < 3; ++a) put(out, g.p[a], 6);
-    for (int a = 0; a < 3; ++a) put(out, g.v[a], 6);
+    for (int a = 0; a < 3; ++a) put(out, g.center[a], 6);
+    for (int a = 0; a < 3; ++a) put(out, g.velocity[a], 6);
     const Eigen::Quaterniond q = g.q.normalized();
     put(out, q.w(), 9);
     put(out, q.x(), 9);
@@ -86,7 +90,7 @@ std::string format_gt(const std::vector<GtRow>& rows) {
 }
 
 void write_gt(const std::string& path, const std::vector<GtRow>& rows) {
-  write_file_atomic(path, format_gt(rows));
+  util::write_file_atomic(path, format_gt(rows));
 }
 
 }  // namespace dynobs::io

@@ -9,7 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
@@ -215,9 +217,8 @@ struct PcdData {
 }
 
 long parse_long(const std::string& path, const std::string& key, const std::string& s) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0 || v > 2147483647L)
+  const long v = text::to_int<long>(s).value_or(-1);
+  if (v < 0 || v > 2147483647L)
     bad(path, "bad PCD header: " + key + " expects an integer 0..2147483647, got '" + s + "'");
   return v;
 }
@@ -263,7 +264,7 @@ std::string lzf_decompress(const std::string& path, const char* in, std::size_t 
 
 PcdData load_pcd(const std::string& path) {
   PcdData out;
-  out.bytes = read_file(path);
+  out.bytes = util::read_file(path);
   const std::string& data = out.bytes;
   std::vector<HeaderField> fields;
   std::vector<std::string> sizes, types, counts;
@@ -281,11 +282,10 @@ PcdData load_pcd(const std::string& path) {
     pos = nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::string key;
-    if (!(ls >> key) || key[0] == '#') continue;
-    std::vector<std::string> vals;
-    for (std::string v; ls >> v;) vals.push_back(v);
+    std::vector<std::string> vals = text::split_words(line);
+    if (vals.empty() || vals[0][0] == '#') continue;
+    const std::string key = vals[0];
+    vals.erase(vals.begin());
     const std::string where = "bad PCD header line " + std::to_string(line_no) + ": ";
     if (key == "VERSION") {
       continue;
@@ -399,9 +399,7 @@ PcdData load_pcd(const std::string& path) {
       const std::string line = data.substr(pos, nl - pos);
       pos = nl + 1;
       ++line_no;
-      std::istringstream ls(line);
-      std::vector<std::string> tok;
-      for (std::string t; ls >> t;) tok.push_back(t);
+      const std::vector<std::string> tok = text::split_words(line);
       if (tok.empty()) continue;
       if (tok.size() != tokens_per_point)
         bad(path, "line " + std::to_string(line_no) + ": expected " +
@@ -409,12 +407,12 @@ PcdData load_pcd(const std::string& path) {
                       std::to_string(tok.size()));
       std::size_t t = 0;
       for (std::size_t k = 0; k < fields.size(); ++k) {
-        char* end = nullptr;
-        const double v = std::strtod(tok[t].c_str(), &end);
-        if (*end != '\0')
-          bad(path, "line " + std::to_string(line_no) + ": field '" + fields[k].name +
-                        "': expected a number, got '" + tok[t] + "'");
-        values[k].push_back(v);
+        const auto v = text::to_double(tok[t], true);  // PCL writes "nan" for invalid points
+        if (!v)
+          text::fail(
+              path + ": line " + std::to_string(line_no) + ": field '" + fields[k].name + "'",
+              "a number", tok[t]);
+        values[k].push_back(*v);
         t += static_cast<std::size_t>(fields[k].count);
       }
       ++got;
@@ -501,7 +499,7 @@ void write_pcd_cloud(const std::string& path, const PcdCloud& cloud, PcdEncoding
       out += '\n';
     }
   }
-  write_file_atomic(path, out);
+  util::write_file_atomic(path, out);
 }
 
 void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) {
@@ -529,7 +527,7 @@ void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) 
       p[16] = static_cast<char>(scan.line.empty() ? 0 : scan.line[i]);
       if (!scan.label.empty()) std::memcpy(p + 17, &scan.label[i], 4);
     }
-    write_file_atomic(path, out);
+    util::write_file_atomic(path, out);
     return;
   }
   PcdCloud c;

@@ -10,10 +10,11 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "dynobs/io/atomic_file.hpp"
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/tum.hpp"
+#include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/text.hpp"
 #include "rows_util.hpp"
 
 namespace fs = std::filesystem;
@@ -63,7 +64,7 @@ void write_meta(const std::string& path, const Meta& meta) {
   for (const auto& [k, v] : meta) e << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
   e << YAML::EndMap;
   if (!e.good()) throw std::invalid_argument(path + ": cannot emit YAML: " + e.GetLastError());
-  write_file_atomic(path, std::string(e.c_str()) + "\n");
+  util::write_file_atomic(path, std::string(e.c_str()) + "\n");
 }
 
 std::vector<FrameInfo> read_frame_index(const std::string& path) {
@@ -93,7 +94,7 @@ void write_frame_index(const std::string& path, const std::vector<FrameInfo>& fr
   for (const FrameInfo& f : frames)
     out += std::to_string(f.frame) + "," + format_fixed(f.stamp, 9) + "," +
            std::to_string(f.points) + "\n";
-  write_file_atomic(path, out);
+  util::write_file_atomic(path, out);
 }
 
 // ---------------------------------------------------------------- writer
@@ -169,12 +170,11 @@ RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
                              ": no frames.csv, and meta.yaml has no frame_period to time the "
                              "frames with");
   auto number = [&](const std::string& key, const std::string& s) {
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v))
+    const auto v = text::to_double(s);
+    if (!v)
       throw std::runtime_error(dir_ + "/meta.yaml: " + key + ": expected a number, got '" + s +
                                "'");
-    return v;
+    return *v;
   };
   const double period = number("frame_period", it->second);
   if (!(period > 0)) throw std::runtime_error(dir_ + "/meta.yaml: frame_period must be > 0");
@@ -185,7 +185,7 @@ RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
     if (stem.empty() || stem.size() > 6 ||
         stem.find_first_not_of("0123456789") != std::string::npos)
       continue;
-    const int frame = std::atoi(stem.c_str());
+    const int frame = *text::to_int<int>(stem);  // at most 6 digits
     frames_.push_back(FrameInfo{frame, start + frame * period, -1});
   }
   std::sort(frames_.begin(), frames_.end(),

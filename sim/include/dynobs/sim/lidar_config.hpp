@@ -1,11 +1,13 @@
 // Configuration of the simulated Livox AVIA LiDAR: scan pattern, range gate, noise, presets.
-// Facts (DESIGN.md): AVIA spec sheet (FOV 70.4° x 77.2°, 240,000 points/s, range precision 2 cm 1σ,
+// Facts: the Livox AVIA spec sheet (FOV 70.4° x 77.2°, 240,000 points/s, range precision 2 cm 1σ,
 // angular precision < 0.05°, 6 lines); the paper's Table 1 (0.2–12 m, 300 x 40 samples per 0.1 s
 // frame, range resolution 0.002 m); Risley rosette ω1 = 7294 rpm, ω2 = −4664 rpm.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "dynobs/util/param_table.hpp"
 
 namespace dynobs::sim {
 
@@ -26,7 +28,6 @@ struct LidarConfig {
   double line_time_offset = 0.005;       ///< s, line l evaluates the rosette at t + l·this
   double omega1_rpm = 7294.0;            ///< ω1, first prism speed (rpm)
   double omega2_rpm = -4664.0;           ///< ω2, second prism speed (rpm, opposite sense)
-  std::string pattern_csv;               ///< optional Livox-layout CSV replacing the rosette
   int threads = 1;                       ///< ray-casting threads (TBB), 1 or 2 on this machine
 
   /// Samples per second (points_per_frame / frame_period).
@@ -38,6 +39,9 @@ LidarConfig lidar_preset(const std::string& name);
 
 /// Names accepted by lidar_preset().
 std::vector<std::string> lidar_preset_names();
+
+/// Every field of `config` as a parameter key (points_per_frame, min_range, ...), bound to it.
+params::ParamTable lidar_params(LidarConfig& config);
 
 /// Keys accepted by set_lidar_param(), in declaration order.
 std::vector<std::string> lidar_param_keys();

@@ -8,10 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "dynobs/app/frame_outputs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/eval/json.hpp"
 #include "dynobs/eval/point_metrics.hpp"
 #include "dynobs/eval/report.hpp"
+#include "dynobs/io/scenario.hpp"
 #include "dynobs/perception/pipeline.hpp"
 #include "dynobs/sim/simulation.hpp"
 
@@ -38,12 +40,6 @@ struct RunOptions {
   std::function<void(const StepEvent&)> on_step;  ///< called after every physics step
 };
 
-/// Median and 95th percentile of the per-frame stage timings (ms).
-struct TimingSummary {
-  StageTimings median, p95;
-  double mean_total = 0;
-};
-
 /// What a run produced.
 struct RunResult {
   std::string scenario, method;
@@ -59,23 +55,22 @@ struct RunResult {
       0;  ///< (track, frame) pairs reported dynamic: the FP count of static_only
 };
 
-/// The perception configuration of a run: defaults, then the scenario's, then the options'.
-PipelineConfig pipeline_config(const sim::Scenario& scenario, const RunOptions& options);
+/// The perception configuration of a run: the scenario's, then the options' overrides.
+PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& options);
 
 /// Runs `scenario` end to end.
-RunResult run_scenario(const sim::Scenario& scenario, const RunOptions& options);
+RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options);
 
 /// The run as JSON: scenario, method, seed, every metric of the report (deterministic).
 eval::Json run_json(const RunResult& result);
 
+/// Writes run_json(result) to `path` atomically.
+void write_run_json(const std::string& path, const RunResult& result);
+
+/// What `dynobs run` prints: the run, the metrics table, dynamic reports, latency.
+std::string run_summary(const RunResult& result);
+
 /// Wall-clock figures of the run (median / p95 per stage, simulator and perception seconds).
 eval::Json timings_json(const RunResult& result);
-
-/// Writes DIR/NNNNNN.pcd: the frame's filtered world cloud with per-point `label` (PointLabel:
-/// 0 ground, 1 static, 2 dynamic, 3 uncertain, 4 noise), `cluster` and, if known, `gt_label`.
-void write_point_labels(const std::string& dir, const FrameResult& result);
-
-/// Summary of per-frame timings.
-TimingSummary summarize_timings(const std::vector<StageTimings>& frames);
 
 }  // namespace dynobs::app
