@@ -26,7 +26,8 @@ double frame_score(const TestCounts& n, bool use_free, const DecisionConfig& con
                                      config.plane_p_moving);
     plane_llr = test_llr(plane_moved, plane_tested, p_static, config.plane_p_moving);
   }
-  if (free) free_llr = test_llr(free_moved, free_tested, config.free_p_static, config.free_p_moving);
+  if (free)
+    free_llr = test_llr(free_moved, free_tested, config.free_p_static, config.free_p_moving);
   const double llr = std::max(plane_llr, free_llr) / config.correlation;
   // Algorithm 2 alone, contradicted by a free-space test that had a good look: its systematic
   // false passes (corners) must persist for two frames.

@@ -17,9 +17,10 @@ constexpr double kAgeSlack = 0.02;
 /// same mapping builds and queries an image, so its small warp cancels out.
 float atan_unit(float z) {
   const float z2 = z * z;
-  return z * (0.99997726f +
-              z2 * (-0.33262347f +
-                    z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f - z2 * 0.01172120f)))));
+  return z *
+         (0.99997726f +
+          z2 * (-0.33262347f +
+                z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f - z2 * 0.01172120f)))));
 }
 
 float fast_atan2(float y, float x) {

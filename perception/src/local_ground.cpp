@@ -12,12 +12,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::int64_t cell_key(int cx, int cy) {
-  return (static_cast<std::int64_t>(cx) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(cy));
+  return (static_cast<std::int64_t>(cx) << 32) ^
+         static_cast<std::int64_t>(static_cast<std::uint32_t>(cy));
 }
 
 struct Cell {
   int cx = 0, cy = 0;
-  int begin = 0, end = 0;  // into the sorted point list
+  int begin = 0, end = 0;                         // into the sorted point list
   Eigen::Vector3f low = Eigen::Vector3f::Zero();  // its second-lowest point (the lowest if alone)
   bool ground = false;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
@@ -111,8 +112,9 @@ LocalGroundResult LocalGround::segment(const std::vector<Eigen::Vector3f>& point
   // Seeds: cells whose low point is within max_step of the low percentile of all cells' lows.
   std::vector<float> lows(cells.size());
   for (std::size_t c = 0; c < cells.size(); ++c) lows[c] = cells[c].low.z();
-  const std::size_t q = std::min(
-      lows.size() - 1, static_cast<std::size_t>(config.percentile * static_cast<double>(lows.size())));
+  const std::size_t q =
+      std::min(lows.size() - 1,
+               static_cast<std::size_t>(config.percentile * static_cast<double>(lows.size())));
   std::nth_element(lows.begin(), lows.begin() + static_cast<std::ptrdiff_t>(q), lows.end());
   const float seed_limit = lows[q] + static_cast<float>(config.local_max_step);
   const double slope = std::tan(config.local_max_slope_deg * kPi / 180.0);

@@ -87,7 +87,7 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   const std::vector<int> track_of = associate(t, out);  // the one association step
   out.timings.obb = ms_since(tick);
   classify_motion(t, track_of, out);  // §3.2, Algorithm 2 (dynobs: + free-space evidence)
-  decide(t, track_of, out);  // cluster labels: Is_consistent (paper) or evidence (dynobs)
+  decide(t, track_of, out);           // cluster labels: Is_consistent (paper) or evidence (dynobs)
   remember(t, sensor, poses, out);
   out.timings.motion = ms_since(tick);
   track(t, sensor, track_of, out);  // §3.3 Kalman tracks
@@ -258,7 +258,8 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
   const std::vector<KalmanTrack>& filters = tracker_.filters();
   std::vector<int> cluster_of_track(filters.size(), -1);
   for (std::size_t c = 0; c < track_of.size(); ++c)
-    if (track_of[c] >= 0) cluster_of_track[static_cast<std::size_t>(track_of[c])] = static_cast<int>(c);
+    if (track_of[c] >= 0)
+      cluster_of_track[static_cast<std::size_t>(track_of[c])] = static_cast<int>(c);
   std::vector<int> into(out.clusters.size(), -1);
   bool any = false;
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
@@ -330,8 +331,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
       own_ptr = &own;
     }
     if (ref) {
-      const ClusterMotion cm = classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr, motion,
-                                                config_.method, state);
+      const ClusterMotion cm =
+          classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr, motion, config_.method, state);
       cl.dyn = cm.dyn;
       cl.total = cm.total;
     }
@@ -358,10 +359,10 @@ void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& o
     const DecisionConfig& d = config_.decision;
     for (std::size_t c = 0; c < n; ++c) {
       Cluster& cl = out.clusters[c];
-      const TestCounts counts{static_cast<int>(cl.indices.size()), cl.total, cl.dyn,
-                              cl.free_tested, cl.free};
+      const TestCounts counts{static_cast<int>(cl.indices.size()), cl.total, cl.dyn, cl.free_tested,
+                              cl.free};
       cl.score = frame_score(counts, config_.free_space.enabled, d);
-      cl.evidence = cl.score >= d.spawn_score   ? Evidence::Moving
+      cl.evidence = cl.score >= d.spawn_score    ? Evidence::Moving
                     : cl.score <= -d.spawn_score ? Evidence::Static
                                                  : Evidence::Unknown;
       cl.label = cl.evidence == Evidence::Moving ? ObjectLabel::Uncertain : ObjectLabel::Static;
@@ -402,8 +403,8 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
   }
-  const std::vector<int> ids = dynobs() ? tracker_.update(t, meas, track_of, sensor.p)
-                                        : tracker_.update(t, meas, sensor.p);
+  const std::vector<int> ids =
+      dynobs() ? tracker_.update(t, meas, track_of, sensor.p) : tracker_.update(t, meas, sensor.p);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) out.clusters[c].track_id = ids[c];
   out.tracks = tracker_.tracks(t);
   if (!dynobs()) return;
@@ -436,7 +437,8 @@ void Pipeline::remember(double t, const Pose& sensor, const Trajectory& poses,
         std::clamp(t - 0.5 * config_.accumulation.window, poses.begin(), poses.end());
     const Pose centre = poses.at(mid);
     const double t0 = std::clamp(t - config_.accumulation.window, poses.begin(), poses.end());
-    const double parallax = std::max((poses.at(t0).p - centre.p).norm(), (sensor.p - centre.p).norm());
+    const double parallax =
+        std::max((poses.at(t0).p - centre.p).norm(), (sensor.p - centre.p).norm());
     free_space_.add(std::make_shared<const DepthImage>(t, centre, acc_, config_.motion.fov_h_deg,
                                                        config_.motion.fov_v_deg, parallax,
                                                        config_.free_space));

@@ -287,8 +287,7 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
 }
 
 std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,
-                                 const std::vector<int>& filter_of,
-                                 const Eigen::Vector3d& sensor) {
+                                 const std::vector<int>& filter_of, const Eigen::Vector3d& sensor) {
   const std::size_t n = measurements.size();
   std::vector<int> result(n, -1);
   std::vector<bool> used(filters_.size(), false);
@@ -304,16 +303,16 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
   }
   for (std::size_t m = 0; m < n; ++m) {
     if (result[m] >= 0) continue;
-    const bool starts = decide_ ? decision_.track_all || measurements[m].evidence == Evidence::Moving
-                                : measurements[m].label != ObjectLabel::Static;
+    const bool starts = decide_
+                            ? decision_.track_all || measurements[m].evidence == Evidence::Moving
+                            : measurements[m].label != ObjectLabel::Static;
     if (!starts) continue;
     filters_.push_back(spawn(measurements[m], t));
     result[m] = filters_.back().id;
   }
-  const double static_life =
-      !decide_ ? config_.t_d
-               : decision_.track_all ? std::numeric_limits<double>::infinity()
-                                     : decision_.static_lifetime;
+  const double static_life = !decide_              ? config_.t_d
+                             : decision_.track_all ? std::numeric_limits<double>::infinity()
+                                                   : decision_.static_lifetime;
   filters_.erase(std::remove_if(filters_.begin(), filters_.end(),
                                 [&](const KalmanTrack& k) {
                                   return t - k.t_last_update > config_.t_d ||

@@ -141,8 +141,8 @@ inline Scan cast_frame(const Scene& scene, const SensorPath& path, const ScanCon
         if (!(den < -1e-9)) continue;
         const double tg = (c - n.dot(o)) / den;
         const double x = o.x() + tg * d.x();
-        const bool on_part = !sloped || (slope_part ? x >= scene.ground_break_x
-                                                    : x <= scene.ground_break_x);
+        const bool on_part =
+            !sloped || (slope_part ? x >= scene.ground_break_x : x <= scene.ground_break_x);
         if (tg > 0 && on_part && tg < best) {
           best = tg;
           label = kGtGround;

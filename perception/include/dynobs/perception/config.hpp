@@ -52,7 +52,8 @@ struct GroundConfig {
   double normal_radius = 0.3;
   double percentile = 0.02;  ///< lowest-height percentile used as the ground height guess
   std::uint32_t seed = 1;    ///< RNG seed (reseeded every frame: deterministic)
-  // ---- dynobs method: a local ground model instead of the paper's single plane (local_ground.hpp).
+  // ---- dynobs method: a local ground model instead of the paper's single plane
+  // (local_ground.hpp).
   /// Use the local model. Real terrain slopes and steps and a pitched-down sensor sees several
   /// ground heights at once; one plane then misses part of the ground (which DBSCAN joins to the
   /// obstacles) or finds none.
@@ -99,10 +100,10 @@ struct MotionConfig {
   double delta = 0.2;
   double delta_min_factor = 0.75;  ///< accept a reference with actual δ' in [f_min δ, f_max δ]
   double delta_max_factor = 2.0;   ///< (dropped frames); v = d / δ' uses the actual δ'
-  /// l_NN: point velocity threshold (m/s), dynamic if d/δ' > l_NN. The paper gives no value; 0.3 m/s
-  /// (d > 6 cm at δ = 0.2 s, three times the 2 cm range noise) beat 0.5 and 0.2 over seeds 1-4 of
-  /// every Table 2 scenario (`dynobs sweep ... --set perception.motion.l_nn=...`): 0.5 lets walkers
-  /// seen side-on and faces sliding along themselves read as static, 0.2 flags noise.
+  /// l_NN: point velocity threshold (m/s), dynamic if d/δ' > l_NN. The paper gives no value; 0.3
+  /// m/s (d > 6 cm at δ = 0.2 s, three times the 2 cm range noise) beat 0.5 and 0.2 over seeds 1-4
+  /// of every Table 2 scenario (`dynobs sweep ... --set perception.motion.l_nn=...`): 0.5 lets
+  /// walkers seen side-on and faces sliding along themselves read as static, 0.2 flags noise.
   double l_nn = 0.3;
   int l_dyn_abs = 20;      ///< l_dyn_abs: cluster dynamic if dyn >= l_dyn_abs ...
   double l_rel_abs = 0.3;  ///< l_rel_abs: ... or dyn >= l_rel_abs * total
@@ -133,10 +134,10 @@ struct MotionConfig {
 /// point that lies where an earlier ray passed through to a farther return has moved there.
 struct FreeSpaceConfig {
   bool enabled = true;
-  double min_age = 0.1;   ///< s: depth images of frames at least this old ...
-  double max_age = 0.5;   ///< ... and at most this old are consulted (0.1-0.5 s: 5 frames)
-  double cell_deg = 0.6;  ///< angular cell of a depth image (deg)
-  double margin = 0.3;    ///< m: a past return must lie this much farther than the point ...
+  double min_age = 0.1;        ///< s: depth images of frames at least this old ...
+  double max_age = 0.5;        ///< ... and at most this old are consulted (0.1-0.5 s: 5 frames)
+  double cell_deg = 0.6;       ///< angular cell of a depth image (deg)
+  double margin = 0.3;         ///< m: a past return must lie this much farther than the point ...
   double margin_per_m = 0.02;  ///< ... plus this per metre of range
   int min_points = 3;          ///< cluster evidence: at least this many free points ...
   double min_fraction = 0.05;  ///< ... and this fraction of its tested points
@@ -144,8 +145,8 @@ struct FreeSpaceConfig {
 
 /// dynobs method: object-level decisions (decision.hpp). Each frame, a cluster's two point tests
 /// are read as a log-likelihood ratio of "moving" against "static": a test with n judged points of
-/// which k passed scores k ln(p_m/p_s) + (n-k) ln((1-p_m)/(1-p_s)). The frame score is the larger of
-/// the two tests' (either test may see the motion: the local plane misses surfaces sliding along
+/// which k passed scores k ln(p_m/p_s) + (n-k) ln((1-p_m)/(1-p_s)). The frame score is the larger
+/// of the two tests' (either test may see the motion: the local plane misses surfaces sliding along
 /// themselves, free space misses objects moving away), divided by `correlation` (points of one
 /// cluster are not independent) and clamped to +-frame_clamp. A track sums its clusters' scores
 /// (clamped to [evidence_min, evidence_max]) and is reported dynamic from evidence_on until the
@@ -234,8 +235,8 @@ struct ObbConfig {
 
 /// §3.3: Kalman tracking of the OBBs.
 struct TrackerConfig {
-  double gate = 1.0;            ///< m: max distance between a box centre and a predicted centre
-  double t_d = 1.0;             ///< t_d (s): a track lost for longer is deleted
+  double gate = 1.0;  ///< m: max distance between a box centre and a predicted centre
+  double t_d = 1.0;   ///< t_d (s): a track lost for longer is deleted
   /// Measurement noise of the box centre (m): 0.2, since partial views move a box's centre by tens
   /// of cm (0.1 gave a larger Table 3 velocity error: 0.170 vs 0.127 m/s at q_a = 0.3, 3 seeds).
   double sigma_position = 0.2;
@@ -271,9 +272,9 @@ struct TrackerConfig {
   double report_lost = 0.3;
   /// Track-level hold: a confirmed track last matched to a Dynamic cluster at most hold_time (s)
   /// ago stays reported Dynamic while its clusters are labelled static/uncertain, if its filtered
-  /// horizontal speed is >= hold_min_speed (m/s). Bridges single-frame static decisions of the point
-  /// motion test (a flat face moving along itself) and the consistency window that follows them.
-  /// hold_time = 0 disables it.
+  /// horizontal speed is >= hold_min_speed (m/s). Bridges single-frame static decisions of the
+  /// point motion test (a flat face moving along itself) and the consistency window that follows
+  /// them. hold_time = 0 disables it.
   double hold_time = 0.5;
   double hold_min_speed = 0.6;
   /// Implausible sizes: a track whose filtered box has an edge longer than this (m) (a wall

@@ -33,7 +33,8 @@ enum class RayTest : std::uint8_t {
 /// The frame's rays left from positions up to `parallax` metres from the pose's: a ray that passed
 /// beside a near occluder appears, from the pose, to pass through its edge. The test therefore
 /// widens the neighbourhood whose returns must all lie behind a point to cover that offset at the
-/// point's range (a sensor sliding past a pillar at 2 m/s otherwise "saw through" the pillar's edge).
+/// point's range (a sensor sliding past a pillar at 2 m/s otherwise "saw through" the pillar's
+/// edge).
 class DepthImage {
  public:
   /// Neighbourhoods up to (2 kMaxRadius + 1)^2 cells; a point needing more is Unseen.
@@ -58,7 +59,7 @@ class DepthImage {
   int width_ = 0, height_ = 0;
   float az0_ = 0, el0_ = 0, inv_cell_ = 1, cell_rad_ = 1;
   float margin_ = 0, margin_per_m_ = 0, parallax_ = 0;
-  std::vector<float> nearest_;  // per cell: nearest range (inf: no return)
+  std::vector<float> nearest_;                // per cell: nearest range (inf: no return)
   std::vector<float> block_min_[kMaxRadius];  // [r-1] per cell: nearest range in its (2r+1)^2
   std::vector<std::uint8_t> sides_;  // per cell: bit 0 left, 1 right, 2 below, 3 above hold returns
 };

@@ -3,8 +3,8 @@
 // low point is its ground height candidate; ground cells grow from the lowest cells to neighbours
 // whose height differs by at most tan(max_slope) * distance + max_step (so box tops, which stand
 // higher than a step above the ground around them, are not ground); each ground cell gets the
-// least-squares plane of the low points of its 3x3 ground neighbourhood, and a point is ground if it
-// lies less than inlier_threshold above its cell's plane.
+// least-squares plane of the low points of its 3x3 ground neighbourhood, and a point is ground if
+// it lies less than inlier_threshold above its cell's plane.
 #pragma once
 
 #include <Eigen/Core>

@@ -25,13 +25,13 @@ struct Cluster {
   ObjectLabel label = ObjectLabel::Static;
   Obb box;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  int dyn = 0;        ///< dynamic valid points (Algorithm 2)
-  int total = 0;      ///< valid points
-  int free = 0;         ///< dynobs method: points with free-space evidence
-  int free_tested = 0;  ///< dynobs method: points the free-space test could judge
+  int dyn = 0;                            ///< dynamic valid points (Algorithm 2)
+  int total = 0;                          ///< valid points
+  int free = 0;                           ///< dynobs method: points with free-space evidence
+  int free_tested = 0;                    ///< dynobs method: points the free-space test could judge
   Evidence evidence = Evidence::Unknown;  ///< dynobs method: this frame's motion evidence
   double score = 0.0;  ///< dynobs method: this frame's motion score (decision.hpp)
-  int track_id = -1;  ///< track this cluster updated or started (-1: none)
+  int track_id = -1;   ///< track this cluster updated or started (-1: none)
 };
 
 /// Raw per-point output of the motion tests (bits), before any cluster or object decision.
@@ -50,12 +50,12 @@ struct StageTimings {
 
 /// Output of Pipeline::process for one scan.
 struct FrameResult {
-  int index = 0;                        ///< Scan::index
-  double time = 0.0;                    ///< end of the accumulation window (s)
-  std::vector<Eigen::Vector3f> cloud;   ///< filtered world cloud
-  std::vector<PointLabel> point_label;  ///< per cloud point
-  std::vector<std::int32_t> gt_label;   ///< Scan::label of each kept point (empty if none)
-  std::vector<int> cluster_id;          ///< per cloud point, -1 = none (ground or noise)
+  int index = 0;                             ///< Scan::index
+  double time = 0.0;                         ///< end of the accumulation window (s)
+  std::vector<Eigen::Vector3f> cloud;        ///< filtered world cloud
+  std::vector<PointLabel> point_label;       ///< per cloud point
+  std::vector<std::int32_t> gt_label;        ///< Scan::label of each kept point (empty if none)
+  std::vector<int> cluster_id;               ///< per cloud point, -1 = none (ground or noise)
   std::vector<std::uint8_t> point_evidence;  ///< per cloud point, PointEvidence bits
   std::vector<Cluster> clusters;
   std::vector<Track> tracks;  ///< all live tracks, including lost ones

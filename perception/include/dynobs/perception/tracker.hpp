@@ -48,8 +48,8 @@ struct KalmanTrack {
   double t_last_dynamic = -1e300;  ///< last time it was matched to a Dynamic cluster
   int hits = 0;  ///< frames matched to a moving cluster (birth counts); confirm_hits -> reported
   Eigen::Vector3d first_center = Eigen::Vector3d::Zero();  ///< centre at birth (velocity init)
-  double evidence = 0.0;  ///< object-decision mode: the motion evidence score
-  bool dynamic = false;   ///< object-decision mode: the decision (hysteresis on the score)
+  double evidence = 0.0;    ///< object-decision mode: the motion evidence score
+  bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   std::deque<std::pair<double, Obb>> observed;  ///< object-decision mode: recent observed boxes
 };

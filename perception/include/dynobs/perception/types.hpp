@@ -31,7 +31,13 @@ struct Pose {
 };
 
 /// Per-point label of the perception output.
-enum class PointLabel : std::uint8_t { Ground = 0, Static = 1, Dynamic = 2, Uncertain = 3, Noise = 4 };
+enum class PointLabel : std::uint8_t {
+  Ground = 0,
+  Static = 1,
+  Dynamic = 2,
+  Uncertain = 3,
+  Noise = 4
+};
 
 /// Label of a cluster or track.
 enum class ObjectLabel : std::uint8_t { Static = 0, Dynamic = 1, Uncertain = 2 };

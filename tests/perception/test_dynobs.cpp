@@ -1,0 +1,338 @@
+// The dynobs method against the paper's on the cases that separate them (issue 8, section 5):
+// surfaces that slide along themselves, free-space evidence on static structure and on surfaces
+// revealed from behind an occluder, point labels that follow object decisions, global
+// association on a crossing, and ground that is not one plane.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynobs/perception/association.hpp"
+#include "dynobs/perception/free_space.hpp"
+#include "dynobs/perception/ground.hpp"
+#include "dynobs/perception/local_ground.hpp"
+#include "dynobs/perception/pipeline.hpp"
+#include "dynobs/perception/tracker.hpp"
+#include "synthetic_scene.hpp"
+
+namespace dynobs {
+namespace {
+
+/// A walker-sized box or a cuboid face crossing the sensor's view side-on, in front of a wall.
+struct SideOnCase {
+  synth::Scene scene;
+  synth::Box mover;
+  synth::SensorPath path;
+  synth::ScanConfig scan;
+};
+
+SideOnCase side_on(bool cuboid) {
+  SideOnCase c;
+  synth::Box wall;
+  wall.center = Eigen::Vector3d(9.0, 0.0, 1.5);
+  wall.size = Eigen::Vector3d(0.2, 14.0, 3.0);
+  c.scene.boxes.push_back(wall);
+  if (cuboid) {
+    // A cuboid whose long face (1.5 m) faces the sensor and slides along itself at 1.2 m/s.
+    c.mover.center = Eigen::Vector3d(5.0, -1.0, 0.7);
+    c.mover.size = Eigen::Vector3d(0.6, 1.5, 1.4);
+    c.mover.velocity = Eigen::Vector3d(0.0, 1.2, 0.0);
+  } else {
+    // A walker seen exactly side-on: it walks across the line of sight at 1.2 m/s.
+    c.mover = synth::person({5.0, -1.0}, {0.0, 1.2}, 1);
+  }
+  c.mover.label = 1;
+  c.scene.boxes.push_back(c.mover);
+  c.path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
+  c.scan.points_per_frame = 12000;
+  c.scan.range_noise = 0.02;
+  return c;
+}
+
+/// First frame (index) at which a dynamic track lies within 0.6 m of the mover, or -1.
+int first_detection(const SideOnCase& c, Method method, int frames) {
+  PipelineConfig cfg;
+  cfg.method = method;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(c.path, 0.0, frames * c.scan.frame_period + 0.05);
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(c.scene, c.path, c.scan, k), poses);
+    const Eigen::Vector3d truth = c.mover.center_at(r.time);
+    for (const Track& t : r.tracks)
+      if (t.label == ObjectLabel::Dynamic && (t.box.center - truth).head<2>().norm() < 0.6)
+        return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, WalkerSeenSideOnIsDetectedWithinThreeFramesAndThePaperIsNot) {
+  const SideOnCase c = side_on(false);
+  // The first frame has no past to compare with; three frames later (0.3 s) dynobs reports it.
+  const int dyn = first_detection(c, Method::Dynobs, 10);
+  EXPECT_GE(dyn, 1);
+  EXPECT_LE(dyn, 3);
+  // The documented limit of Algorithm 2: the moved points land on the old local plane.
+  const int paper = first_detection(c, Method::Paper, 10);
+  EXPECT_TRUE(paper < 0 || paper > 3) << "paper detected it at frame " << paper;
+}
+
+TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperIsNot) {
+  const SideOnCase c = side_on(true);
+  const int dyn = first_detection(c, Method::Dynobs, 10);
+  EXPECT_GE(dyn, 1);
+  EXPECT_LE(dyn, 3);
+  const int paper = first_detection(c, Method::Paper, 10);
+  EXPECT_TRUE(paper < 0 || paper > 3) << "paper detected it at frame " << paper;
+}
+
+/// Runs the dynobs pipeline over a static scene and counts free-space points on static structure.
+struct FreeCount {
+  long free = 0, tested = 0, dynamic_points = 0, points = 0;
+  int dynamic_tracks = 0;
+};
+
+FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, int frames,
+                     bool rosette) {
+  synth::ScanConfig sc;
+  sc.rosette = rosette;
+  sc.range_noise = 0.02;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
+  FreeCount n;
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
+    for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+      n.free += (r.point_evidence[i] & kFreeMoved) != 0;
+      n.tested += (r.point_evidence[i] & kFreeTested) != 0;
+      n.dynamic_points += r.point_label[i] == PointLabel::Dynamic;
+      ++n.points;
+    }
+    for (const Track& t : r.tracks) n.dynamic_tracks += t.label == ObjectLabel::Dynamic;
+  }
+  return n;
+}
+
+TEST(Dynobs, FreeSpaceIsQuietOnStaticStructureUnderTheRosette) {
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(-3.0, 0.5, 1.6);
+  path.v = Eigen::Vector3d(1.0, 0.0, 0.0);
+  path.yaw_rate = 0.1;
+  const FreeCount n = run_static(synth::room(), path, 40, true);
+  EXPECT_GT(n.tested, 50000) << "the test must have judged static points";
+  EXPECT_EQ(n.free, 0);
+  EXPECT_EQ(n.dynamic_tracks, 0);
+  EXPECT_LT(n.dynamic_points, n.points / 200);
+}
+
+TEST(Dynobs, FreeSpaceDoesNotFireOnSurfacesRevealedFromBehindAnOccluder) {
+  // The sensor slides sideways past a near pillar; the wall behind it is revealed frame by frame.
+  // Those wall points were hidden (rays ended on the pillar in front), never seen as free.
+  synth::Scene scene;
+  synth::Box wall;
+  wall.center = Eigen::Vector3d(8.0, 0.0, 1.5);
+  wall.size = Eigen::Vector3d(0.2, 16.0, 3.0);
+  scene.boxes.push_back(wall);
+  synth::Box pillar;
+  pillar.center = Eigen::Vector3d(2.0, 0.0, 1.5);
+  pillar.size = Eigen::Vector3d(0.5, 0.5, 3.0);
+  scene.boxes.push_back(pillar);
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(0.0, -2.0, 1.5);
+  path.v = Eigen::Vector3d(0.0, 2.0, 0.0);  // 2 m/s sideways: 0.2 m of wall revealed per frame
+  const FreeCount n = run_static(scene, path, 20, true);
+  EXPECT_GT(n.tested, 10000);
+  EXPECT_EQ(n.free, 0);
+}
+
+TEST(Dynobs, PointLabelsFollowTheObjectDecisions) {
+  const SideOnCase c = side_on(false);
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(c.path, 0.0, 1.55);
+  int dynamic_clusters = 0;
+  for (int k = 0; k < 15; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(c.scene, c.path, c.scan, k), poses);
+    for (const Cluster& cl : r.clusters) {
+      ObjectLabel reported = ObjectLabel::Static;
+      for (const Track& t : r.tracks)
+        if (t.id == cl.track_id) reported = t.label;
+      const PointLabel want = reported == ObjectLabel::Dynamic     ? PointLabel::Dynamic
+                              : reported == ObjectLabel::Uncertain ? PointLabel::Uncertain
+                                                                   : PointLabel::Static;
+      dynamic_clusters += reported == ObjectLabel::Dynamic;
+      for (int i : cl.indices) ASSERT_EQ(r.point_label[i], want) << "frame " << k;
+    }
+  }
+  EXPECT_GT(dynamic_clusters, 5);
+}
+
+TEST(Dynobs, HungarianKeepsBothObjectsWhereGreedyLosesOne) {
+  // Tracks at x = 0 and x = 1; boxes at x = 0.6 and x = 1.7. Greedy pairs the closest pair first
+  // (track 1 with the box at 0.6) and leaves track 0 and the box at 1.7 out of the 1 m gate; the
+  // assignment pairs both.
+  Eigen::MatrixXd d(2, 2);
+  d << 0.6, 1.7, 0.4, 0.7;
+  EXPECT_EQ(associate(d, 1.0, AssociationPolicy::Greedy), (std::vector<int>{1, -1}));
+  EXPECT_EQ(associate(d, 1.0, AssociationPolicy::Hungarian), (std::vector<int>{0, 1}));
+}
+
+/// Two walkers in single file, 1 m apart, come out of a 0.5 s occlusion faster than their tracks
+/// predicted (both tracks had just started, v = 0): the front walker's box is now 1.7 m ahead,
+/// the rear one's 0.6 m. Returns the identity switches over the two objects.
+int identity_switches(bool hungarian) {
+  TrackerConfig tc;
+  tc.hungarian = hungarian;
+  DecisionConfig dc;
+  Tracker tracker(tc, Tracker::Model::RigidBody, &dc);
+  auto frame = [&](double t, double rear, double front) {
+    std::vector<TrackMeasurement> m(2);
+    for (int j = 0; j < 2; ++j) {
+      m[j].box.center = Eigen::Vector3d(j == 0 ? rear : front, 0.0, 0.9);
+      m[j].box.size = Eigen::Vector3d(0.5, 0.4, 1.7);
+      m[j].centroid = m[j].box.center;
+      m[j].evidence = Evidence::Moving;
+      m[j].score = 2.0;
+    }
+    tracker.predict(t);
+    return tracker.update(t, m, Eigen::Vector3d(0, -5, 1.5));
+  };
+  const std::vector<int> before = frame(0.0, 0.0, 1.0);
+  const std::vector<int> after = frame(0.5, 0.6, 1.7);
+  return (after[0] != before[0]) + (after[1] != before[1]);
+}
+
+TEST(Dynobs, HungarianBeatsGreedyOnACrossing) {
+  EXPECT_EQ(identity_switches(true), 0);
+  EXPECT_GT(identity_switches(false), 0);
+}
+
+/// Fraction of the true ground points labelled ground, and the obstacle points more than 0.15 m
+/// above the true ground that were labelled ground (the bottom strip within the inlier threshold
+/// of any ground model is not counted).
+struct GroundScore {
+  double ground_recall = 0;
+  long raised_as_ground = 0, raised = 0;
+};
+
+GroundScore score_ground(const synth::Scene& scene, const synth::SensorPath& path, bool local) {
+  synth::ScanConfig sc;
+  const Trajectory poses = synth::trajectory(path, 0.0, 0.25);
+  const Scan s = synth::cast_frame(scene, path, sc, 0);
+  std::vector<Eigen::Vector3f> world;
+  std::vector<std::int32_t> labels;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Pose p = poses.at(s.stamp + s.time[i]);
+    world.push_back((p.q * s.points[i].cast<double>() + p.p).cast<float>());
+    labels.push_back(s.label[i]);
+  }
+  std::vector<std::uint8_t> g;
+  if (local) {
+    LocalGround(GroundConfig{}).segment(world, g);
+  } else {
+    GroundSegmenter(GroundConfig{}).segment(world, g);
+  }
+  GroundScore out;
+  long gt = 0, hit = 0;
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    if (labels[i] == kGtGround) {
+      ++gt;
+      hit += g[i];
+    } else if (world[i].z() - scene.ground_at(world[i].x()) > 0.15) {
+      ++out.raised;
+      out.raised_as_ground += g[i];
+    }
+  }
+  out.ground_recall = static_cast<double>(hit) / gt;
+  return out;
+}
+
+TEST(Dynobs, LocalGroundFollowsABreakOfSlopeThatOnePlaneCannot) {
+  // Flat ground up to x = 3 m, then 15 degrees down-hill; a crate stands on the slope; the
+  // sensor is pitched down about 29 degrees.
+  synth::Scene scene;
+  scene.ground_break_x = 3.0;
+  scene.ground_slope_x = -std::tan(15.0 * M_PI / 180.0);
+  synth::Box crate;
+  crate.center = Eigen::Vector3d(6.0, 0.0, scene.ground_at(6.5) + 0.5);
+  crate.size = Eigen::Vector3d(1.0, 1.0, 1.0);
+  scene.boxes.push_back(crate);
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
+  path.pitch = 0.5;
+  const GroundScore local = score_ground(scene, path, true);
+  const GroundScore plane = score_ground(scene, path, false);
+  std::printf("ground recall: local %.3f, one plane %.3f\n", local.ground_recall,
+              plane.ground_recall);
+  EXPECT_GT(local.ground_recall, 0.75);
+  ASSERT_GT(local.raised, 150);
+  EXPECT_EQ(local.raised_as_ground, 0);
+  // The paper's single plane on the same frame keeps only one of the two parts.
+  EXPECT_LT(plane.ground_recall, local.ground_recall - 0.1);
+}
+
+TEST(Dynobs, LocalGroundClimbsAStepButNotABoxTop) {
+  synth::Scene scene;
+  synth::Box step;  // a 15 cm kerb: the ground continues on top of it
+  step.center = Eigen::Vector3d(6.0, 0.0, 0.075);
+  step.size = Eigen::Vector3d(6.0, 12.0, 0.15);
+  scene.boxes.push_back(step);
+  synth::Box crate;  // a 60 cm crate on the low side
+  crate.center = Eigen::Vector3d(2.0, 1.5, 0.3);
+  crate.size = Eigen::Vector3d(0.8, 0.8, 0.6);
+  scene.boxes.push_back(crate);
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(-1.0, 0.0, 1.8);
+  path.pitch = 0.3;
+  synth::ScanConfig sc;
+  const Trajectory poses = synth::trajectory(path, 0.0, 0.25);
+  const Scan s = synth::cast_frame(scene, path, sc, 0);
+  std::vector<Eigen::Vector3f> world;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Pose p = poses.at(s.stamp + s.time[i]);
+    world.push_back((p.q * s.points[i].cast<double>() + p.p).cast<float>());
+  }
+  LocalGround lg(GroundConfig{});
+  std::vector<std::uint8_t> g;
+  lg.segment(world, g);
+  long kerb_top = 0, kerb_top_ground = 0, crate_top = 0, crate_top_ground = 0;
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const Eigen::Vector3f& p = world[i];
+    if (p.x() > 3.2 && std::abs(p.z() - 0.15f) < 0.01f) {
+      ++kerb_top;
+      kerb_top_ground += g[i];
+    }
+    if (std::abs(p.x() - 2.0f) < 0.35f && std::abs(p.y() - 1.5f) < 0.35f && p.z() > 0.55f) {
+      ++crate_top;
+      crate_top_ground += g[i];
+    }
+  }
+  ASSERT_GT(kerb_top, 200);
+  ASSERT_GT(crate_top, 20);
+  EXPECT_GT(kerb_top_ground, 0.85 * kerb_top);
+  EXPECT_EQ(crate_top_ground, 0);
+  double z = 0;
+  ASSERT_TRUE(lg.height_at(6.0, 0.0, z));
+  EXPECT_NEAR(z, 0.15, 0.05);
+}
+
+TEST(Dynobs, TiltedStaticSensorOverSlopedGroundReportsNothing) {
+  // The real-data case: a static AVIA-pattern sensor pitched down over a slope, nothing moving.
+  synth::Scene scene;
+  scene.ground_break_x = 2.0;
+  scene.ground_slope_x = -std::tan(10.0 * M_PI / 180.0);
+  synth::Box rock;
+  rock.center = Eigen::Vector3d(6.0, -1.0, scene.ground_at(6.0) + 0.4);
+  rock.size = Eigen::Vector3d(1.2, 0.9, 0.8);
+  scene.boxes.push_back(rock);
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(0.0, 0.0, 2.0);
+  path.pitch = 0.4;
+  const FreeCount n = run_static(scene, path, 30, true);
+  EXPECT_EQ(n.dynamic_tracks, 0);
+  EXPECT_LT(n.dynamic_points, n.points / 50);  // < 2 % of the points
+}
+
+}  // namespace
+}  // namespace dynobs
