@@ -210,10 +210,10 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
     const std::string pcd = read_text(bad / "frames/000004.pcd");
     std::ofstream(bad / "frames/000004.pcd", std::ios::binary) << pcd.substr(0, pcd.size() / 2);
   }
-  auto r = sh("perceive " + bad.string() + " --quiet --out " + (bad / "t.csv").string());
+  auto r = sh("perceive " + bad.string() + " --quiet --out " + tmp("bad_t.csv").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("000004.pcd"), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::exists(bad / "t.csv"));  // nothing half-written
+  EXPECT_FALSE(fs::exists(tmp("bad_t.csv")));  // nothing half-written
   // Poses that stop before the frames do.
   const fs::path short_poses = tmp("short_poses");
   fs::copy(recording(), short_poses, fs::copy_options::recursive);
@@ -224,7 +224,7 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
     in.close();
     std::ofstream(short_poses / "poses.txt") << text;
   }
-  r = sh("perceive " + short_poses.string() + " --quiet --out " + (short_poses / "t.csv").string());
+  r = sh("perceive " + short_poses.string() + " --quiet --out " + tmp("short_t.csv").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("pose"), std::string::npos) << r.out;
   // Missing directory, and a header of the wrong layout.
@@ -234,7 +234,7 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
   const fs::path hdr = tmp("bad_header");
   fs::copy(recording(), hdr, fs::copy_options::recursive);
   std::ofstream(hdr / "frames.csv") << "index,when\n0,0.0\n";
-  r = sh("perceive " + hdr.string() + " --quiet --out " + (hdr / "t.csv").string());
+  r = sh("perceive " + hdr.string() + " --quiet --out " + tmp("hdr_t.csv").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("frames.csv"), std::string::npos) << r.out;
 }

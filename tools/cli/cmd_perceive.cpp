@@ -12,7 +12,8 @@ Action setup(CLI::App& app) {
   describe(app,
            "usage: dynobs perceive DIR --out tracks.csv [--params P.yaml] [--param key=value]... "
            "[--method M]\n"
-           "                       [--labels LABELDIR] [--dump-stages STAGEDIR] [--list-params] "
+           "                       [--labels LABELDIR] [--dump-stages STAGEDIR] [--force] "
+           "[--list-params] "
            "[--quiet]",
            "Runs the perception pipeline on a recording directory (dynobs sim's layout, or one "
            "converted from a\n"
@@ -46,6 +47,8 @@ Action setup(CLI::App& app) {
   app.add_option("--method", f->method, "paper | baseline-nn | baseline-centroid-kf")
       ->type_name("M");
   app.add_flag("--list-params", f->list, "print every parameter with its value and exit");
+  app.add_flag("--force", f->perceive.force,
+               "replace the contents of a non-empty --labels or --dump-stages DIR");
   app.add_flag("--quiet", f->quiet, "no progress line");
   return [f] {
     const PipelineConfig cfg =
@@ -57,6 +60,7 @@ Action setup(CLI::App& app) {
     if (f->perceive.recording.empty()) throw UsageError("missing DIR (a recording directory)");
     if (f->perceive.tracks_csv.empty()) throw UsageError("--out tracks.csv is required");
     f->perceive.config = cfg;
+    f->perceive.params_file = f->params_file;
     f->perceive.progress = !f->quiet;
     app::perceive_recording(f->perceive);
     return 0;

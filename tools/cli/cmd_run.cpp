@@ -13,7 +13,7 @@ namespace {
 Action setup(CLI::App& app) {
   describe(app,
            "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out "
-           "DIR] [--video F.mp4]\n"
+           "DIR [--force]] [--video F.mp4]\n"
            "                  [--seed N] [--duration S] [--set key=value]... [--param "
            "key=value]... [--json F]",
            "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
@@ -23,7 +23,6 @@ Action setup(CLI::App& app) {
     app::RunOptions run;
     app::VideoOptions video;
     std::vector<std::string> params;
-    std::string json;
     bool quiet = false;
   };
   auto f = std::make_shared<Flags>();
@@ -45,7 +44,8 @@ Action setup(CLI::App& app) {
                  ->type_name("key=value"));
   app.add_flag("--count-uncertain", f->run.count_uncertain,
                "score uncertain tracks as hypotheses too");
-  app.add_option("--json", f->json, "write the run's metrics as JSON")->type_name("F");
+  app.add_option("--json", f->run.json, "write the run's metrics as JSON")->type_name("F");
+  app.add_flag("--force", f->run.force, "replace the contents of a non-empty --out DIR");
   app.add_option("--threads", f->run.threads, "ray-casting threads")
       ->type_name("N")
       ->check(unnamed(CLI::Range(0, 256)));
@@ -58,7 +58,6 @@ Action setup(CLI::App& app) {
     const auto r = f->video.path.empty() ? app::run_scenario(scenario, f->run)
                                          : app::run_with_video(scenario, f->run, f->video);
     std::cout << app::run_summary(r);
-    if (!f->json.empty()) app::write_run_json(f->json, r);
     return 0;
   };
 }

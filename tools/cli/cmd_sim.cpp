@@ -10,7 +10,8 @@ namespace {
 
 Action setup(CLI::App& app) {
   describe(app,
-           "usage: dynobs sim SCENARIO --out DIR [--seed N] [--duration S] [--set key=value]... "
+           "usage: dynobs sim SCENARIO --out DIR [--force] [--seed N] [--duration S] [--set "
+           "key=value]... "
            "[--threads N] [--quiet]",
            "Simulates SCENARIO (a YAML file, or a name from scenarios/) and writes a recording "
            "directory:\n"
@@ -26,9 +27,10 @@ Action setup(CLI::App& app) {
   };
   auto f = std::make_shared<Flags>();
   add_scenario_flags(app, f->scenario);
-  app.add_option("--out", f->record.out_dir, "recording directory (created)")
+  app.add_option("--out", f->record.out_dir, "recording directory (created; new or empty)")
       ->type_name("DIR")
       ->required();
+  app.add_flag("--force", f->record.force, "replace the contents of a non-empty --out DIR");
   app.add_option("--threads", f->record.threads,
                  "ray-casting threads (output is identical for any N)")
       ->type_name("N")

@@ -61,6 +61,7 @@ Action setup(const std::string& name, CLI::App& app) {
     if (!f->methods.empty()) o.methods = text::split_list(f->methods);
     o.scenarios = text::split_list(f->scenarios);
     o.progress = !f->quiet;
+    o.out = f->out;
     if (o.methods.empty() || o.scenarios.empty())
       throw UsageError("empty --methods or --scenarios");
     const auto res = app::run_experiment(o);

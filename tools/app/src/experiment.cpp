@@ -95,6 +95,17 @@ MeanStd mean_std(const std::vector<double>& v) {
   return s;
 }
 
+OutputPlan experiment_outputs(const ExperimentOptions& o,
+                              const std::vector<io::Scenario>& scenarios) {
+  OutputPlan plan;
+  for (const auto& s : scenarios) plan.merge(scenario_inputs(s));
+  if (o.out.empty()) return plan;
+  plan.destination("--out", o.out);
+  for (const char* ext : {".md", ".json", ".csv"}) plan.file("--out", o.out + "/" + o.name + ext);
+  if (o.name == "table3") plan.file("--out", o.out + "/table3_speed.png");
+  return plan;
+}
+
 ExperimentResult run_experiment(const ExperimentOptions& o) {
   ExperimentResult result;
   result.options = o;
@@ -105,8 +116,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   std::vector<Job> jobs;
   std::vector<io::Scenario> scenarios;
   for (const auto& name : o.scenarios) {
-    io::Scenario s =
-        load_scenario_with(name, "", o.duration > 0 ? std::to_string(o.duration) : "", o.sets);
+    io::Scenario s = load_scenario_with(name, "", o.duration, o.sets);
     for (const auto& m : o.methods) {
       result.cells.push_back(ExperimentCell{s.name(), m, {}});
       result.cells.back().runs.resize(static_cast<std::size_t>(o.seeds));
@@ -115,6 +125,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     }
     scenarios.push_back(std::move(s));
   }
+  experiment_outputs(o, scenarios).prepare(false);
   const std::size_t per_scenario = o.methods.size();
   Progress progress(o.name, static_cast<double>(jobs.size()), o.progress);
   std::mutex mutex;
@@ -157,7 +168,8 @@ std::string experiment_markdown(const ExperimentResult& res) {
     md << "## " << cell.scenario << "\n\n";
     if (!t3) {
       md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | "
-            "MOTP (m) | Dynamic-point IoU (%) | Points labelled dynamic (%) | Detection latency (s) "
+            "MOTP (m) | Dynamic-point IoU (%) | Points labelled dynamic (%) | Detection latency "
+            "(s) "
             "| Dynamic track reports |\n"
             "|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))

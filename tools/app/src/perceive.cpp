@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "dynobs/app/outputs.hpp"
 #include "dynobs/app/progress.hpp"
 #include "dynobs/io/params_file.hpp"
 #include "dynobs/io/pcd.hpp"
@@ -55,6 +56,14 @@ void write_stage_clouds(const std::string& dir, const FrameResult& r) {
 
 PerceiveResult perceive_recording(const PerceiveOptions& o) {
   const std::string& dir = o.recording;
+  if (o.tracks_csv.empty()) throw std::invalid_argument("perceive: no tracks.csv to write");
+  OutputPlan()
+      .input("DIR", dir)
+      .input("--params", o.params_file)
+      .file("--out", o.tracks_csv)
+      .directory("--labels", o.labels_dir)
+      .directory("--dump-stages", o.stages_dir)
+      .check();
   const io::RecordingReader rec(dir);
   if (rec.size() == 0) throw std::runtime_error(dir + ": the recording has no frames");
   Trajectory trajectory;
@@ -65,8 +74,10 @@ PerceiveResult perceive_recording(const PerceiveOptions& o) {
       throw std::runtime_error(dir + "/poses.txt: " + e.what());
     }
   }
-  for (const std::string& d : {o.labels_dir, o.stages_dir})
-    if (!d.empty()) fs::create_directories(d);
+  OutputPlan()
+      .directory("--labels", o.labels_dir)
+      .directory("--dump-stages", o.stages_dir)
+      .prepare(o.force);
   const auto dropped = rec.dropped_frames();
   if (!dropped.empty())
     std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir

@@ -1,15 +1,19 @@
 #include "dynobs/app/record.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
+#include "dynobs/app/scenario_args.hpp"
 #include "dynobs/io/recording.hpp"
 #include "dynobs/sim/simulation.hpp"
 
 namespace dynobs::app {
 
 RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& options) {
+  if (options.out_dir.empty()) throw std::invalid_argument("sim: no recording directory to write");
+  scenario_inputs(scenario).directory("--out", options.out_dir).prepare(options.force);
   sim::Simulation simulation(scenario.sim, options.threads);
   io::RecordingWriter writer(options.out_dir);
   std::vector<io::GtRow> gt;

@@ -9,6 +9,7 @@
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
+#include "dynobs/app/scenario_args.hpp"
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
@@ -31,7 +32,14 @@ PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& o
   return cfg;
 }
 
+OutputPlan run_outputs(const io::Scenario& scenario, const RunOptions& options) {
+  OutputPlan plan = scenario_inputs(scenario);
+  plan.directory("--out", options.out_dir).file("--json", options.json).merge(options.also);
+  return plan;
+}
+
 RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
+  run_outputs(scenario, options).prepare(options.force);
   RunResult result;
   result.scenario = scenario.name();
   result.seed = scenario.sim.seed;
@@ -124,6 +132,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
     eval::write_json(options.out_dir + "/timings.json", timings_json(result));
   }
+  if (!options.json.empty()) write_run_json(options.json, result);
   char summary[160];
   std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
                 100.0 * result.report.mot.mota, result.frames,

@@ -1,5 +1,6 @@
 #include "dynobs/app/scan_pattern.hpp"
 
+#include "dynobs/app/outputs.hpp"
 #include "dynobs/io/scan_pattern_csv.hpp"
 #include "dynobs/io/scenario.hpp"
 
@@ -13,6 +14,7 @@ ScanPatternResult write_scan_pattern(const ScanPatternOptions& o) {
   io::Scenario sensor;
   io::set_sensor_value(sensor, "preset", o.preset);
   for (const auto& [k, v] : o.settings) io::set_sensor_value(sensor, k, v);
+  OutputPlan().input("sensor.pattern_csv", sensor.pattern_csv).file("--out", o.out).check();
   const sim::LidarConfig& cfg = sensor.sim.lidar;
   const sim::ScanPattern pattern = sensor.pattern_csv.empty()
                                        ? sim::ScanPattern::rosette(cfg)

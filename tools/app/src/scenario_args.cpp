@@ -21,6 +21,14 @@ std::string find_scenario(const std::string& arg) {
                         (searched.empty() ? std::string("any scenario directory") : searched));
 }
 
+OutputPlan scenario_inputs(const io::Scenario& scenario) {
+  OutputPlan plan;
+  plan.input("SCENARIO", scenario.file)
+      .input("scene", scenario.sim.scene)
+      .input("sensor.pattern_csv", scenario.pattern_csv);
+  return plan;
+}
+
 io::Scenario load_scenario_with(const std::string& path, const std::string& seed,
                                 const std::string& duration, const std::vector<std::string>& sets) {
   io::Scenario s = io::load_scenario(find_scenario(path));

@@ -1,11 +1,18 @@
 #include "dynobs/app/score.hpp"
 
+#include "dynobs/app/outputs.hpp"
 #include "dynobs/io/gt.hpp"
 #include "dynobs/io/tracks_csv.hpp"
 
 namespace dynobs::app {
 
 eval::EvalReport score_files(const ScoreOptions& o) {
+  OutputPlan()
+      .input("--gt", o.gt_csv)
+      .input("--tracks", o.tracks_csv)
+      .file("--json", o.json)
+      .file("--series", o.series)
+      .check();
   eval::MotOptions mot;
   mot.max_dist = o.max_dist;
   mot.min_visible_points = o.min_visible_points;

@@ -80,6 +80,8 @@ class VideoHook {
 }  // namespace
 
 RunResult run_with_video(const io::Scenario& scenario, RunOptions run, const VideoOptions& video) {
+  run.also.file("--video", video.path).file("--still", video.still);
+  run_outputs(scenario, run).check();  // before the encoder opens its temporary file
   VideoHook hook(scenario, video);
   auto chained = run.on_step;
   run.on_step = [&](const StepEvent& e) {

@@ -16,8 +16,9 @@ struct ExperimentOptions {
   std::vector<std::string> methods = {"paper", "baseline-nn", "baseline-centroid-kf", "dynobs"};
   int seeds = 5;
   int first_seed = 1;
-  int jobs = 0;                   ///< parallel runs (0: one per core)
-  double duration = 0;            ///< > 0 overrides the scenarios' durations (s)
+  int jobs = 0;          ///< parallel runs (0: one per core)
+  std::string duration;  ///< overrides the scenarios' durations (s, as --set duration=)
+  std::string out;       ///< where the tables go ("": nowhere yet), checked before the runs start
   std::vector<std::string> sets;  ///< extra scenario overrides (key=value)
   bool progress = true;
 };
@@ -40,7 +41,13 @@ struct ExperimentResult {
   std::vector<ExperimentCell> cells;  ///< scenario-major, then method in options order
 };
 
-/// Runs every (scenario, method, seed) job, `jobs` at a time, with one progress line.
+/// The paths a table reads and writes: every scenario's files, then `out` (a destination: its
+/// NAME.md, .json, .csv and, for table3, the speed figure are replaced, nothing else touched).
+OutputPlan experiment_outputs(const ExperimentOptions& options,
+                              const std::vector<io::Scenario>& scenarios);
+
+/// Runs every (scenario, method, seed) job, `jobs` at a time, with one progress line; the
+/// outputs are checked (and `out` created) before the first run.
 ExperimentResult run_experiment(const ExperimentOptions& options);
 
 /// The readable table (Markdown) with the paper's published rows.

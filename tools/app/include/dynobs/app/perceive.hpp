@@ -22,10 +22,12 @@ std::vector<std::pair<std::string, std::string>> perception_params(const Pipelin
 
 /// What to perceive and what to write.
 struct PerceiveOptions {
-  std::string recording;   ///< the recording directory
-  std::string tracks_csv;  ///< tracks.csv to write
-  std::string labels_dir;  ///< per-point labels per frame, DIR/NNNNNN.pcd ("": none)
-  std::string stages_dir;  ///< each stage's cloud per frame ("": none)
+  std::string recording;    ///< the recording directory
+  std::string tracks_csv;   ///< tracks.csv to write
+  std::string labels_dir;   ///< per-point labels per frame, DIR/NNNNNN.pcd ("": none)
+  std::string stages_dir;   ///< each stage's cloud per frame ("": none)
+  std::string params_file;  ///< the --params file the config came from (an input, never written)
+  bool force = false;       ///< empty non-empty labels_dir / stages_dir first (else refused)
   PipelineConfig config;
   bool progress = true;  ///< progress line (and notes) on stderr
 };
@@ -37,7 +39,8 @@ struct PerceiveResult {
 };
 
 /// Runs the pipeline over every frame of the recording and writes the tracks (and labels, stages).
-/// Dropped frames are bridged (and noted on stderr); errors name the frame file.
+/// The outputs are checked against the inputs first (OutputPlan). Dropped frames are bridged
+/// (and noted on stderr); errors name the frame file.
 PerceiveResult perceive_recording(const PerceiveOptions& options);
 
 /// Writes DIR/NNNNNN_{filtered,ground,clusters,dynamic}.pcd: the cloud after each stage.

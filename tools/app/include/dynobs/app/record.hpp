@@ -10,7 +10,8 @@ namespace dynobs::app {
 
 /// Where and how to record.
 struct RecordOptions {
-  std::string out_dir;   ///< the recording directory (created)
+  std::string out_dir;   ///< the recording directory (created; new or empty unless `force`)
+  bool force = false;    ///< empty a non-empty out_dir first
   int threads = 0;       ///< ray-casting threads (0: the sensor's; the output is the same)
   bool progress = true;  ///< progress line on stderr
 };
@@ -21,7 +22,8 @@ struct RecordResult {
   long points = 0;
 };
 
-/// Simulates `scenario` and writes its recording directory (every file atomically).
+/// Simulates `scenario` and writes its recording directory (every file atomically); the
+/// directory is checked against the scenario's files first (OutputPlan).
 RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& options);
 
 }  // namespace dynobs::app

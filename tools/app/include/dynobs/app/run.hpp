@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dynobs/app/frame_outputs.hpp"
+#include "dynobs/app/outputs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/eval/json.hpp"
 #include "dynobs/eval/point_metrics.hpp"
@@ -34,6 +35,9 @@ struct RunOptions {
   std::vector<std::pair<std::string, std::string>>
       params;            ///< perception overrides (after the scenario's)
   std::string out_dir;   ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
+  bool force = false;    ///< empty a non-empty out_dir first (else it is refused)
+  std::string json;      ///< write run_json() here at the end ("": none)
+  OutputPlan also;       ///< paths the caller writes too (e.g. a video), checked with the run's
   int threads = 0;       ///< ray-casting threads (0: the sensor config's)
   bool progress = true;  ///< progress line on stderr
   bool count_uncertain = false;                   ///< score uncertain tracks as hypotheses too
@@ -58,7 +62,10 @@ struct RunResult {
 /// The perception configuration of a run: the scenario's, then the options' overrides.
 PipelineConfig pipeline_config(const io::Scenario& scenario, const RunOptions& options);
 
-/// Runs `scenario` end to end.
+/// The paths a run reads and writes: the scenario's files, out_dir, json and `also`.
+OutputPlan run_outputs(const io::Scenario& scenario, const RunOptions& options);
+
+/// Runs `scenario` end to end; run_outputs() is prepared (checked) before anything starts.
 RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options);
 
 /// The run as JSON: scenario, method, seed, every metric of the report (deterministic).

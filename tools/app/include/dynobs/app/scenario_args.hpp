@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/app/outputs.hpp"
 #include "dynobs/io/scenario.hpp"
 
 namespace dynobs::app {
@@ -15,5 +16,8 @@ io::Scenario load_scenario_with(const std::string& path, const std::string& seed
 /// Resolves a scenario argument: an existing path as given, else NAME or NAME.yaml in the first of
 /// scenario_dirs() that has it (as its canonical path, links resolved).
 std::string find_scenario(const std::string& arg);
+
+/// The files `scenario` reads (its YAML file, its scene, its scan-pattern CSV) as plan inputs.
+OutputPlan scenario_inputs(const io::Scenario& scenario);
 
 }  // namespace dynobs::app

@@ -19,7 +19,7 @@ struct ScoreOptions {
   std::string series;                ///< per-match speed series CSV to write ("": none)
 };
 
-/// Reads both files, scores them and writes the requested outputs.
+/// Reads both files, scores them and writes the requested outputs (checked first: OutputPlan).
 eval::EvalReport score_files(const ScoreOptions& options);
 
 /// The readable table of a report.
