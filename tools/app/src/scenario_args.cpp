@@ -32,8 +32,20 @@ OutputPlan scenario_inputs(const io::Scenario& scenario) {
 io::Scenario load_scenario_with(const std::string& path, const std::string& seed,
                                 const std::string& duration, const std::vector<std::string>& sets) {
   io::Scenario s = io::load_scenario(find_scenario(path));
-  if (!seed.empty()) io::set_scenario_value(s, "seed", seed);
-  if (!duration.empty()) io::set_scenario_value(s, "duration", duration);
+  // --seed N and --duration S are --set seed=N and --set duration=S, named as the user wrote them.
+  const auto flag = [&s](const std::string& key, const std::string& value) {
+    if (value.empty()) return;
+    try {
+      io::set_scenario_value(s, key, value);
+    } catch (const io::ConfigError& e) {
+      std::string msg = e.what();
+      const std::string as_set = "--set " + key + "=" + value;
+      if (msg.rfind(as_set, 0) == 0) msg.replace(0, as_set.size(), "--" + key + " " + value);
+      throw io::ConfigError(msg);
+    }
+  };
+  flag("seed", seed);
+  flag("duration", duration);
   for (const auto& kv : sets) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)

@@ -14,8 +14,10 @@
 #include "dynobs/io/pcd.hpp"
 #include "dynobs/io/tum.hpp"
 #include "dynobs/util/atomic_file.hpp"
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 #include "rows_util.hpp"
+#include "yaml_reader.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,12 +33,8 @@ std::string frame_path(const std::string& dir, int frame) {
 }
 
 Meta read_meta(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  // Strictly (a duplicate key, an alias, a second document are errors naming the line).
+  const YAML::Node root = parse_yaml(util::read_file(path), path);
   Meta meta;
   if (root.IsNull()) return meta;
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a YAML map of key: value");

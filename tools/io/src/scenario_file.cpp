@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "dynobs/io/scenario.hpp"
@@ -12,6 +14,7 @@ namespace dynobs::io {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr long kMaxSeed = 9'000'000'000'000'000L;  // the scenario key's range, [0, 9e15]
 
 /// Reads `key` of `m` through the scenario key `table_key` (its type and range), if present.
 void read_key(const YamlMap& m, const std::string& key, const params::ParamTable& keys,
@@ -99,8 +102,7 @@ sim::MotionSpec read_motion(const YamlMap& m) {
 
 sim::ActorSpec read_actor(const YamlMap& m, int index) {
   sim::ActorSpec a;
-  a.id = static_cast<int>(m.integer("id", index + 1));
-  if (a.id < 1) m.fail("id", "expected an integer >= 1");
+  a.id = static_cast<int>(m.integer("id", index + 1, 1, std::numeric_limits<std::int32_t>::max()));
   a.kind = m.string("type", "pedestrian");
   if (a.kind != "pedestrian" && a.kind != "cuboid")
     m.fail("type", "expected pedestrian or cuboid, got '" + a.kind + "'");
@@ -166,11 +168,11 @@ void read_sensor(const YamlMap& m, Scenario& s) {
   }
   if (m.has("set")) {
     const YamlMap set = m.map("set");
-    for (const auto& [k, v] : flatten(set)) {
+    for (const FlatValue& v : flatten(set)) {
       try {
-        set_sensor_value(s, k, v);
+        set_sensor_value(s, v.key, v.value);
       } catch (const std::exception& e) {
-        set.fail(k, e.what());
+        throw ConfigError(v.where + ": " + e.what());
       }
     }
   }
@@ -181,18 +183,13 @@ void read_sensor(const YamlMap& m, Scenario& s) {
 RegressionSpec read_regression(const YamlMap& m) {
   RegressionSpec r;
   if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
-  if (m.has("seed")) {
-    const long seed = m.integer("seed", 0);
-    if (seed < 0) m.fail("seed", "expected an integer >= 0");
-    r.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (m.has("seed")) r.seed = static_cast<std::uint64_t>(m.integer("seed", 0, 0, kMaxSeed));
   auto number = [&](const char* key, std::optional<double>& out) {
     if (m.has(key)) out = m.number(key);
   };
   auto count = [&](const char* key, std::optional<long>& out) {
     if (!m.has(key)) return;
-    out = m.integer(key, 0);
-    if (*out < 0) m.fail(key, "expected an integer >= 0");
+    out = m.integer(key, 0, 0, std::numeric_limits<long>::max());
   };
   number("mota_min", r.mota_min);
   number("miss_rate_max", r.miss_rate_max);
@@ -238,13 +235,13 @@ Scenario load_scenario(const std::string& path) {
   }
   if (m.has("perception")) {
     const YamlMap p = m.map("perception");
-    for (const auto& [k, v] : flatten(p)) {
+    for (const FlatValue& v : flatten(p)) {
       try {
-        set_param(s.perception, k, v);
+        set_param(s.perception, v.key, v.value);
       } catch (const std::exception& e) {
-        p.fail(k, e.what());
+        throw ConfigError(v.where + ": " + e.what());
       }
-      s.perception_keys.insert(k);
+      s.perception_keys.insert(v.key);
     }
   }
   if (m.has("scoring")) {

@@ -1,24 +1,125 @@
 #include "yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <sstream>
 
+#include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
-YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root.IsDefined() || root.IsNull()) throw ConfigError(path + ": file is empty");
-    return root;
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
-                      ": YAML syntax error: " + e.msg);
+namespace {
+
+/// "FILE:LINE: " of a mark.
+std::string at(const std::string& source, const YAML::Mark& mark) {
+  return source + ":" + (mark.is_null() ? std::string("?") : std::to_string(mark.line + 1)) + ": ";
+}
+
+/// Walks the parser's events and refuses what yaml-cpp would take silently: a key repeated in
+/// one mapping (its node lookup keeps the first), anchors and aliases (shared nodes: a few lines
+/// that expand exponentially when read), and keys that are not plain text.
+class StrictEvents : public YAML::EventHandler {
+ public:
+  explicit StrictEvents(std::string source) : source_(std::move(source)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark, anchor, nullptr);
   }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { refuse_alias(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(mark, anchor, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    stack_.push_back(Container{false, {}, true, 0, node(mark, anchor, nullptr)});
+  }
+  void OnSequenceEnd() override { stack_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    stack_.push_back(Container{true, {}, true, 0, node(mark, anchor, nullptr)});
+  }
+  void OnMapEnd() override { stack_.pop_back(); }
+  void OnAnchor(const YAML::Mark& mark, const std::string&) override { refuse_alias(mark); }
+
+ private:
+  struct Container {
+    bool map;
+    std::map<std::string, int> keys;  ///< maps: key -> line
+    bool expect_key;                  ///< maps: the next node is a key
+    int items;                        ///< sequences: items so far
+    std::string path;                 ///< where this container is, e.g. "actors[1].motion"
+  };
+
+  [[noreturn]] void refuse_alias(const YAML::Mark& mark) const {
+    throw ConfigError(at(source_, mark) +
+                      "YAML anchors and aliases (&name, *name, <<: *name) are not supported: "
+                      "write the values out");
+  }
+
+  /// One node (a scalar if `value` is set) in the innermost container; returns its path.
+  std::string node(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
+    if (anchor != YAML::NullAnchor) refuse_alias(mark);
+    if (stack_.empty()) return "";
+    Container& c = stack_.back();
+    if (!c.map) return c.path + "[" + std::to_string(c.items++) + "]";
+    const bool is_key = c.expect_key;
+    c.expect_key = !c.expect_key;
+    if (!is_key) return key_path_;
+    if (!value)
+      throw ConfigError(at(source_, mark) + (c.path.empty() ? "top level" : c.path) +
+                        ": expected a plain key (text), not a list, a mapping or nothing");
+    key_path_ = c.path.empty() ? *value : c.path + "." + *value;
+    const int line = mark.is_null() ? 0 : mark.line + 1;
+    const auto [it, fresh] = c.keys.emplace(*value, line);
+    if (!fresh)
+      throw ConfigError(at(source_, mark) + key_path_ + ": duplicate key (first on line " +
+                        std::to_string(it->second) + ")");
+    return key_path_;
+  }
+
+  std::string source_;
+  std::vector<Container> stack_;
+  std::string key_path_;  ///< the path of the last key read
+};
+
+}  // namespace
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxYamlBytes)
+    throw ConfigError(source + ": file of " + std::to_string(text.size()) +
+                      " bytes is larger than the limit for a configuration file (" +
+                      std::to_string(kMaxYamlBytes) + " bytes)");
+  try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      StrictEvents events(source);
+      if (parser.HandleNextDocument(events) && parser.HandleNextDocument(events))
+        throw ConfigError(source + ": more than one YAML document (a second '---')");
+    }
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(at(source, e.mark) + "YAML syntax error: " + e.msg);
+  }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::string text;
+  try {
+    text = util::read_file(path);
+  } catch (const std::exception&) {
+    throw ConfigError(path + ": cannot open file");
+  }
+  YAML::Node root = parse_yaml(text, path);
+  if (!root.IsDefined() || root.IsNull()) throw ConfigError(path + ": file is empty");
+  return root;
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
@@ -83,11 +184,14 @@ double YamlMap::number_in(const std::string& key, double fallback, double lo, do
   return v;
 }
 
-long YamlMap::integer(const std::string& key, long fallback) const {
+long YamlMap::integer(const std::string& key, long fallback, long lo, long hi) const {
   if (!has(key)) return fallback;
   const double v = number(key);
-  if (std::floor(v) != v || std::fabs(v) > 9e15) fail(key, "expected an integer");
-  return static_cast<long>(v);
+  const auto whole = text::to_whole<long>(v);
+  if (!whole || *whole < lo || *whole > hi)
+    fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                  "], got '" + scalar(key) + "'");
+  return *whole;
 }
 
 bool YamlMap::boolean(const std::string& key, bool fallback) const {
@@ -185,14 +289,18 @@ void YamlMap::finish() const {
 }
 
 namespace {
-void flatten_into(const YamlMap& m, const std::string& prefix,
-                  std::vector<std::pair<std::string, std::string>>& out) {
+void flatten_into(const YamlMap& m, const std::string& prefix, std::vector<FlatValue>& out,
+                  std::map<std::string, std::string>& seen) {
   for (const auto& key : m.keys()) {
     YAML::Node n = m.node(key);
+    const std::string name = m.path().empty() ? key : m.path() + "." + key;
     if (n.IsMap()) {
-      flatten_into(m.map(key), prefix + key + ".", out);
+      flatten_into(m.map(key), prefix + key + ".", out, seen);
     } else if (n.IsScalar()) {
-      out.emplace_back(prefix + key, n.Scalar());
+      const std::string where = m.where(n) + name;
+      const auto [it, fresh] = seen.emplace(prefix + key, where);
+      if (!fresh) throw ConfigError(where + ": duplicate key (also set at " + it->second + ")");
+      out.push_back(FlatValue{prefix + key, n.Scalar(), where});
     } else {
       m.fail(key, "expected a single value or a nested mapping");
     }
@@ -200,9 +308,10 @@ void flatten_into(const YamlMap& m, const std::string& prefix,
 }
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> flatten(const YamlMap& map) {
-  std::vector<std::pair<std::string, std::string>> out;
-  flatten_into(map, "", out);
+std::vector<FlatValue> flatten(const YamlMap& map) {
+  std::vector<FlatValue> out;
+  std::map<std::string, std::string> seen;
+  flatten_into(map, "", out, seen);
   return out;
 }
 

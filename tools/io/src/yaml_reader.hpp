@@ -13,8 +13,15 @@
 
 namespace dynobs::io {
 
-/// Loads a YAML file; a missing file or a syntax error becomes a ConfigError naming the file and
-/// line.
+/// The largest configuration file read (scenario, parameters, meta.yaml): 16 MiB.
+constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
+
+/// Parses YAML text strictly: a syntax error, a duplicate key, an anchor or alias, a key that is
+/// not text, a second document or more than kMaxYamlBytes is a ConfigError("SOURCE:LINE: ...").
+/// An empty text gives a null node.
+YAML::Node parse_yaml(const std::string& text, const std::string& source);
+
+/// Loads a YAML file through parse_yaml(); a missing or empty file is a ConfigError too.
 YAML::Node load_yaml_file(const std::string& path);
 
 /// One YAML mapping, read key by key. `finish()` rejects the keys that were never read.
@@ -28,7 +35,8 @@ class YamlMap {
   double number(const std::string& key, double fallback) const;
   /// A number that must lie in [lo, hi] (inclusive) — "impossible values" are errors.
   double number_in(const std::string& key, double fallback, double lo, double hi) const;
-  long integer(const std::string& key, long fallback) const;
+  /// A whole number in [lo, hi] ("12", "1e3"; not "1.5"), checked before it is narrowed.
+  long integer(const std::string& key, long fallback, long lo, long hi) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
@@ -62,7 +70,15 @@ class YamlMap {
   mutable std::set<std::string> read_;
 };
 
-/// Every scalar of a (nested) mapping as "a.b.c" = "value", in file order (nested maps use dots).
-std::vector<std::pair<std::string, std::string>> flatten(const YamlMap& map);
+/// One scalar of a flattened mapping.
+struct FlatValue {
+  std::string key;    ///< dotted path below the mapping, e.g. "dbscan.eps"
+  std::string value;  ///< the scalar's text
+  std::string where;  ///< "FILE:LINE: PATH.KEY" of the value, the start of any message about it
+};
+
+/// Every scalar of a (nested) mapping, in file order (nested maps use dots). A key reached twice
+/// (`a.b: 1` beside `a: {b: 2}`) is a ConfigError naming both lines.
+std::vector<FlatValue> flatten(const YamlMap& map);
 
 }  // namespace dynobs::io

@@ -11,10 +11,12 @@
 
 namespace dynobs::io {
 
-/// Every value of the file as ("a.b.c", "text"), in file order; ConfigError names file and line.
+/// Every value of the file as ("a.b.c", "text"), in file order; ConfigError names file and line
+/// (a syntax error, a duplicate key — also `a.b` beside `a: {b: ...}` —, an anchor or alias).
 std::vector<std::pair<std::string, std::string>> read_params_file(const std::string& path);
 
-/// Applies a parameter file to `config`; a bad key or value is a ConfigError naming file and key.
+/// Applies a parameter file to `config`; a bad key or value is a ConfigError naming the file, the
+/// line and the key.
 void apply_params_file(PipelineConfig& config, const std::string& path);
 
 }  // namespace dynobs::io
