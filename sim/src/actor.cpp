@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace dynobs::sim {
 
@@ -94,8 +96,19 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
   return parts;
 }
 
+namespace {
+/// The actor's route; a motion it cannot build is an error naming the actor.
+Route actor_route(const ActorSpec& spec, double duration, std::uint64_t seed) {
+  try {
+    return build_route(spec.motion, duration, seed);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("actor " + std::to_string(spec.id) + ": motion: " + e.what());
+  }
+}
+}  // namespace
+
 Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed)
-    : spec_(spec), route_(build_route(spec.motion, duration, seed)) {}
+    : spec_(spec), route_(actor_route(spec, duration, seed)) {}
 
 double Actor::stride_amount(double t) const {
   // Mean speed over the last 0.4 s, relative to a normal walking pace: the gait fades in and out

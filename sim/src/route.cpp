@@ -50,9 +50,20 @@ double Route::motion_time(double t) const {
   return t - shift;
 }
 
+void Route::repeat() {
+  if (legs_.empty() || !(end_time() > legs_.front().t0)) return;
+  period_ = end_time() - legs_.front().t0;
+}
+
 RouteState Route::at(double t) const {
   RouteState s;
-  const double tau = motion_time(t);
+  double tau = motion_time(t);
+  double laps_distance = 0.0;  // distance of the whole cycles before tau (repeated routes)
+  if (period_ > 0.0 && tau >= end_time()) {
+    const double laps = std::floor((tau - legs_.front().t0) / period_);
+    tau = std::min(tau - laps * period_, std::nextafter(end_time(), 0.0));
+    laps_distance = laps * distance_;
+  }
   const bool paused = tau < t && std::any_of(pauses_.begin(), pauses_.end(), [t](const auto& p) {
                         return t > p.first && t < p.first + p.second;
                       });
@@ -73,14 +84,22 @@ RouteState Route::at(double t) const {
   const double a = (leg.t1 > leg.t0) ? (tau - leg.t0) / (leg.t1 - leg.t0) : 1.0;
   s.position = leg.p0 + a * (leg.p1 - leg.p0);
   s.heading = leg.heading;
-  s.distance = leg.distance0 + a * (leg.p1 - leg.p0).norm();
+  s.distance = laps_distance + leg.distance0 + a * (leg.p1 - leg.p0).norm();
   if (!paused && leg.t1 > leg.t0) s.velocity = (leg.p1 - leg.p0) / (leg.t1 - leg.t0);
   return s;
 }
 
 namespace {
 
-Route waypoints_route(const MotionSpec& m, double duration) {
+/// Refuses a motion whose route would need more than kMaxRouteLegs legs.
+[[noreturn]] void too_many_legs(const char* motion, double reached, double duration) {
+  throw std::invalid_argument(
+      std::string(motion) + ": " + std::to_string(kMaxRouteLegs) + " legs cover only " +
+      std::to_string(reached) + " s of the " + std::to_string(duration) +
+      " s duration (the region, or the legs in it, are too small for the speed)");
+}
+
+Route waypoints_route(const MotionSpec& m) {
   if (m.points.empty()) throw std::invalid_argument("waypoints: needs at least one point");
   Route r(m.points.front(), m.yaw);
   if (m.points.size() == 1) return r;
@@ -92,12 +111,13 @@ Route waypoints_route(const MotionSpec& m, double duration) {
   } else if (m.mode != "once") {
     throw std::invalid_argument("waypoints: mode must be once, loop or back_and_forth");
   }
-  do {
-    for (const auto& p : cycle) {
-      r.move_to(p, m.speed);
-      r.wait(m.dwell);
-    }
-  } while (m.mode != "once" && r.end_time() <= duration);
+  // One cycle; loop and back_and_forth end where they start, so the cycle repeats for ever
+  // (stored once: no loop over the duration, which never ended for identical points).
+  for (const auto& p : cycle) {
+    r.move_to(p, m.speed);
+    r.wait(m.dwell);
+  }
+  if (m.mode != "once") r.repeat();
   return r;
 }
 
@@ -110,13 +130,13 @@ Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed
   Route r(m.has_start ? m.start : draw(), m.yaw);
   const double diag = (hi - lo).norm();
   const double min_leg = std::min(m.min_leg, 0.5 * diag);
-  int guard = 0;
-  while (r.end_time() <= duration && guard < 100000) {
+  std::size_t guard = 0;
+  while (r.end_time() <= duration) {
+    if (++guard > kMaxRouteLegs) too_many_legs("random_walk", r.end_time(), duration);
     Eigen::Vector2d target = draw();
     for (int k = 0; k < 32 && (target - r.end_position()).norm() < min_leg; ++k) target = draw();
     r.move_to(target, rng.uniform(m.speed_min, m.speed_max));
     if (m.dwell_max > 0) r.wait(rng.uniform(m.dwell_min, m.dwell_max));
-    ++guard;
   }
   return r;
 }
@@ -127,8 +147,9 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
   if (speed <= 0) return r;
   Eigen::Vector2d p = m.start, v = m.velocity;
   double t = 0;
-  int guard = 0;
-  while (t <= duration && guard < 100000) {
+  std::size_t guard = 0;
+  while (t <= duration) {
+    if (++guard > kMaxRouteLegs) too_many_legs("constant_velocity", t, duration);
     // Time to the next wall of the region, or the rest of the duration when not bouncing.
     double dt = duration + 1.0 - t;
     int axis = -1;
@@ -145,7 +166,6 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
     r.move_to(p, speed);
     t += dt;
     if (axis >= 0) v[axis] = -v[axis];
-    ++guard;
   }
   return r;
 }
@@ -159,7 +179,7 @@ Route build_route(const MotionSpec& m, double duration, std::uint64_t seed) {
       r = Route(m.start, m.yaw);
       break;
     case MotionSpec::Type::Waypoints:
-      r = waypoints_route(m, duration);
+      r = waypoints_route(m);
       break;
     case MotionSpec::Type::RandomWalk:
       r = random_walk_route(m, duration, seed);

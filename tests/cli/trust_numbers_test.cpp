@@ -1,6 +1,9 @@
 // Numbers on the command line (issue 13, item 2): the whole text, in range, before it is narrowed
 // — never a seed 1.5 run as seed 1, an fps that wraps to 1, or a duration 0 that means "default".
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "cli_run.hpp"
 
@@ -45,4 +48,16 @@ TEST(TrustNumbers, ASecondPositionalArgumentIsAnError) {
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("not expected"), std::string::npos) << r.out;
   }
+}
+
+TEST(TrustNumbers, AHugeScanPatternIsRefusedBeforeAnythingIsWritten) {
+  // 100000 frames of 24000 samples: this wrote until the disk was full.
+  const std::string out = "/tmp/dynobs_trust_pattern_" + std::to_string(::getpid()) + ".csv";
+  for (const char* args : {"--frames 100000", "--frames 2 --set points_per_frame=10000000"}) {
+    SCOPED_TRACE(args);
+    const auto r = dynobs_cli(std::string("scan-pattern --preset avia --out ") + out + " " + args);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("rows a scan-pattern file may hold"), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
 }

@@ -7,4 +7,5 @@ add_executable(dynobs_sim_tests ${DYNOBS_SIM_TESTS})
 target_include_directories(dynobs_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dynobs_sim_tests PRIVATE dynobs_sim GTest::gtest_main)
 target_compile_definitions(dynobs_sim_tests PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
-gtest_discover_tests(dynobs_sim_tests DISCOVERY_TIMEOUT 60)
+# A timeout on every test: geometry that hangs a loop fails instead of blocking CI.
+gtest_discover_tests(dynobs_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

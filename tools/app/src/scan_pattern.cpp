@@ -21,6 +21,11 @@ ScanPatternResult write_scan_pattern(const ScanPatternOptions& o) {
                                        : io::read_scan_pattern_csv(sensor.pattern_csv, cfg.lines);
   ScanPatternResult r;
   r.samples = pattern.first_at_or_after(static_cast<double>(o.frames) * cfg.frame_period);
+  if (r.samples > io::kMaxScanPatternRows)
+    throw std::invalid_argument("--frames " + std::to_string(o.frames) + ": " +
+                                std::to_string(r.samples) + " samples, more than the " +
+                                std::to_string(io::kMaxScanPatternRows) +
+                                " rows a scan-pattern file may hold");
   r.frame_period = cfg.frame_period;
   r.preset = cfg.preset;
   io::write_scan_pattern_csv(o.out, pattern, r.samples);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "dynobs/util/atomic_file.hpp"
@@ -10,7 +11,15 @@
 
 namespace dynobs::io {
 
-namespace {}  // namespace
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTextBytes)
+    throw std::runtime_error(path + ": file of " + std::to_string(size) +
+                             " bytes is larger than the limit (" + std::to_string(kMaxTextBytes) +
+                             " bytes)");
+  return util::read_file(path);
+}
 
 CsvTable CsvTable::parse(const std::string& data, const std::string& source) {
   CsvTable t;
@@ -41,6 +50,9 @@ CsvTable CsvTable::parse(const std::string& data, const std::string& source) {
       have_header = true;
       continue;
     }
+    if (t.rows_.size() == kMaxCsvRows)
+      throw std::runtime_error(source + ":" + std::to_string(line_no) + ": more than " +
+                               std::to_string(kMaxCsvRows) + " rows (the limit of a CSV file)");
     if (fields.size() != t.header_.size())
       throw std::runtime_error(source + ":" + std::to_string(line_no) + ": expected " +
                                std::to_string(t.header_.size()) + " fields, got " +
@@ -53,7 +65,7 @@ CsvTable CsvTable::parse(const std::string& data, const std::string& source) {
 }
 
 CsvTable CsvTable::read(const std::string& path) {
-  return parse(util::read_file(path), path);
+  return parse(read_text_file(path), path);
 }
 
 bool CsvTable::has(const std::string& name) const {

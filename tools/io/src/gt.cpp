@@ -63,7 +63,7 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
 }
 
 std::vector<GtRow> read_gt(const std::string& path) {
-  return parse_gt(util::read_file(path), path);
+  return parse_gt(read_text_file(path), path);
 }
 
 std::string format_gt(const std::vector<GtRow>& rows) {

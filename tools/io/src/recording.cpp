@@ -34,7 +34,7 @@ std::string frame_path(const std::string& dir, int frame) {
 
 Meta read_meta(const std::string& path) {
   // Strictly (a duplicate key, an alias, a second document are errors naming the line).
-  const YAML::Node root = parse_yaml(util::read_file(path), path);
+  const YAML::Node root = parse_yaml(read_yaml_text(path), path);
   Meta meta;
   if (root.IsNull()) return meta;
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a YAML map of key: value");
@@ -196,6 +196,10 @@ Scan RecordingReader::frame(std::size_t i) const {
                             " >= " + std::to_string(frames_.size()) + " frames");
   const FrameInfo& f = frames_[i];
   const std::string path = frame_path(dir_, f.frame);
+  if (f.points > kMaxFramePoints)
+    throw std::runtime_error(path + ": frames.csv says " + std::to_string(f.points) +
+                             " points, more than a frame may hold (" +
+                             std::to_string(kMaxFramePoints) + ")");
   Scan s = read_pcd(path);
   if (f.points >= 0 && static_cast<long>(s.points.size()) != f.points)
     throw std::runtime_error(path + ": has " + std::to_string(s.points.size()) +

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dynobs/io/csv.hpp"
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
@@ -27,7 +28,7 @@ sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines) {
   if (lines < 1) throw std::invalid_argument("read_scan_pattern_csv: lines must be >= 1");
   const std::string data = [&] {
     try {
-      return util::read_file(path);
+      return read_text_file(path);
     } catch (const std::exception&) {
       throw std::runtime_error(path + ": cannot open scan pattern CSV");
     }
@@ -65,6 +66,9 @@ sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines) {
   while (next_line(row)) {
     row = text::trim(row);
     if (row.empty()) continue;
+    if (static_cast<std::int64_t>(samples.size()) == kMaxScanPatternRows)
+      throw std::runtime_error(where(0) + ": more than " + std::to_string(kMaxScanPatternRows) +
+                               " rows (the limit of a scan-pattern file)");
     const auto cells = text::split(row, ',');
     if (cells.size() != header.size())
       throw std::runtime_error(where(0) + ": expected " + std::to_string(header.size()) +
@@ -103,6 +107,10 @@ sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines) {
 void write_scan_pattern_csv(const std::string& path, const sim::ScanPattern& pattern,
                             std::int64_t samples) {
   if (samples < 1) throw std::invalid_argument("write_scan_pattern_csv: samples must be >= 1");
+  if (samples > kMaxScanPatternRows)
+    throw std::invalid_argument(path + ": " + std::to_string(samples) +
+                                " samples is more than a scan-pattern file may hold (" +
+                                std::to_string(kMaxScanPatternRows) + " rows)");
   util::AtomicOfstream out(path);
   out.stream() << "Time/s,Azimuth/deg,Zenith/deg,line\n";
   char buf[128];

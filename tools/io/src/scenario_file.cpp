@@ -28,20 +28,44 @@ void read_key(const YamlMap& m, const std::string& key, const params::ParamTable
   }
 }
 
+constexpr double kMaxCoordinate = 1e5;        // m: every position of a scenario, ±100 km
+constexpr std::size_t kMaxListRows = 100000;  // waypoints, pauses, path points
+
+/// `v`, if each number lies within ±limit (else an error naming `key`).
+std::vector<double> bounded(const YamlMap& m, const std::string& key, std::vector<double> v,
+                            double limit = kMaxCoordinate) {
+  for (double x : v)
+    if (!(std::fabs(x) <= limit))
+      m.fail(key,
+             "expected values within ±" + params::shortest(limit) + ", got " + params::shortest(x));
+  return v;
+}
+
+/// The rows of `key` (each of `width` numbers, 0: any), at most kMaxListRows, each bounded().
+std::vector<std::vector<double>> bounded_rows(const YamlMap& m, const std::string& key,
+                                              std::size_t width) {
+  auto rows = m.rows(key, width);
+  if (rows.size() > kMaxListRows)
+    m.fail(key, "expected at most " + std::to_string(kMaxListRows) + " entries, got " +
+                    std::to_string(rows.size()));
+  for (auto& r : rows) r = bounded(m, key, std::move(r));
+  return rows;
+}
+
 sim::MotionSpec read_motion(const YamlMap& m) {
   sim::MotionSpec s;
   const std::string type = m.string("type", "static");
   if (m.has("start")) {
-    auto v = m.numbers("start", 2);
+    auto v = bounded(m, "start", m.numbers("start", 2));
     s.start = {v[0], v[1]};
     s.has_start = true;
   }
-  s.yaw = m.number("yaw_deg", 0.0) * kDeg;
+  s.yaw = m.number_in("yaw_deg", 0.0, -360.0, 360.0) * kDeg;
   if (type == "static") {
     s.type = sim::MotionSpec::Type::Static;
   } else if (type == "waypoints") {
     s.type = sim::MotionSpec::Type::Waypoints;
-    for (const auto& r : m.rows("points", 2)) s.points.emplace_back(r[0], r[1]);
+    for (const auto& r : bounded_rows(m, "points", 2)) s.points.emplace_back(r[0], r[1]);
     if (s.points.size() < 2) m.fail("points", "expected at least two waypoints");
     s.speed = m.number_in("speed", 1.0, 1e-3, 50.0);
     s.mode = m.string("mode", "loop");
@@ -50,7 +74,7 @@ sim::MotionSpec read_motion(const YamlMap& m) {
     s.dwell = m.number_in("dwell", 0.0, 0.0, 1e6);
   } else if (type == "random_walk") {
     s.type = sim::MotionSpec::Type::RandomWalk;
-    auto region = m.rows("region", 2);
+    auto region = bounded_rows(m, "region", 2);
     if (region.size() != 2) m.fail("region", "expected [[xmin, ymin], [xmax, ymax]]");
     s.region_min = {region[0][0], region[0][1]};
     s.region_max = {region[1][0], region[1][1]};
@@ -75,7 +99,7 @@ sim::MotionSpec read_motion(const YamlMap& m) {
     s.velocity = {v[0], v[1]};
     if (s.velocity.norm() > 50) m.fail("velocity", "speed above 50 m/s is not plausible");
     if (m.has("region")) {
-      auto region = m.rows("region", 2);
+      auto region = bounded_rows(m, "region", 2);
       if (region.size() != 2) m.fail("region", "expected [[xmin, ymin], [xmax, ymax]]");
       s.region_min = {region[0][0], region[0][1]};
       s.region_max = {region[1][0], region[1][1]};
@@ -90,7 +114,7 @@ sim::MotionSpec read_motion(const YamlMap& m) {
            "expected static, waypoints, random_walk or constant_velocity, got '" + type + "'");
   }
   if (m.has("pauses")) {
-    for (const auto& r : m.rows("pauses", 2)) {
+    for (const auto& r : bounded_rows(m, "pauses", 2)) {
       if (!(r[0] >= 0 && r[1] > 0))
         m.fail("pauses", "expected [[start_s, duration_s], ...] with duration > 0");
       s.pauses.emplace_back(r[0], r[1]);
@@ -132,7 +156,7 @@ void read_drone(const YamlMap& m, const params::ParamTable& keys, sim::DroneSpec
   for (const char* k : {"mass", "arm", "speed", "altitude", "start_delay"})
     read_key(m, k, keys, std::string("drone.") + k);
   d.loop = m.boolean("loop", d.loop);
-  for (const auto& r : m.rows("path", 0)) {
+  for (const auto& r : bounded_rows(m, "path", 0)) {
     if (r.size() == 2) {
       d.path.emplace_back(r[0], r[1], d.altitude);
     } else if (r.size() == 3) {
@@ -145,11 +169,11 @@ void read_drone(const YamlMap& m, const params::ParamTable& keys, sim::DroneSpec
   if (m.has("mount")) {
     YamlMap mount = m.map("mount");
     if (mount.has("xyz")) {
-      auto v = mount.numbers("xyz", 3);
+      auto v = bounded(mount, "xyz", mount.numbers("xyz", 3), 10.0);
       d.mount_xyz = {v[0], v[1], v[2]};
     }
     if (mount.has("rpy_deg")) {
-      auto v = mount.numbers("rpy_deg", 3);
+      auto v = bounded(mount, "rpy_deg", mount.numbers("rpy_deg", 3), 360.0);
       d.mount_rpy_deg = {v[0], v[1], v[2]};
     }
     mount.finish();

@@ -75,7 +75,7 @@ std::vector<TrackRow> parse_tracks(const std::string& text, const std::string& s
 }
 
 std::vector<TrackRow> read_tracks(const std::string& path) {
-  return parse_tracks(util::read_file(path), path);
+  return parse_tracks(read_text_file(path), path);
 }
 
 std::string format_tracks(const std::vector<TrackRow>& rows) {

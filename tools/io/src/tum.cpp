@@ -24,6 +24,9 @@ std::vector<Pose> parse_tum(const std::string& data, const std::string& source) 
     const std::vector<std::string> tok = text::split_words(line);
     if (tok.empty() || tok[0][0] == '#') continue;
     const std::string where = text::location(source, line_no) + ": ";
+    if (poses.size() == kMaxTumPoses)
+      throw std::runtime_error(where + "more than " + std::to_string(kMaxTumPoses) +
+                               " poses (the limit of a TUM file)");
     if (tok.size() != 8)
       throw std::runtime_error(where + "expected 8 fields (timestamp tx ty tz qx qy qz qw), got " +
                                std::to_string(tok.size()));
@@ -52,7 +55,7 @@ std::vector<Pose> parse_tum(const std::string& data, const std::string& source) 
 }
 
 std::vector<Pose> read_tum(const std::string& path) {
-  return parse_tum(util::read_file(path), path);
+  return parse_tum(read_text_file(path), path);
 }
 
 std::string format_tum(const std::vector<Pose>& poses) {

@@ -4,6 +4,7 @@
 #include <yaml-cpp/parser.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -110,14 +111,22 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   }
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  std::string text;
+std::string read_yaml_text(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlBytes)
+    throw ConfigError(path + ": file of " + std::to_string(size) +
+                      " bytes is larger than the limit for a configuration file (" +
+                      std::to_string(kMaxYamlBytes) + " bytes)");
   try {
-    text = util::read_file(path);
+    return util::read_file(path);
   } catch (const std::exception&) {
     throw ConfigError(path + ": cannot open file");
   }
-  YAML::Node root = parse_yaml(text, path);
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  YAML::Node root = parse_yaml(read_yaml_text(path), path);
   if (!root.IsDefined() || root.IsNull()) throw ConfigError(path + ": file is empty");
   return root;
 }

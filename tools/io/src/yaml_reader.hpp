@@ -21,6 +21,9 @@ constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
 /// An empty text gives a null node.
 YAML::Node parse_yaml(const std::string& text, const std::string& source);
 
+/// The bytes of a configuration file, refused above kMaxYamlBytes before they are read.
+std::string read_yaml_text(const std::string& path);
+
 /// Loads a YAML file through parse_yaml(); a missing or empty file is a ConfigError too.
 YAML::Node load_yaml_file(const std::string& path);
 

@@ -27,10 +27,15 @@ class Route {
   void wait(double duration);
   /// Adds a pause [t, t + duration) in absolute time: the actor freezes, then carries on.
   void add_pause(double t, double duration);
+  /// Makes the legs and waits so far repeat for ever (a closed route: it must end where it
+  /// starts). A route that takes no time (identical points, no dwell) stays where it is.
+  void repeat();
   /// State at absolute time t (clamped to the route's ends).
   RouteState at(double t) const;
-  /// Time at which the last leg or wait ends (before pauses are added).
+  /// Time at which the last leg or wait ends (before pauses are added; one cycle if repeated).
   double end_time() const { return legs_.empty() ? 0.0 : legs_.back().t1; }
+  /// Number of legs and waits stored (bounded: a repeated route stores one cycle).
+  std::size_t legs() const { return legs_.size(); }
   Eigen::Vector2d end_position() const { return end_; }
 
  private:
@@ -44,6 +49,7 @@ class Route {
   Eigen::Vector2d start_, end_;
   double heading0_, heading_;
   double distance_ = 0.0;
+  double period_ = 0.0;  // > 0: the legs repeat every period_ seconds (repeat())
   std::vector<Leg> legs_;
   std::vector<std::pair<double, double>> pauses_;  // (start, duration), sorted
 };
@@ -73,7 +79,13 @@ struct MotionSpec {
   std::vector<std::pair<double, double>> pauses;
 };
 
+/// The most legs a random walk or a bouncing constant-velocity route may need to cover its
+/// duration; beyond it build_route() refuses the motion (its region or legs are too small).
+constexpr std::size_t kMaxRouteLegs = 1000000;
+
 /// Builds the route of `spec` covering at least [0, duration]; `seed` drives the random walk.
+/// Waypoint loops are stored as one repeated cycle, so any duration (and identical or very close
+/// points) costs one cycle of memory; std::invalid_argument if a route needs > kMaxRouteLegs.
 Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed);
 
 }  // namespace dynobs::sim

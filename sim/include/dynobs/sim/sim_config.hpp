@@ -54,8 +54,13 @@ struct SimConfig {
   std::optional<ScanPattern> pattern;  ///< replaces lidar's rosette (e.g. a Livox CSV read by io)
 };
 
+/// The most physics steps one simulation may take (10 h at a 2 ms step is 18 million): the
+/// sensor poses of every step are written to poses.txt.
+constexpr long kMaxPhysicsSteps = 20000000;
+
 /// Throws std::invalid_argument("FIELD: what is wrong") for a configuration the simulator cannot
-/// run: the sensor's own checks, or a LiDAR frame period that is no whole number of time steps.
+/// run: the sensor's own checks, more than kMaxPhysicsSteps steps, or a LiDAR frame period that
+/// is no whole number of time steps.
 void validate(const SimConfig& config);
 
 }  // namespace dynobs::sim

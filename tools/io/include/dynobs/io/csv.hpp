@@ -10,10 +10,19 @@
 
 namespace dynobs::io {
 
+/// The most data rows a CSV file may have (gt.csv, tracks.csv, frames.csv, scan patterns).
+constexpr std::size_t kMaxCsvRows = 20000000;
+/// The largest text file read whole (CSV, TUM): 2 GiB.
+constexpr std::size_t kMaxTextBytes = std::size_t{2} << 30;
+
+/// The bytes of the text file at `path`; refuses (naming it) a file above kMaxTextBytes.
+std::string read_text_file(const std::string& path);
+
 /// A parsed CSV file: the header names and the rows as strings, with their file line numbers.
 class CsvTable {
  public:
   /// Parses `text` (LF or CRLF, blank lines skipped); `source` names the file in error messages.
+  /// More than kMaxCsvRows data rows is an error.
   static CsvTable parse(const std::string& text, const std::string& source);
   /// Reads and parses the file at `path`.
   static CsvTable read(const std::string& path);

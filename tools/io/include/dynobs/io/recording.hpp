@@ -15,6 +15,9 @@
 
 namespace dynobs::io {
 
+/// The most points one frame may hold (the simulated sensor's limit too).
+constexpr long kMaxFramePoints = 10000000;
+
 /// One line of frames.csv.
 struct FrameInfo {
   int frame = 0;       ///< frame number (file frames/NNNNNN.pcd)

@@ -13,11 +13,16 @@
 
 namespace dynobs::io {
 
+/// The most samples a scan-pattern CSV may hold, read or written (about 450 MB of text; 416
+/// frames of the avia preset).
+constexpr std::int64_t kMaxScanPatternRows = 10000000;
+
 /// Reads a pattern fired by `lines` lasers; errors name the file, line and column.
 sim::ScanPattern read_scan_pattern_csv(const std::string& path, int lines = 6);
 
 /// Writes samples 0 .. samples − 1 of `pattern` with a `line` column, atomically (a temporary
-/// file next to `path`, then renamed): time 9 decimals, angles 6.
+/// file next to `path`, then renamed): time 9 decimals, angles 6. More than kMaxScanPatternRows
+/// samples is std::invalid_argument, before anything is written.
 void write_scan_pattern_csv(const std::string& path, const sim::ScanPattern& pattern,
                             std::int64_t samples);
 

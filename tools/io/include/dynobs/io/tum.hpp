@@ -2,6 +2,7 @@
 // whitespace separated, '#' starts a comment line.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,12 @@
 
 namespace dynobs::io {
 
-/// Reads poses.txt; quaternions are normalised; throws naming file:line and the field on bad
-/// input (wrong field count, non-numbers, zero quaternion, decreasing timestamps).
+/// The most poses a TUM file may hold (10 h at 2 ms steps is 18 million).
+constexpr std::size_t kMaxTumPoses = 20000000;
+
+/// Reads poses.txt (at most kMaxTumPoses, a file of at most 2 GiB); quaternions are normalised;
+/// throws naming file:line and the field on bad input (wrong field count, non-numbers, zero
+/// quaternion, decreasing timestamps).
 std::vector<Pose> read_tum(const std::string& path);
 
 /// Parses TUM text; `source` names the file in messages.
