@@ -73,29 +73,32 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
       sides_[y * width_ + x] = sides;
     }
   }
-  // Square-neighbourhood minima, grown one ring at a time, separably (rows, then columns).
-  std::vector<float> row = nearest_;
+  // Square-neighbourhood minima, one ring at a time: the (2r+1)^2 minimum is the 3x3 minimum of
+  // the (2r-1)^2 one, taken separably (rows, then columns).
+  std::vector<float> row(cells);
+  const std::vector<float>* prev = &nearest_;
   for (int r = 1; r <= kMaxRadius; ++r) {
-    std::vector<float> grown = row;
-    for (int y = 0; y < height_; ++y)
+    const std::vector<float>& src = *prev;
+    for (int y = 0; y < height_; ++y) {
+      const float* in = &src[static_cast<std::size_t>(y) * width_];
+      float* out = &row[static_cast<std::size_t>(y) * width_];
       for (int x = 0; x < width_; ++x) {
-        float m = grown[y * width_ + x];
-        if (x - r >= 0) m = std::min(m, nearest_[y * width_ + x - r]);
-        if (x + r < width_) m = std::min(m, nearest_[y * width_ + x + r]);
-        grown[y * width_ + x] = m;
+        float m = in[x];
+        if (x > 0) m = std::min(m, in[x - 1]);
+        if (x + 1 < width_) m = std::min(m, in[x + 1]);
+        out[x] = m;
       }
-    row = grown;  // row[c] = min over x-r..x+r of row y
+    }
     std::vector<float>& block = block_min_[r - 1];
-    block.assign(cells, kInf);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) {
-        float m = kInf;
-        for (int dy = -r; dy <= r; ++dy) {
-          const int yy = y + dy;
-          if (yy >= 0 && yy < height_) m = std::min(m, row[yy * width_ + x]);
-        }
-        block[y * width_ + x] = m;
-      }
+    block.resize(cells);
+    for (int y = 0; y < height_; ++y) {
+      const float* up = &row[static_cast<std::size_t>(std::max(0, y - 1)) * width_];
+      const float* mid = &row[static_cast<std::size_t>(y) * width_];
+      const float* dn = &row[static_cast<std::size_t>(std::min(height_ - 1, y + 1)) * width_];
+      float* out = &block[static_cast<std::size_t>(y) * width_];
+      for (int x = 0; x < width_; ++x) out[x] = std::min(mid[x], std::min(up[x], dn[x]));
+    }
+    prev = &block;
   }
 }
 
@@ -118,8 +121,9 @@ RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
   const float margin = margin_ + margin_per_m_ * range;
   if (nearest_[c] < range - margin) return RayTest::Occluded;
   if (sides_[c] != 0xF) return RayTest::Unseen;
-  // Cells the parallax of the ray origins spans at this range, beyond the 3x3 block.
-  const float extra = std::ceil(parallax_ / (range * cell_rad_));
+  // Cells the parallax of the ray origins spans at this range beyond the half cell that the 3x3
+  // block already covers around the point.
+  const float extra = std::max(0.0f, std::ceil(parallax_ / (range * cell_rad_) - 0.5f));
   const int r = 1 + static_cast<int>(std::min(extra, static_cast<float>(kMaxRadius)));
   if (r > kMaxRadius) return RayTest::Unseen;
   return block_min_[r - 1][c] > range + margin ? RayTest::Free : RayTest::Seen;
