@@ -1,4 +1,5 @@
-// Per-stage and total latency of the perception pipeline per 0.1 s frame at 12k-96k points, on a
+// Per-stage and total latency of the perception pipeline per 0.1 s frame at 12k-96k points, for the
+// paper's method and the dynobs method, on a
 // synthetic room (ground, walls, static boxes, 3 walking people-sized boxes) scanned with a
 // rosette-like pattern from a moving sensor. Single thread. History is warmed before timing.
 //   build-perception/tools/bench/bench_perception --benchmark_format=json
@@ -58,7 +59,9 @@ const Recording& recording(int points_per_frame) {
 
 void BM_Pipeline(benchmark::State& state) {
   const Recording& rec = recording(static_cast<int>(state.range(0)));
-  Pipeline pipeline;
+  PipelineConfig cfg;
+  cfg.method = state.range(1) == 0 ? Method::Paper : Method::Dynobs;
+  Pipeline pipeline(cfg);
   for (int k = 0; k < kWarmFrames; ++k) pipeline.process(rec.scans[k], rec.poses);
   StageTimings sum;
   std::vector<double> totals;
@@ -97,11 +100,10 @@ void BM_Pipeline(benchmark::State& state) {
   state.counters["clusters"] = clusters / n;
 }
 
+// Args: points per frame, method (0 paper, 1 dynobs).
 BENCHMARK(BM_Pipeline)
-    ->Arg(12000)
-    ->Arg(24000)
-    ->Arg(48000)
-    ->Arg(96000)
+    ->ArgsProduct({{12000, 24000, 48000, 96000}, {0, 1}})
+    ->ArgNames({"points", "dynobs"})
     ->Iterations(kTimedFrames)
     ->Unit(benchmark::kMillisecond);
 
