@@ -94,8 +94,9 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
   return parts;
 }
 
-Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed)
-    : spec_(spec), route_(build_route(spec.motion, duration, seed)) {}
+Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed,
+             const std::vector<Footprint>& obstacles)
+    : spec_(spec), route_(build_route(spec.motion, duration, seed, obstacles)) {}
 
 double Actor::stride_amount(double t) const {
   // Mean speed over the last 0.4 s, relative to a normal walking pace: the gait fades in and out

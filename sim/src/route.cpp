@@ -8,6 +8,29 @@
 
 namespace dynobs::sim {
 
+double Footprint::distance(const Eigen::Vector2d& p) const {
+  if (disc) return std::max(0.0, (p - center).norm() - half.x());
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d d = p - center;
+  const Eigen::Vector2d q(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  return (q.cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
+bool Footprint::blocks(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) const {
+  // The distance from a convex footprint to a point on the segment is convex along it: a ternary
+  // search finds its minimum (to a millimetre on legs of tens of metres).
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
+    if (distance(a + m1 * (b - a)) < distance(a + m2 * (b - a))) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  return distance(a + 0.5 * (lo + hi) * (b - a)) <= clearance;
+}
+
 Route::Route(Eigen::Vector2d start, double heading)
     : start_(start), end_(start), heading0_(heading), heading_(heading) {}
 
@@ -101,22 +124,50 @@ Route waypoints_route(const MotionSpec& m, double duration) {
   return r;
 }
 
-Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed) {
+Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed,
+                        const std::vector<Footprint>& obstacles) {
   rng::SplitMix64 rng(seed);
   const Eigen::Vector2d lo = m.region_min, hi = m.region_max;
   auto draw = [&]() {
     return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
   };
-  Route r(m.has_start ? m.start : draw(), m.yaw);
+  auto clear = [&](const Eigen::Vector2d& p) {
+    for (const Footprint& f : obstacles)
+      if (f.distance(p) < kWalkerClearance) return false;
+    return true;
+  };
+  auto open_leg = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    for (const Footprint& f : obstacles)
+      if (f.blocks(a, b, kWalkerClearance)) return false;
+    return true;
+  };
+  Eigen::Vector2d start = m.has_start ? m.start : draw();
+  for (int k = 0; k < 256 && !m.has_start && !clear(start); ++k) start = draw();
+  Route r(start, m.yaw);
   const double diag = (hi - lo).norm();
   const double min_leg = std::min(m.min_leg, 0.5 * diag);
   int guard = 0;
   while (r.end_time() <= duration && guard < 100000) {
+    ++guard;
+    // A point clear of the obstacles, reached by a straight leg clear of them, at least min_leg
+    // away when one can be found; with none in 64 draws, the walker stands for half a second.
     Eigen::Vector2d target = draw();
-    for (int k = 0; k < 32 && (target - r.end_position()).norm() < min_leg; ++k) target = draw();
+    bool found = false;
+    for (int k = 0; k < 64 && !found; ++k) {
+      if (k > 0) target = draw();
+      found = (target - r.end_position()).norm() >= min_leg && clear(target) &&
+              open_leg(r.end_position(), target);
+    }
+    for (int k = 0; k < 64 && !found; ++k) {
+      target = draw();
+      found = clear(target) && open_leg(r.end_position(), target);
+    }
+    if (!found) {
+      r.wait(0.5);
+      continue;
+    }
     r.move_to(target, rng.uniform(m.speed_min, m.speed_max));
     if (m.dwell_max > 0) r.wait(rng.uniform(m.dwell_min, m.dwell_max));
-    ++guard;
   }
   return r;
 }
@@ -152,7 +203,8 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
 
 }  // namespace
 
-Route build_route(const MotionSpec& m, double duration, std::uint64_t seed) {
+Route build_route(const MotionSpec& m, double duration, std::uint64_t seed,
+                  const std::vector<Footprint>& obstacles) {
   Route r;
   switch (m.type) {
     case MotionSpec::Type::Static:
@@ -162,7 +214,7 @@ Route build_route(const MotionSpec& m, double duration, std::uint64_t seed) {
       r = waypoints_route(m, duration);
       break;
     case MotionSpec::Type::RandomWalk:
-      r = random_walk_route(m, duration, seed);
+      r = random_walk_route(m, duration, seed, obstacles);
       break;
     case MotionSpec::Type::ConstantVelocity:
       r = constant_velocity_route(m, duration);

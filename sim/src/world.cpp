@@ -78,6 +78,39 @@ std::string world_mjcf(const SimConfig& sc, const std::vector<Actor>& actors) {
   return out;
 }
 
+std::vector<Footprint> static_footprints(const mjModel* m) {
+  std::vector<Footprint> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != 0) continue;  // only the world body's geoms are fixed
+    const int type = m->geom_type[g];
+    const mjtNum* pos = m->geom_pos + 3 * g;
+    const mjtNum* size = m->geom_size + 3 * g;
+    const mjtNum* q = m->geom_quat + 4 * g;
+    Footprint f;
+    f.center = {pos[0], pos[1]};
+    double half_height = 0.0;
+    if (type == mjGEOM_BOX) {
+      f.half = {size[0], size[1]};
+      f.yaw =
+          std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+      half_height = size[2];
+    } else if (type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE) {
+      f.disc = true;
+      f.half = {size[0], 0.0};
+      half_height = size[1] + (type == mjGEOM_CAPSULE ? size[0] : 0.0);
+    } else if (type == mjGEOM_SPHERE || type == mjGEOM_ELLIPSOID) {
+      f.disc = true;
+      f.half = {std::max(size[0], type == mjGEOM_ELLIPSOID ? size[1] : size[0]), 0.0};
+      half_height = type == mjGEOM_ELLIPSOID ? size[2] : size[0];
+    } else {
+      continue;  // planes are the ground; meshes and height fields are not walked round
+    }
+    // Only what stands in a walker's way: between ankle and head height.
+    if (pos[2] - half_height < 1.8 && pos[2] + half_height > 0.1) out.push_back(f);
+  }
+  return out;
+}
+
 mjModel* load_mjcf_string(const std::string& xml, const std::string& name) {
   // The MJCF parser of MuJoCo 2.2 is not documented as reentrant: sweeps load worlds on several
   // threads, so loading is serialised (stepping and ray casting are not).
@@ -98,14 +131,18 @@ mjModel* load_mjcf_string(const std::string& xml, const std::string& name) {
 }
 
 World::World(const SimConfig& config) : config_(config), path_(config.drone) {
-  for (std::size_t i = 0; i < config.actors.size(); ++i) {
-    // Each actor draws its random walk from its own stream: adding an actor leaves the others
-    // alone.
-    const std::uint64_t seed =
-        config.seed * 1000003ULL + static_cast<std::uint64_t>(config.actors[i].id);
-    actors_.emplace_back(config.actors[i], config.duration + 1.0, seed);
-  }
+  // Each actor draws its random walk from its own stream: adding an actor leaves the others alone.
+  auto actor_seed = [&](std::size_t i) {
+    return config.seed * 1000003ULL + static_cast<std::uint64_t>(config.actors[i].id);
+  };
+  for (std::size_t i = 0; i < config.actors.size(); ++i)
+    actors_.emplace_back(config.actors[i], config.duration + 1.0, actor_seed(i));
   model_ = load_mjcf_string(world_mjcf(config_, actors_), config.scene);
+  // Random walks go round the scene's static obstacles, which are known only now; the actors'
+  // bodies do not depend on their routes, so the routes are simply drawn again.
+  const std::vector<Footprint> obstacles = static_footprints(model_);
+  for (std::size_t i = 0; i < config.actors.size(); ++i)
+    actors_[i] = Actor(config.actors[i], config.duration + 1.0, actor_seed(i), obstacles);
   data_ = mj_makeData(model_);
   params_ = QuadrotorParams::from(config.drone);
   controller_ = std::make_unique<QuadController>(params_, path_.initial_yaw());

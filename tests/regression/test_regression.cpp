@@ -24,45 +24,52 @@ class Regression : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
+/// Runs `method` on the scenario at the regression's seed and duration and checks `limits`.
+void check(dynobs::io::Scenario s, const std::string& method,
+           const dynobs::io::RegressionThresholds& r) {
+  dynobs::app::RunOptions o;
+  o.progress = false;
+  o.method = method;
+  const auto res = dynobs::app::run_scenario(s, o);
+  const auto& mot = res.report.mot;
+  const auto& e = res.report.motion.overall;
+  ::testing::Test::RecordProperty(method + "_mota", std::to_string(mot.mota));
+  std::printf(
+      "%s [%s]: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic "
+      "reports %ld\n",
+      s.name().c_str(), method.c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate,
+      e.position.mean, e.velocity.mean, res.dynamic_track_frames);
+  if (r.mota_min) {
+    EXPECT_GE(mot.mota, *r.mota_min) << method;
+  }
+  if (r.miss_rate_max) {
+    EXPECT_LE(mot.miss_rate, *r.miss_rate_max) << method;
+  }
+  if (r.fp_rate_max) {
+    EXPECT_LE(mot.fp_rate, *r.fp_rate_max) << method;
+  }
+  if (r.position_error_max) {
+    EXPECT_LE(e.position.mean, *r.position_error_max) << method;
+  }
+  if (r.velocity_error_max) {
+    EXPECT_LE(e.velocity.mean, *r.velocity_error_max) << method;
+  }
+  if (r.dynamic_reports_max) {
+    EXPECT_LE(res.dynamic_track_frames, *r.dynamic_reports_max) << method;
+  }
+  if (r.min_matches) {
+    EXPECT_GE(mot.num_matches, *r.min_matches) << method;
+  }
+}
+
 TEST_P(Regression, StaysAboveItsThresholds) {
   dynobs::io::Scenario s = dynobs::io::load_scenario(GetParam());
   const auto& r = s.regression;
   if (r.empty()) GTEST_SKIP() << GetParam() << " has no regression: block";
   s.sim.duration = r.duration.value_or(s.sim.duration);
   s.sim.seed = r.seed.value_or(s.sim.seed);
-  dynobs::app::RunOptions o;
-  o.progress = false;
-  o.method = "paper";
-  const auto res = dynobs::app::run_scenario(s, o);
-  const auto& mot = res.report.mot;
-  const auto& e = res.report.motion.overall;
-  RecordProperty("mota", std::to_string(mot.mota));
-  std::printf(
-      "%s: MOTA %.4f miss %.4f fp %.4f mm %.4f, pos err %.3f m, vel err %.3f m/s, dynamic reports "
-      "%ld\n",
-      s.name().c_str(), mot.mota, mot.miss_rate, mot.fp_rate, mot.mismatch_rate, e.position.mean,
-      e.velocity.mean, res.dynamic_track_frames);
-  if (r.mota_min) {
-    EXPECT_GE(mot.mota, *r.mota_min);
-  }
-  if (r.miss_rate_max) {
-    EXPECT_LE(mot.miss_rate, *r.miss_rate_max);
-  }
-  if (r.fp_rate_max) {
-    EXPECT_LE(mot.fp_rate, *r.fp_rate_max);
-  }
-  if (r.position_error_max) {
-    EXPECT_LE(e.position.mean, *r.position_error_max);
-  }
-  if (r.velocity_error_max) {
-    EXPECT_LE(e.velocity.mean, *r.velocity_error_max);
-  }
-  if (r.dynamic_reports_max) {
-    EXPECT_LE(res.dynamic_track_frames, *r.dynamic_reports_max);
-  }
-  if (r.min_matches) {
-    EXPECT_GE(mot.num_matches, *r.min_matches);
-  }
+  if (!r.RegressionThresholds::empty()) check(s, "paper", r);
+  if (r.dynobs) check(s, "dynobs", *r.dynobs);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, Regression, ::testing::ValuesIn(scenario_files()),

@@ -63,6 +63,52 @@ TEST(WorldMotion, RandomWalkStaysInRegionAtItsSpeeds) {
   EXPECT_GT(moved, 1.0);  // another seed, another walk
 }
 
+TEST(WorldMotion, RandomWalkGoesRoundStaticObstacles) {
+  MotionSpec m;
+  m.type = MotionSpec::Type::RandomWalk;
+  m.region_min = {-5, -5};
+  m.region_max = {5, 5};
+  m.speed_min = 1.0;
+  m.speed_max = 1.5;
+  Footprint box;  // a 2 x 1 m box turned by 30 degrees in the middle of the region
+  box.center = {0.5, -0.5};
+  box.half = {1.0, 0.5};
+  box.yaw = M_PI / 6;
+  Footprint pillar;
+  pillar.disc = true;
+  pillar.center = {-2.5, 2.0};
+  pillar.half = {0.3, 0.0};
+  const Route plain = build_route(m, 120, 7);
+  const Route r = build_route(m, 120, 7, {box, pillar});
+  double closest = 1e9, plain_closest = 1e9;
+  for (double t = 0; t < 120; t += 0.02) {
+    const Eigen::Vector2d p = r.at(t).position;
+    closest = std::min({closest, box.distance(p), pillar.distance(p)});
+    const Eigen::Vector2d q = plain.at(t).position;
+    plain_closest = std::min({plain_closest, box.distance(q), pillar.distance(q)});
+  }
+  EXPECT_GE(closest, kWalkerClearance - 1e-3);
+  EXPECT_EQ(plain_closest, 0.0) << "without obstacles the walk crosses the box: the test bites";
+}
+
+TEST(WorldMotion, FootprintDistancesAndBlockedLegs) {
+  Footprint box;
+  box.center = {0, 0};
+  box.half = {1.0, 0.5};
+  EXPECT_DOUBLE_EQ(box.distance({0.2, 0.1}), 0.0);
+  EXPECT_NEAR(box.distance({3.0, 0.0}), 2.0, 1e-12);
+  EXPECT_NEAR(box.distance({2.0, 1.5}), std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(box.blocks({-3, 0}, {3, 0}, 0.0));      // straight through
+  EXPECT_TRUE(box.blocks({-3, 0.8}, {3, 0.8}, 0.5));  // passes 0.3 m above it
+  EXPECT_FALSE(box.blocks({-3, 1.2}, {3, 1.2}, 0.5));
+  Footprint disc;
+  disc.disc = true;
+  disc.half = {0.5, 0};
+  EXPECT_NEAR(disc.distance({2, 0}), 1.5, 1e-12);
+  EXPECT_FALSE(disc.blocks({-2, 1.1}, {2, 1.1}, 0.5));
+  EXPECT_TRUE(disc.blocks({-2, 0.9}, {2, 0.9}, 0.5));
+}
+
 TEST(WorldMotion, ConstantVelocityBouncesInsideRegion) {
   MotionSpec m;
   m.type = MotionSpec::Type::ConstantVelocity;

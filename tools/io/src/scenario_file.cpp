@@ -177,15 +177,8 @@ void read_sensor(const YamlMap& m, Scenario& s) {
   m.finish();
 }
 
-/// regression: {duration: S, seed: N, mota_min: X, ...}.
-RegressionSpec read_regression(const YamlMap& m) {
-  RegressionSpec r;
-  if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
-  if (m.has("seed")) {
-    const long seed = m.integer("seed", 0);
-    if (seed < 0) m.fail("seed", "expected an integer >= 0");
-    r.seed = static_cast<std::uint64_t>(seed);
-  }
+/// The limits of one method: mota_min, miss_rate_max, ... (the other keys are the caller's).
+void read_thresholds(const YamlMap& m, RegressionThresholds& r) {
   auto number = [&](const char* key, std::optional<double>& out) {
     if (m.has(key)) out = m.number(key);
   };
@@ -201,6 +194,25 @@ RegressionSpec read_regression(const YamlMap& m) {
   number("velocity_error_max", r.velocity_error_max);
   count("dynamic_reports_max", r.dynamic_reports_max);
   count("min_matches", r.min_matches);
+}
+
+/// regression: {duration: S, seed: N, mota_min: X, ..., dynobs: {mota_min: Y, ...}}.
+RegressionSpec read_regression(const YamlMap& m) {
+  RegressionSpec r;
+  if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
+  if (m.has("seed")) {
+    const long seed = m.integer("seed", 0);
+    if (seed < 0) m.fail("seed", "expected an integer >= 0");
+    r.seed = static_cast<std::uint64_t>(seed);
+  }
+  read_thresholds(m, r);
+  if (m.has("dynobs")) {
+    const YamlMap d = m.map("dynobs");
+    RegressionThresholds t;
+    read_thresholds(d, t);
+    d.finish();
+    r.dynobs = t;
+  }
   m.finish();
   return r;
 }

@@ -34,9 +34,13 @@ params::Param altitude(sim::DroneSpec& d) {
 
 }  // namespace
 
-bool RegressionSpec::empty() const {
-  return !duration && !seed && !mota_min && !miss_rate_max && !fp_rate_max && !position_error_max &&
+bool RegressionThresholds::empty() const {
+  return !mota_min && !miss_rate_max && !fp_rate_max && !position_error_max &&
          !velocity_error_max && !dynamic_reports_max && !min_matches;
+}
+
+bool RegressionSpec::empty() const {
+  return !duration && !seed && RegressionThresholds::empty() && !dynobs;
 }
 
 params::ParamTable scenario_params(Scenario& s) {

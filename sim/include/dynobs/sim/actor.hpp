@@ -31,7 +31,9 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
 /// An actor: its spec and its compiled route.
 class Actor {
  public:
-  Actor(const ActorSpec& spec, double duration, std::uint64_t seed);
+  /// A random walk keeps clear of `obstacles` (build_route).
+  Actor(const ActorSpec& spec, double duration, std::uint64_t seed,
+        const std::vector<Footprint>& obstacles = {});
   const ActorSpec& spec() const { return spec_; }
   const Route& route() const { return route_; }
   /// The actor's parts at time t (same count and shapes at every t).

@@ -73,7 +73,26 @@ struct MotionSpec {
   std::vector<std::pair<double, double>> pauses;
 };
 
+/// A static obstacle's footprint on the ground: a rectangle of half extents `half` turned by `yaw`
+/// about `center`, or a disc of radius half.x() when `disc`.
+struct Footprint {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+  bool disc = false;
+  /// Distance from p to the footprint (0 inside).
+  double distance(const Eigen::Vector2d& p) const;
+  /// True if the segment a-b passes within `clearance` of the footprint.
+  bool blocks(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) const;
+};
+
+/// Walkers keep this far (m) from static obstacles: a person's half width plus a little room.
+constexpr double kWalkerClearance = 0.45;
+
 /// Builds the route of `spec` covering at least [0, duration]; `seed` drives the random walk.
-Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed);
+/// A random walk draws its points and legs clear of `obstacles` (by kWalkerClearance): people walk
+/// round boxes, not through them. Waypoint and constant-velocity routes are taken as given.
+Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed,
+                  const std::vector<Footprint>& obstacles = {});
 
 }  // namespace dynobs::sim

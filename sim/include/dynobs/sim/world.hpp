@@ -24,6 +24,10 @@ std::string world_mjcf(const SimConfig& config, const std::vector<Actor>& actors
 /// `name` is used in error messages. Throws std::runtime_error with MuJoCo's message.
 mjModel* load_mjcf_string(const std::string& xml, const std::string& name);
 
+/// Ground footprints of the world body's fixed box, cylinder, capsule, sphere and ellipsoid geoms
+/// that stand between 0.1 and 1.8 m (what a walker has to go round).
+std::vector<Footprint> static_footprints(const mjModel* model);
+
 class World {
  public:
   /// Loads the scene with the actors and the drone, at t = 0; throws naming the scene file.

@@ -24,14 +24,23 @@ struct ScoringSpec {
   int min_visible_points = 5;  ///< an object counts when at least this many points hit it
 };
 
-/// The ctest regression of a scenario: a run at this seed and duration must stay within these.
-struct RegressionSpec {
-  std::optional<double> duration;     ///< s (else the scenario's)
-  std::optional<std::uint64_t> seed;  ///< (else the scenario's)
+/// Limits one method's run must stay within.
+struct RegressionThresholds {
   std::optional<double> mota_min, miss_rate_max, fp_rate_max;
   std::optional<double> position_error_max, velocity_error_max;  ///< m, m/s
   std::optional<long> dynamic_reports_max;  ///< (track, frame) pairs reported dynamic
   std::optional<long> min_matches;          ///< matched pairs (CLEAR MOT num_matches)
+  /// True if no limit is set.
+  bool empty() const;
+};
+
+/// The ctest regression of a scenario: a run at this seed and duration must stay within these.
+/// The block's own limits are the paper's method's; a `dynobs:` map inside it holds the dynobs
+/// method's.
+struct RegressionSpec : RegressionThresholds {
+  std::optional<double> duration;     ///< s (else the scenario's)
+  std::optional<std::uint64_t> seed;  ///< (else the scenario's)
+  std::optional<RegressionThresholds> dynobs;
   /// True if the scenario has no regression: block.
   bool empty() const;
 };
