@@ -149,6 +149,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.kin_displacement", c.decision.kin_displacement, 0.0, 100.0);
   real(t, "decision.kin_size_tolerance", c.decision.kin_size_tolerance, 0.0, 100.0);
   real(t, "decision.kin_score", c.decision.kin_score, 0.0, 100.0);
+  real(t, "decision.kin_judged", c.decision.kin_judged, 0.0, 1.0);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);

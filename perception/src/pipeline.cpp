@@ -402,6 +402,10 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].label = out.clusters[c].label;
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
+    meas[c].judged = out.clusters[c].indices.empty()
+                         ? 0.0
+                         : static_cast<double>(out.clusters[c].total) /
+                               static_cast<double>(out.clusters[c].indices.size());
   }
   const std::vector<int> ids =
       dynobs() ? tracker_.update(t, meas, track_of, sensor.p) : tracker_.update(t, meas, sensor.p);

@@ -200,6 +200,10 @@ struct DecisionConfig {
   double kin_displacement = 0.3;
   double kin_size_tolerance = 0.4;
   double kin_score = 0.5;
+  /// ... only when Algorithm 2 could judge at least this fraction of the cluster's points: a box
+  /// cut by the edge of the field of view (the visible stretch of a long kerb seen from a drone
+  /// flying along it) translates rigidly with the drone (terrain scene: 17 false frames).
+  double kin_judged = 0.5;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
