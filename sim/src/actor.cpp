@@ -98,17 +98,19 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
 
 namespace {
 /// The actor's route; a motion it cannot build is an error naming the actor.
-Route actor_route(const ActorSpec& spec, double duration, std::uint64_t seed) {
+Route actor_route(const ActorSpec& spec, double duration, std::uint64_t seed,
+                  const std::vector<Footprint>& obstacles) {
   try {
-    return build_route(spec.motion, duration, seed);
+    return build_route(spec.motion, duration, seed, obstacles);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("actor " + std::to_string(spec.id) + ": motion: " + e.what());
   }
 }
 }  // namespace
 
-Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed)
-    : spec_(spec), route_(actor_route(spec, duration, seed)) {}
+Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed,
+             const std::vector<Footprint>& obstacles)
+    : spec_(spec), route_(actor_route(spec, duration, seed, obstacles)) {}
 
 double Actor::stride_amount(double t) const {
   // Mean speed over the last 0.4 s, relative to a normal walking pace: the gait fades in and out

@@ -203,11 +203,8 @@ void read_sensor(const YamlMap& m, Scenario& s) {
   m.finish();
 }
 
-/// regression: {duration: S, seed: N, mota_min: X, ...}.
-RegressionSpec read_regression(const YamlMap& m) {
-  RegressionSpec r;
-  if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
-  if (m.has("seed")) r.seed = static_cast<std::uint64_t>(m.integer("seed", 0, 0, kMaxSeed));
+/// The limits of one method: mota_min, miss_rate_max, ... (the other keys are the caller's).
+void read_thresholds(const YamlMap& m, RegressionThresholds& r) {
   auto number = [&](const char* key, std::optional<double>& out) {
     if (m.has(key)) out = m.number(key);
   };
@@ -222,6 +219,21 @@ RegressionSpec read_regression(const YamlMap& m) {
   number("velocity_error_max", r.velocity_error_max);
   count("dynamic_reports_max", r.dynamic_reports_max);
   count("min_matches", r.min_matches);
+}
+
+/// regression: {duration: S, seed: N, mota_min: X, ..., dynobs: {mota_min: Y, ...}}.
+RegressionSpec read_regression(const YamlMap& m) {
+  RegressionSpec r;
+  if (m.has("duration")) r.duration = m.number_in("duration", 0, 0.1, 36000.0);
+  if (m.has("seed")) r.seed = static_cast<std::uint64_t>(m.integer("seed", 0, 0, kMaxSeed));
+  read_thresholds(m, r);
+  if (m.has("dynobs")) {
+    const YamlMap d = m.map("dynobs");
+    RegressionThresholds t;
+    read_thresholds(d, t);
+    d.finish();
+    r.dynobs = t;
+  }
   m.finish();
   return r;
 }
