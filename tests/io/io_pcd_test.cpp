@@ -318,3 +318,48 @@ TEST(IoPcd, FailingWriterLeavesNoPartialFile) {
   EXPECT_THROW(dynobs::io::write_pcd(d.file("f.pcd"), scan), std::invalid_argument);
   EXPECT_TRUE(d.entries().empty());
 }
+
+TEST(IoPcd, AHeaderWhoseSizesOverflowIsRefusedNotCrashed) {
+  // Crafted binary_compressed file: 65536 points of 12 + 65536 * 2^32 bytes; n * step wrapped to
+  // the 786432 raw bytes announced, and the re-packing memcpy wrote far outside its buffer.
+  std::string fields = "FIELDS x y z", sizes = "SIZE 4 4 4", types = "TYPE F F F",
+              counts = "COUNT 1 1 1";
+  for (int k = 0; k < 65536; ++k) {
+    fields += " f" + std::to_string(k);
+    sizes += " 4";
+    types += " F";
+    counts += " 1073741824";
+  }
+  const std::uint32_t raw = 65536u * 12u;
+  std::string lzf;
+  for (std::uint32_t k = 0; k < raw / 32; ++k) lzf += std::string(1, '\x1f') + std::string(32, 0);
+  const std::uint32_t words[2] = {static_cast<std::uint32_t>(lzf.size()), raw};
+  TempDir d;
+  write_text(d.file("o.pcd"),
+             fields + "\n" + sizes + "\n" + types + "\n" + counts +
+                 "\nWIDTH 65536\nHEIGHT 1\nPOINTS 65536\nDATA binary_compressed\n" +
+                 bytes_of(words, 8) + lzf);
+  const std::string e = error_of([&] { dynobs::io::read_pcd(d.file("o.pcd")); });
+  EXPECT_NE(e.find("o.pcd: bad PCD header: field 'f0' has COUNT 1073741824 (at most 65536)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(IoPcd, ABoundedHeaderStillNamesEveryLimit) {
+  TempDir d;
+  auto err = [&](const std::string& text) {
+    write_text(d.file("h.pcd"), text);
+    return error_of([&] { dynobs::io::read_pcd(d.file("h.pcd")); });
+  };
+  // A field named twice: the second x was silently taken as x.
+  EXPECT_NE(err("FIELDS x y z x\nSIZE 4 4 4 4\nTYPE F F F F\nPOINTS 1\nDATA ascii\n1 2 3 4\n")
+                .find("h.pcd: bad PCD header: field 'x' is named twice in FIELDS"),
+            std::string::npos);
+  EXPECT_NE(err("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2147483647\nHEIGHT 4\nDATA ascii\n")
+                .find("WIDTH*HEIGHT 8589934588 points (at most 2147483647)"),
+            std::string::npos);
+  EXPECT_NE(err("FIELDS x y z a b c\nSIZE 4 4 4 8 8 8\nTYPE F F F F F F\n"
+                "COUNT 1 1 1 65536 65536 65536\nPOINTS 1\nDATA binary\n")
+                .find("bad PCD header: 1572876 bytes per point (at most 1048576)"),
+            std::string::npos);
+}

@@ -17,6 +17,9 @@ namespace dynobs::io {
 
 namespace {
 
+constexpr long kMaxFieldCount = 65536;            // COUNT of one field
+constexpr std::size_t kMaxPointBytes = 1u << 20;  // bytes of one point, all fields
+
 bool valid_type(char type, int size) {
   if (type == 'F') return size == 4 || size == 8;
   if (type == 'I' || type == 'U') return size == 1 || size == 2 || size == 4 || size == 8;
@@ -331,9 +334,19 @@ PcdData load_pcd(const std::string& path) {
       bad(path, "bad PCD header: field '" + f.name + "' has unsupported TYPE/SIZE " + types[k] +
                     "/" + sizes[k]);
     if (f.count < 1) bad(path, "bad PCD header: field '" + f.name + "' has COUNT 0");
+    for (std::size_t j = 0; j < k; ++j)
+      if (fields[j].name == f.name)
+        bad(path, "bad PCD header: field '" + f.name + "' is named twice in FIELDS");
+    if (f.count > kMaxFieldCount)
+      bad(path, "bad PCD header: field '" + f.name + "' has COUNT " + counts[k] + " (at most " +
+                    std::to_string(kMaxFieldCount) + ")");
     f.offset = step;
     step += static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count);
   }
+  // Bounded, with the point count below, so that n * step (< 2^31 * 2^20) cannot overflow.
+  if (step > kMaxPointBytes)
+    bad(path, "bad PCD header: " + std::to_string(step) + " bytes per point (at most " +
+                  std::to_string(kMaxPointBytes) + ")");
   if (points < 0) {
     if (width < 0) bad(path, "bad PCD header: neither POINTS nor WIDTH given");
     points = width * (height < 0 ? 1 : height);
@@ -341,6 +354,9 @@ PcdData load_pcd(const std::string& path) {
     bad(path, "bad PCD header: POINTS " + std::to_string(points) + " but WIDTH*HEIGHT " +
                   std::to_string(width * (height < 0 ? 1 : height)));
   }
+  if (points > 2147483647L)
+    bad(path,
+        "bad PCD header: WIDTH*HEIGHT " + std::to_string(points) + " points (at most 2147483647)");
   int ix = -1, iy = -1, iz = -1;
   for (std::size_t k = 0; k < fields.size(); ++k) {
     if (fields[k].name == "x") ix = static_cast<int>(k);
