@@ -59,6 +59,16 @@ std::string csv_cells(const std::string& path, const std::vector<std::string>& k
   return row;
 }
 
+/// True if the job file at `path` is a JSON object with metrics (a finished job's result).
+bool complete_job(const std::string& path) {
+  try {
+    const eval::Json job = eval::Json::parse(util::read_file(path));
+    return job.is_object() && job.contains("metrics") && job["metrics"].is_object();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 std::string sweep_job_name(const Settings& settings) {
@@ -78,10 +88,31 @@ SweepResult run_sweep(const SweepOptions& o) {
   const auto seeds = o.seeds.value_or(
       std::make_pair(static_cast<int>(base.sim.seed), static_cast<int>(base.sim.seed)));
   SweepAxis seed_axis{"seed", {}};
+  if (seeds.second >= seeds.first &&
+      static_cast<long long>(seeds.second) - seeds.first >= static_cast<long long>(kMaxSweepJobs))
+    throw std::invalid_argument("--seeds: more than " + std::to_string(kMaxSweepJobs) +
+                                " seeds (the limit of one sweep)");
   for (int s = seeds.first; s <= seeds.second; ++s) seed_axis.values.push_back(std::to_string(s));
   axes.push_back(seed_axis);
   axes.push_back(SweepAxis{"method", o.methods});
   for (const auto& a : o.sets) axes.push_back(a);
+  // Bounded before the combinations are built (2 M jobs took minutes and 3 GB to validate), and
+  // each key once: a second seed axis made duplicate jobs and a duplicate CSV column.
+  std::size_t count = 1;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const SweepAxis& axis = axes[a];
+    for (std::size_t b = 0; b < a; ++b)
+      if (axes[b].key == axis.key)
+        throw std::invalid_argument(
+            "--set " + axis.key + ": " +
+            (b < 2 ? std::string("swept by --") + (b == 0 ? "seeds" : "methods") + "; use that"
+                   : std::string("swept twice; give its values in one --set")));
+    if (axis.values.empty()) throw std::invalid_argument(axis.key + ": no values to sweep");
+    if (axis.values.size() > kMaxSweepJobs / count)
+      throw std::invalid_argument("sweep: more than " + std::to_string(kMaxSweepJobs) +
+                                  " jobs (the limit of one sweep); split it");
+    count *= axis.values.size();
+  }
   // Every combination, validated before any job starts (a typo fails now, not after an hour).
   std::vector<Settings> jobs(1);
   for (const auto& axis : axes) {
@@ -117,8 +148,15 @@ SweepResult run_sweep(const SweepOptions& o) {
   fs::create_directories(out + "/jobs");
   auto job_file = [&](const Settings& j) { return out + "/jobs/" + sweep_job_name(j) + ".json"; };
   std::vector<int> pending;
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (!fs::exists(job_file(jobs[i]))) pending.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const std::string f = job_file(jobs[i]);
+    if (!fs::exists(f)) {
+      pending.push_back(static_cast<int>(i));
+    } else if (!complete_job(f)) {
+      std::cerr << "sweep: " << f << ": unreadable or without metrics; running the job again\n";
+      pending.push_back(static_cast<int>(i));
+    }
+  }
   std::cerr << "sweep: " << jobs.size() << " jobs, " << jobs.size() - pending.size()
             << " already complete\n";
   Progress progress("sweep", static_cast<double>(pending.size()), o.progress);

@@ -34,11 +34,17 @@ struct SweepResult {
   std::string csv;          ///< the merged results file
 };
 
+/// The most jobs one sweep may hold (every combination of seeds, methods and values), checked
+/// before the combinations are built.
+constexpr std::size_t kMaxSweepJobs = 10000;
+
 /// A file-name-safe job name: seed=3, dbscan.eps=0.3 -> "seed-3__dbscan.eps-0.3".
 std::string sweep_job_name(const std::vector<std::pair<std::string, std::string>>& settings);
 
 /// Validates every combination first (a typo fails before any job runs), runs the jobs whose
-/// result file is missing, then merges all results into DIR/sweep.csv.
+/// result file is missing or unreadable (a damaged file is run again, with a note), then merges
+/// all results into DIR/sweep.csv. More than kMaxSweepJobs jobs, a key swept twice, or `seed` /
+/// `method` in `sets` (they are --seeds and --methods) is std::invalid_argument.
 SweepResult run_sweep(const SweepOptions& options);
 
 }  // namespace dynobs::app
