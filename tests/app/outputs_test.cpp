@@ -108,7 +108,7 @@ TEST(AppOutputs, AnOutputFileNeedsAnExistingDirectory) {
   EXPECT_THROW(OutputPlan().directory("--out", d.file("f")).check(), OutputError);
 }
 
-TEST(AppOutputs, ANonEmptyDirectoryIsRefusedUnlessForcedThenEmptiedFirst) {
+TEST(AppOutputs, ANonEmptyDirectoryIsRefusedUnlessForcedAndNothingIsRemovedBeforeTheResult) {
   TempDir d;
   fs::create_directories(d.file("out/frames"));
   write_text(d.file("out/frames/000099.pcd"), "stale");
@@ -119,12 +119,39 @@ TEST(AppOutputs, ANonEmptyDirectoryIsRefusedUnlessForcedThenEmptiedFirst) {
   EXPECT_NE(e.find("--force"), std::string::npos) << e;
   EXPECT_TRUE(fs::exists(d.file("out/poses.txt")));  // refused: nothing touched
   plan.prepare(true);
-  EXPECT_TRUE(fs::is_directory(d.file("out")));
-  EXPECT_TRUE(fs::is_empty(d.file("out")));
-  // New and empty directories need no --force; a new one is created.
-  EXPECT_NO_THROW(plan.prepare(false));
-  OutputPlan().directory("--out", d.file("a/b")).prepare(false);
+  EXPECT_TRUE(fs::exists(d.file("out/poses.txt")));  // allowed, but kept until replaced
+  // New and empty directories need no --force; a destination is created.
+  EXPECT_NO_THROW(OutputPlan().directory("--out", d.file("new")).prepare(false));
+  OutputPlan().destination("--out", d.file("a/b")).prepare(false);
   EXPECT_TRUE(fs::is_directory(d.file("a/b")));
+}
+
+TEST(AppOutputs, AStagedDirectoryReplacesTheOldOneWholeOnlyWhenCommitted) {
+  TempDir d;
+  fs::create_directories(d.file("out/frames"));
+  write_text(d.file("out/frames/000099.pcd"), "stale");
+  {
+    // Abandoned (an error mid-run): the old result stays, the temporary directory goes.
+    dynobs::app::StagedDirectory stage(d.file("out"));
+    ASSERT_NE(stage.path(), d.file("out"));
+    write_text(stage.path() + "/poses.txt", "new");
+    EXPECT_FALSE(fs::exists(d.file("out/poses.txt")));
+  }
+  EXPECT_TRUE(fs::exists(d.file("out/frames/000099.pcd")));
+  EXPECT_EQ(d.entries(), std::vector<std::string>{"out"});
+  {
+    dynobs::app::StagedDirectory stage(d.file("out"));
+    write_text(stage.path() + "/poses.txt", "new");
+    stage.commit();
+  }
+  EXPECT_FALSE(fs::exists(d.file("out/frames")));  // replaced whole, never mixed
+  EXPECT_EQ(dynobs::test::read_text(d.file("out/poses.txt")), "new");
+  EXPECT_EQ(d.entries(), std::vector<std::string>{"out"});
+  // A new directory, in a parent that does not exist yet.
+  dynobs::app::StagedDirectory fresh(d.file("x/y"));
+  fresh.commit();
+  EXPECT_TRUE(fs::is_directory(d.file("x/y")));
+  EXPECT_TRUE(dynobs::app::StagedDirectory("").path().empty());
 }
 
 TEST(AppOutputs, ForceNeverEmptiesTheWorkingDirectoryOrItsParents) {

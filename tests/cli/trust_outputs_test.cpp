@@ -1,6 +1,7 @@
 // Inputs are never outputs (issue 13, item 1): every command refuses, before it starts, an output
 // that is or lies inside one of its inputs, two outputs that are one path, and a non-empty output
-// directory without --force — and with --force the old contents go first, never mixed in.
+// directory without --force — and with --force the new result replaces the old one whole (it is
+// written under a temporary name and renamed), never mixed in.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -111,7 +112,9 @@ TEST(TrustOutputs, ANonEmptyOutDirNeedsForceAndIsThenReplacedNotMixed) {
       dynobs_cli("run table2_cuboid --duration 0.3 --quiet --force --out " + d.string());
   ASSERT_EQ(res.code, 0) << res.out;
   EXPECT_TRUE(fs::exists(d / "frames/000002.pcd"));
-  EXPECT_FALSE(fs::exists(d / "frames/000003.pcd"));  // the longer run's frames are gone
+  EXPECT_FALSE(fs::exists(d / "frames/000003.pcd"));             // the longer run's frames are gone
+  for (const auto& e : fs::directory_iterator(d.parent_path()))  // no temporary left behind
+    EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
   const auto p = dynobs_cli("perceive " + d.string() + " --quiet --out " + tmp("t2.csv").string());
   EXPECT_EQ(p.code, 0) << p.out;
   // A labels directory is an output directory too.

@@ -1,5 +1,8 @@
 #include "dynobs/app/outputs.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 
@@ -125,7 +128,8 @@ void OutputPlan::prepare(bool force) const {
   for (const Entry& e : entries_) {
     if (e.kind != Kind::Directory && e.kind != Kind::Destination) continue;
     const fs::path p = resolve(e.path);
-    if (e.kind == Kind::Directory && fs::is_directory(p, ec) && !fs::is_empty(p, ec)) {
+    if (e.kind == Kind::Directory) {
+      if (!fs::is_directory(p, ec) || fs::is_empty(p, ec)) continue;
       std::string first;
       for (const auto& entry : fs::directory_iterator(p, ec)) {
         first = entry.path().filename().string();
@@ -137,15 +141,68 @@ void OutputPlan::prepare(bool force) const {
                           "'); name a new directory, or add --force to replace its contents");
       if (p == p.root_path() || (home && *home && p == resolve(home)) || within(cwd, p))
         throw OutputError(named(e.flag, e.path) +
-                          ": refused: --force would empty the file-system root, the home directory "
-                          "or the working directory (or one that holds it)");
-      for (const auto& entry : fs::directory_iterator(p)) fs::remove_all(entry.path());
+                          ": refused: --force would replace the file-system root, the home "
+                          "directory or the working directory (or one that holds it)");
+      continue;
     }
     fs::create_directories(p, ec);
     if (ec)
       throw OutputError(named(e.flag, e.path) + ": cannot create the directory (" + ec.message() +
                         ")");
   }
+}
+
+namespace {
+
+/// A path beside `final_path` that does not exist yet: PARENT/.NAME.TAG-PID-N.
+fs::path sibling(const fs::path& final_path, const std::string& tag) {
+  static std::atomic<unsigned> counter{0};
+  std::error_code ec;
+  for (;;) {
+    const fs::path p =
+        final_path.parent_path() / ("." + final_path.filename().string() + "." + tag + "-" +
+                                    std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    if (!fs::exists(p, ec)) return p;
+  }
+}
+
+}  // namespace
+
+StagedDirectory::StagedDirectory(const std::string& final_path) {
+  if (final_path.empty()) return;
+  const fs::path f = resolve(final_path);
+  std::error_code ec;
+  fs::create_directories(f.parent_path(), ec);
+  const fs::path stage = sibling(f, "partial");
+  if (!fs::create_directory(stage, ec) || ec)
+    throw OutputError(final_path + ": cannot create the temporary directory " + stage.string() +
+                      " (" + ec.message() + ")");
+  final_ = f.string();
+  stage_ = stage.string();
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (stage_.empty() || committed_) return;
+  std::error_code ec;
+  fs::remove_all(stage_, ec);
+}
+
+void StagedDirectory::commit() {
+  if (stage_.empty() || committed_) return;
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(fs::symlink_status(final_, ec))) {
+    old = sibling(final_, "old");
+    fs::rename(final_, old);  // throws, leaving everything as it was
+  }
+  try {
+    fs::rename(stage_, final_);
+  } catch (...) {
+    if (!old.empty()) fs::rename(old, final_, ec);  // put the old result back
+    throw;
+  }
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
 }
 
 }  // namespace dynobs::app

@@ -78,6 +78,8 @@ PerceiveResult perceive_recording(const PerceiveOptions& o) {
       .directory("--labels", o.labels_dir)
       .directory("--dump-stages", o.stages_dir)
       .prepare(o.force);
+  // Written under temporary names and renamed when complete: never mixed with old files.
+  StagedDirectory labels(o.labels_dir), stages(o.stages_dir);
   const auto dropped = rec.dropped_frames();
   if (!dropped.empty())
     std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir
@@ -97,11 +99,13 @@ PerceiveResult perceive_recording(const PerceiveOptions& o) {
     }
     timings.push_back(r.timings);
     for (const auto& t : r.tracks) rows.push_back(io::TrackRow{scan.index, r.time, t});
-    if (!o.labels_dir.empty()) write_point_labels(o.labels_dir, r);
-    if (!o.stages_dir.empty()) write_stage_clouds(o.stages_dir, r);
+    if (!labels.path().empty()) write_point_labels(labels.path(), r);
+    if (!stages.path().empty()) write_stage_clouds(stages.path(), r);
     progress.update(static_cast<double>(i + 1), "frame " + std::to_string(scan.index));
   }
   io::write_tracks(o.tracks_csv, rows);
+  labels.commit();
+  stages.commit();
   PerceiveResult result;
   result.frames = rec.size();
   result.track_rows = rows.size();

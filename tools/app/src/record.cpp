@@ -15,7 +15,8 @@ RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& 
   if (options.out_dir.empty()) throw std::invalid_argument("sim: no recording directory to write");
   scenario_inputs(scenario).directory("--out", options.out_dir).prepare(options.force);
   sim::Simulation simulation(scenario.sim, options.threads);
-  io::RecordingWriter writer(options.out_dir);
+  StagedDirectory stage(options.out_dir);  // renamed into place when complete
+  io::RecordingWriter writer(stage.path());
   std::vector<io::GtRow> gt;
   Progress progress("sim " + scenario.name(), scenario.sim.duration, options.progress);
   sim::SimFrame frame;
@@ -33,6 +34,7 @@ RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& 
   writer.write_gt(gt);
   writer.write_meta(recording_meta(scenario, simulation.lidar_config()));
   writer.finish();
+  stage.commit();
   result.frames = simulation.frames();
   char summary[160];
   std::snprintf(summary, sizeof summary, "%d frames, %ld points, %.1fx real time -> %s",

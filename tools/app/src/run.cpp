@@ -61,9 +61,12 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   std::unique_ptr<io::RecordingWriter> writer;
   std::vector<io::GtRow> all_gt;
   std::vector<io::TrackRow> all_tracks;
-  if (!options.out_dir.empty()) {
-    writer = std::make_unique<io::RecordingWriter>(options.out_dir);
-    std::filesystem::create_directories(options.out_dir + "/labels");
+  // Written under a temporary name and renamed when complete: never mixed with an old result.
+  StagedDirectory stage(options.out_dir);
+  const std::string& dir = stage.path();
+  if (!dir.empty()) {
+    writer = std::make_unique<io::RecordingWriter>(dir);
+    std::filesystem::create_directories(dir + "/labels");
   }
 
   Progress progress(
@@ -101,7 +104,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
         for (auto& r : gt_rows(frame)) all_gt.push_back(std::move(r));
         for (auto& r : track_rows(frame.scan.index, out.time, out.tracks))
           all_tracks.push_back(std::move(r));
-        write_point_labels(options.out_dir + "/labels", out);
+        write_point_labels(dir + "/labels", out);
       }
       const auto m = mot.metrics();
       char detail[128];
@@ -125,12 +128,13 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     meta["method"] = result.method;
     writer->write_meta(meta);
     writer->finish();
-    io::write_tracks(options.out_dir + "/tracks.csv", all_tracks);
-    eval::write_metrics_json(options.out_dir + "/metrics.json", result.report);
-    eval::write_speed_series_csv(options.out_dir + "/speed.csv", result.report.motion.series);
-    eval::write_json(options.out_dir + "/run.json", run_json(result));
+    io::write_tracks(dir + "/tracks.csv", all_tracks);
+    eval::write_metrics_json(dir + "/metrics.json", result.report);
+    eval::write_speed_series_csv(dir + "/speed.csv", result.report.motion.series);
+    eval::write_json(dir + "/run.json", run_json(result));
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
-    eval::write_json(options.out_dir + "/timings.json", timings_json(result));
+    eval::write_json(dir + "/timings.json", timings_json(result));
+    stage.commit();
   }
   if (!options.json.empty()) write_run_json(options.json, result);
   char summary[160];

@@ -145,7 +145,12 @@ SweepResult run_sweep(const SweepOptions& o) {
   }
 
   const std::string& out = o.out_dir;
-  fs::create_directories(out + "/jobs");
+  // A sweep directory is kept (a sweep resumes in it), but never holds or overwrites an input.
+  scenario_inputs(base)
+      .destination("--out", out)
+      .destination("--out", out + "/jobs")
+      .file("--out", out + "/sweep.csv")
+      .prepare(false);
   auto job_file = [&](const Settings& j) { return out + "/jobs/" + sweep_job_name(j) + ".json"; };
   std::vector<int> pending;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
