@@ -28,7 +28,8 @@ void Trajectory::push(const Pose& pose) {
 }
 
 Pose Trajectory::at(double t) const {
-  if (poses_.empty() || !(t >= poses_.front().t && t <= poses_.back().t)) {
+  if (poses_.empty() ||
+      !(t >= poses_.front().t - kTimeTolerance && t <= poses_.back().t + kTimeTolerance)) {
     std::ostringstream msg;
     msg.precision(9);
     if (poses_.empty()) {
@@ -38,6 +39,11 @@ Pose Trajectory::at(double t) const {
           << poses_.back().t << "]";
     }
     throw std::out_of_range(msg.str());
+  }
+  if (t < poses_.front().t || t > poses_.back().t) {  // within the tolerance: the end pose
+    Pose end = t < poses_.front().t ? poses_.front() : poses_.back();
+    end.t = t;
+    return end;
   }
   auto hi = std::lower_bound(poses_.begin(), poses_.end(), t,
                              [](const Pose& p, double value) { return p.t < value; });
@@ -54,7 +60,8 @@ Pose Trajectory::at(double t) const {
 
 bool Trajectory::covers(double t0, double t1) const {
   if (poses_.empty()) return false;
-  return t0 >= poses_.front().t && t1 <= poses_.back().t && t0 <= t1;
+  return t0 >= poses_.front().t - kTimeTolerance && t1 <= poses_.back().t + kTimeTolerance &&
+         t0 <= t1;
 }
 
 void Trajectory::trim_before(double t) {

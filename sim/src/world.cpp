@@ -228,6 +228,10 @@ void World::step() {
   for (int j = 0; j < 3; ++j)
     data_->xfrc_applied[6 * drone_body_ + j] = -params_.drag * s.velocity[j];
   mj_step(model_, data_);
+  // The clock is the step count times the step, not MuJoCo's running sum (which drifts by up to
+  // 6e-6 s over 10 h at 2 ms steps, and put a 1109 s frame's last point past its last pose).
+  ++steps_;
+  data_->time = static_cast<double>(steps_) * dt;
   // mj_step leaves the kinematics at the start of the step: recompute them at the new time with
   // the actors placed there, so poses read after step() all belong to time().
   place_actors(data_->time);

@@ -52,6 +52,16 @@ TEST(PerceptionPipeline, RejectsBackwardsTimeAndUncoveredPoses) {
   EXPECT_NO_THROW(p.process(small_scan(4, 0.8, 10), poses));
 }
 
+TEST(PerceptionPipeline, AFrameOfALongRunWhoseLastPointRoundsPastTheLastPoseIsProcessed) {
+  // `run --duration 1200` exited 1 at frame 11091: its last point lay ~1e-9 s past the last pose.
+  Pipeline p;
+  const Trajectory poses = still_poses(1199.0, 1200.0);
+  Scan s = small_scan(11999, 1199.9, 10);
+  s.time.back() = 0.1f;  // 0.100000001490116 s: past the frame's end
+  ASSERT_GT(s.stamp + s.time.back(), poses.end());
+  EXPECT_NO_THROW(p.process(s, poses));
+}
+
 TEST(PerceptionPipeline, EmptyFramesNonFinitePointsAndTinyClusters) {
   Pipeline p;
   const Trajectory poses = still_poses(0.0, 2.0);

@@ -60,6 +60,25 @@ TEST(PerceptionTrajectory, OutOfRangeAndCoverage) {
   EXPECT_FALSE(tr.covers(-0.1, 0.5));
 }
 
+TEST(PerceptionTrajectory, TimesWithinTheToleranceOfTheEndsTakeTheEndPose) {
+  // A point time rounds a few ns past the last pose (a float32 offset on a 1200 s stamp): a
+  // long run was lost for it.
+  Trajectory tr;
+  tr.push(yaw_pose(1199.9, 0, {0, 0, 0}));
+  tr.push(yaw_pose(1200.0, 0, {1, 0, 0}));
+  const double late = 1199.9 + static_cast<double>(0.1f);  // 1200.0000000015
+  ASSERT_GT(late, tr.end());
+  EXPECT_TRUE(tr.covers(1199.9, late));
+  EXPECT_EQ(tr.at(late).p, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(tr.at(late).t, late);
+  EXPECT_EQ(tr.at(1199.9 - 5e-7).p, Eigen::Vector3d(0, 0, 0));
+  // Beyond the tolerance it is still an error.
+  EXPECT_THROW(tr.at(1200.0 + 2 * Trajectory::kTimeTolerance), std::out_of_range);
+  EXPECT_FALSE(tr.covers(1199.9, 1200.0 + 2 * Trajectory::kTimeTolerance));
+  // Inside the range nothing changes.
+  EXPECT_NEAR(tr.at(1199.95).p.x(), 0.5, 1e-9);
+}
+
 TEST(PerceptionTrajectory, TrimKeepsOneSampleAtOrBeforeTime) {
   Trajectory tr;
   for (int i = 0; i <= 10; ++i) tr.push(yaw_pose(0.1 * i, 0, {0.1 * i, 0, 0}));

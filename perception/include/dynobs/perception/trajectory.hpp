@@ -11,11 +11,18 @@ namespace dynobs {
 /// A sequence of sensor poses with strictly increasing times; lerp on position, slerp on rotation.
 class Trajectory {
  public:
+  /// Times up to this far (s) outside [begin(), end()] are taken as the end pose: a point time
+  /// (a float32 offset from its frame's stamp) may round a few ns past the last pose, and a run
+  /// must not be lost for that. 1 µs is 50 µm at 50 m/s.
+  static constexpr double kTimeTolerance = 1e-6;
+
   /// Appends a pose; throws std::invalid_argument (naming both times) unless pose.t > end().
   void push(const Pose& pose);
-  /// Interpolated pose at t; throws std::out_of_range if t is outside [begin(), end()].
+  /// Interpolated pose at t (the end pose within kTimeTolerance outside); throws
+  /// std::out_of_range if t is further outside [begin(), end()].
   Pose at(double t) const;
-  /// True if the trajectory is non-empty and [t0, t1] lies inside [begin(), end()].
+  /// True if the trajectory is non-empty and [t0, t1] lies inside [begin(), end()] widened by
+  /// kTimeTolerance.
   bool covers(double t0, double t1) const;
   /// Time of the first sample (0 when empty).
   double begin() const { return poses_.empty() ? 0.0 : poses_.front().t; }

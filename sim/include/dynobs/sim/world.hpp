@@ -38,7 +38,7 @@ class World {
 
   /// Advances one physics step: control at t, integrate to t + dt, place actors at t + dt.
   void step();
-  /// Simulated time (s).
+  /// Simulated time (s): exactly steps × timestep (double), so it never drifts.
   double time() const { return data_->time; }
   /// The physics step (s).
   double timestep() const { return model_->opt.timestep; }
@@ -79,6 +79,7 @@ class World {
   std::vector<std::int32_t> geom_labels_;
   int drone_body_ = -1, lidar_site_ = -1, drone_qpos_ = 0, drone_qvel_ = 0;
   int motor_[4] = {0, 0, 0, 0};
+  long steps_ = 0;  // physics steps taken: time() = steps_ * timestep
 };
 
 }  // namespace dynobs::sim
