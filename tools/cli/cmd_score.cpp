@@ -43,9 +43,14 @@ Action setup(CLI::App& app) {
   app.add_option("--series", o.series, "write per-match true/estimated speed (Figure 6) as CSV")
       ->type_name("FILE");
   app.add_flag("--quiet", f->quiet, "no table on stdout");
+  app.add_flag("--strict", o.strict,
+               "warnings are errors (no label column, track frames not in gt.csv, another "
+               "scenario or seed in meta.yaml)");
   return [f] {
     f->score.ignore_near_occluded = !f->no_ignore;
-    const auto report = app::score_files(f->score);
+    const auto report = app::score_files(f->score, [](const std::string& w) {
+      std::cerr << "dynobs score: warning: " << w << "\n";
+    });
     if (!f->quiet) std::cout << app::report_text(report);
     return 0;
   };

@@ -2,6 +2,7 @@
 // detection latency.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "dynobs/eval/report.hpp"
@@ -17,10 +18,16 @@ struct ScoreOptions {
   bool ignore_near_occluded = true;  ///< unmatched tracks near occluded actors are excused
   std::string json;                  ///< metrics JSON to write ("": none)
   std::string series;                ///< per-match speed series CSV to write ("": none)
+  bool strict = false;               ///< the warnings below are errors
 };
 
 /// Reads both files, scores them and writes the requested outputs (checked first: OutputPlan).
-eval::EvalReport score_files(const ScoreOptions& options);
+/// Nonsense is refused: GT and tracks that share no frame (both non-empty) is an error. Warnings
+/// (errors with `strict`), sent to `warn`: a tracks.csv without a `label` column (every track then
+/// counts as a dynamic hypothesis, static ones too), track rows at frames gt.csv does not have,
+/// and meta.yaml files beside the two that name another scenario or seed.
+eval::EvalReport score_files(const ScoreOptions& options,
+                             const std::function<void(const std::string&)>& warn = {});
 
 /// The readable table of a report.
 std::string report_text(const eval::EvalReport& report);
