@@ -21,4 +21,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
 regression:
-  {duration: 10, seed: 1, dynamic_reports_max: 0}
+  {duration: 10, seed: 1, dynamic_reports_max: 0, dynobs: {dynamic_reports_max: 0}}

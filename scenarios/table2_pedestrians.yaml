@@ -31,4 +31,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
 regression:
-  {duration: 10, seed: 1, mota_min: 0.87, min_matches: 130}
+  {duration: 10, seed: 1, mota_min: 0.87, min_matches: 130, dynobs: {mota_min: 0.90, min_matches: 150}}

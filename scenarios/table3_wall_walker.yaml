@@ -24,4 +24,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
 regression:
-  {duration: 10, seed: 1, mota_min: 0.85, position_error_max: 0.13, velocity_error_max: 0.16}
+  {duration: 10, seed: 1, mota_min: 0.85, position_error_max: 0.13, velocity_error_max: 0.16, dynobs: {mota_min: 0.93, position_error_max: 0.12, velocity_error_max: 0.24}}

@@ -147,7 +147,6 @@ std::vector<const DepthImage*> FreeSpaceHistory::images(double t) const {
   return out;
 }
 
-std::vector<std::uint32_t>* g_dbg_fs = nullptr;  // DEBUG
 FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& images,
                                        const std::vector<Eigen::Vector3f>& points,
                                        const std::vector<int>& idx,
@@ -155,11 +154,8 @@ FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& ima
   FreeSpaceCounts counts;
   for (int i : idx) {
     bool seen = false, free = false;
-    int k = 0;
     for (const DepthImage* im : images) {
       const RayTest r = im->test(points[i]);
-      if (g_dbg_fs) (*g_dbg_fs)[i] |= static_cast<std::uint32_t>(r) << (2 * k);
-      ++k;
       seen |= r == RayTest::Seen || r == RayTest::Free;
       free |= r == RayTest::Free;
     }
