@@ -123,3 +123,12 @@ TEST(IoStrictYaml, MetaYamlIsReadStrictly) {
   dynobs::test::write_text(dir.file("meta.yaml"), "");
   EXPECT_TRUE(dynobs::io::read_meta(dir.file("meta.yaml")).empty());
 }
+
+TEST(IoStrictYaml, AScenarioNameThatWouldBreakACsvCellIsAnError) {
+  // A comma or a newline in the name broke table2.csv.
+  for (const char* name : {"name: \"a,b\"\n", "name: \"a\\nb\"\n", "name: \"\"\n"}) {
+    SCOPED_TRACE(name);
+    const std::string e = scenario_error(name + scenario("").substr(8));  // replaces "name: t\n"
+    EXPECT_NE(e.find(": name: expected a"), std::string::npos) << e;
+  }
+}

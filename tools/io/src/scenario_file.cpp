@@ -246,6 +246,13 @@ Scenario load_scenario(const std::string& path) {
   s.file = path;
   const params::ParamTable keys = scenario_params(s);
   s.sim.name = m.string("name", fs::path(path).stem().string());
+  // The name is a cell of table2.csv and sweep.csv and a part of file names: no CSV quoting.
+  for (char c : s.sim.name)
+    if (c == ',' || c == '"' || c == '/' || static_cast<unsigned char>(c) < 0x20)
+      m.fail("name",
+             "expected a name without commas, quotes, slashes or control characters, got '" +
+                 s.sim.name + "'");
+  if (s.sim.name.empty()) m.fail("name", "expected a non-empty name");
   const std::string scene = m.string("scene");
   fs::path scene_path =
       fs::path(scene).is_absolute() ? fs::path(scene) : fs::path(path).parent_path() / scene;
