@@ -25,6 +25,40 @@ std::string stage_file(const std::string& dir, int frame, const char* what) {
   return dir + name;
 }
 
+/// A note on stderr for the sensor poses that the pipeline interpolates across without knowing:
+/// gaps longer than kPoseGap and jumps faster than kPoseSpeed (first of each, and how many).
+void note_pose_gaps(const std::string& dir, const std::vector<Pose>& poses) {
+  constexpr double kPoseGap = 0.5;      // s between two samples
+  constexpr double kPoseSpeed = 100.0;  // m/s between two samples
+  std::size_t gaps = 0, jumps = 0;
+  double gap_at = 0.0, jump_at = 0.0, gap = 0.0, jump = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double dt = poses[i].t - poses[i - 1].t;
+    const double v = (poses[i].p - poses[i - 1].p).norm() / dt;
+    if (dt > kPoseGap && gaps++ == 0) {
+      gap_at = poses[i - 1].t;
+      gap = dt;
+    }
+    if (v > kPoseSpeed && jumps++ == 0) {
+      jump_at = poses[i - 1].t;
+      jump = (poses[i].p - poses[i - 1].p).norm();
+    }
+  }
+  char buf[256];
+  if (gaps > 0) {
+    std::snprintf(buf, sizeof buf, "%zu gap(s) longer than %.1f s (first: %.3f s at t=%.3f s)",
+                  gaps, kPoseGap, gap, gap_at);
+    std::cerr << "dynobs perceive: note: " << dir << "/poses.txt: " << buf
+              << "; poses are interpolated straight across\n";
+  }
+  if (jumps > 0) {
+    std::snprintf(buf, sizeof buf, "%zu jump(s) faster than %.0f m/s (first: %.3f m at t=%.3f s)",
+                  jumps, kPoseSpeed, jump, jump_at);
+    std::cerr << "dynobs perceive: note: " << dir << "/poses.txt: " << buf
+              << "; poses are interpolated straight across\n";
+  }
+}
+
 }  // namespace
 
 PipelineConfig perception_config(const std::string& params_file,
@@ -80,6 +114,7 @@ PerceiveResult perceive_recording(const PerceiveOptions& o) {
       .prepare(o.force);
   // Written under temporary names and renamed when complete: never mixed with old files.
   StagedDirectory labels(o.labels_dir), stages(o.stages_dir);
+  note_pose_gaps(dir, rec.poses());
   const auto dropped = rec.dropped_frames();
   if (!dropped.empty())
     std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir
