@@ -12,8 +12,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::int64_t cell_key(int cx, int cy) {
-  return (static_cast<std::int64_t>(cx) << 32) ^
-         static_cast<std::int64_t>(static_cast<std::uint32_t>(cy));
+  // The bits of cx above those of cy (shifted unsigned: a negative value shifted is undefined).
+  return static_cast<std::int64_t>(
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
+      static_cast<std::uint64_t>(static_cast<std::uint32_t>(cy)));
 }
 
 struct Cell {
