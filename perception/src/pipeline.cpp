@@ -402,6 +402,7 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].label = out.clusters[c].label;
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
+    meas[c].points = static_cast<int>(out.clusters[c].indices.size());
     meas[c].judged = out.clusters[c].indices.empty()
                          ? 0.0
                          : static_cast<double>(out.clusters[c].total) /

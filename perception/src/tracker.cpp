@@ -233,6 +233,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     if (decision_.kin_score > 0.0 && window && m.judged >= decision_.kin_judged &&
+        m.points >= decision_.kin_min_points &&
         rigid_translation(k.observed.front().second, m.box, decision_))
       score = std::max(score, decision_.kin_score);
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);

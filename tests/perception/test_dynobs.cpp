@@ -203,6 +203,36 @@ int identity_switches(bool hungarian) {
   return (after[0] != before[0]) + (after[1] != before[1]);
 }
 
+/// A box sliding rigidly at 1 m/s for 1.5 s with no point evidence at all (frame score 0):
+/// whether its track is ever reported dynamic, for a cluster of `points` points.
+bool kinematic_alone_reports(int points) {
+  DecisionConfig dc;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  bool dynamic = false;
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(2.0 + 1.0 * t, 3.0, 0.6);
+    m[0].box.size = Eigen::Vector3d(0.8, 0.1, 0.8);
+    m[0].centroid = m[0].box.center;
+    m[0].evidence = Evidence::Unknown;
+    m[0].score = 0.0;
+    m[0].points = points;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0, 0, 2));
+    for (const Track& tr : tracker.tracks(t)) dynamic |= tr.label == ObjectLabel::Dynamic;
+  }
+  return dynamic;
+}
+
+TEST(Dynobs, KinematicEvidenceAloneNeedsEnoughPoints) {
+  // A well-sampled face that translates rigidly is moving even when neither point test fires
+  // (the sliding face); a patch of a few points whose visible stretch slides with the drone (a
+  // thin terrace face) is not reported on that evidence alone.
+  EXPECT_TRUE(kinematic_alone_reports(60));
+  EXPECT_FALSE(kinematic_alone_reports(10));
+}
+
 TEST(Dynobs, HungarianBeatsGreedyOnACrossing) {
   EXPECT_EQ(identity_switches(true), 0);
   EXPECT_GT(identity_switches(false), 0);

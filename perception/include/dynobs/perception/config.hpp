@@ -204,6 +204,12 @@ struct DecisionConfig {
   /// cut by the edge of the field of view (the visible stretch of a long kerb seen from a drone
   /// flying along it) translates rigidly with the drone (terrain scene: 17 false frames).
   double kin_judged = 0.5;
+  /// ... and only for a cluster of at least kin_min_points points: the visible stretch of a thin
+  /// terrace face a few points wide slides with the drone (found on seeds 6-10 of the terrain
+  /// scene: tracks of 5-20 ground points held dynamic for seconds by kinematic evidence alone).
+  /// Set on seeds 1-5: MOTA table2_cuboids3 80.7 -> 82.2 %, terrain 80.8 -> 87.1 %, the other
+  /// shipped scenarios unchanged; every value from 15 to 30 gives the same figures. 0 disables it.
+  int kin_min_points = 20;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;

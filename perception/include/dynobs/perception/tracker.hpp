@@ -29,8 +29,10 @@ struct TrackMeasurement {
   double score = 0.0;  ///< object-decision mode: the frame's motion score (decision.hpp)
   /// Object-decision mode: the fraction of the cluster's points Algorithm 2 could judge (in the
   /// field of view and unoccluded at t - δ). Kinematic evidence needs most of them: a box whose
-  /// ends are the edge of the field of view (the visible part of a long kerb) slides with the drone.
+  /// ends are the edge of the field of view (the visible part of a long kerb) slides with the
+  /// drone.
   double judged = 1.0;
+  int points = 0;  ///< object-decision mode: the cluster's point count
 };
 
 /// Internal state of one filter. The orientation error is a world-frame rotation vector δθ with
