@@ -43,7 +43,7 @@ Action setup(CLI::App& app) {
   repeatable(
       app.add_option("--param", f->params, "one parameter (applied after --params); repeatable")
           ->type_name("key=value"));
-  app.add_option("--method", f->method, "paper | baseline-nn | baseline-centroid-kf")
+  app.add_option("--method", f->method, "paper | baseline-nn | baseline-centroid-kf | dynobs")
       ->type_name("M");
   app.add_flag("--list-params", f->list, "print every parameter with its value and exit");
   app.add_flag("--quiet", f->quiet, "no progress line");

@@ -11,13 +11,14 @@ namespace dynobs::cli {
 namespace {
 
 Action setup(CLI::App& app) {
-  describe(app,
-           "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out "
-           "DIR] [--video F.mp4]\n"
-           "                  [--seed N] [--duration S] [--set key=value]... [--param "
-           "key=value]... [--json F]",
-           "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
-           "metrics.\n");
+  describe(
+      app,
+      "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf|dynobs] [--out "
+      "DIR] [--video F.mp4]\n"
+      "                  [--seed N] [--duration S] [--set key=value]... [--param "
+      "key=value]... [--json F]",
+      "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
+      "metrics.\n");
   struct Flags {
     ScenarioFlags scenario;
     app::RunOptions run;

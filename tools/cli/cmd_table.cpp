@@ -19,13 +19,15 @@ Action setup(const std::string& name, CLI::App& app) {
                "       [--set key=value]... [--out DIR] [--quiet]",
            t3 ? "Runs the paper's Table 3 experiment (a walker going back and forth along a wall "
                 "at 1.5 m/s) for\n"
-                "the paper's method and both baselines over N seeds, and prints position and "
+                "the paper's method, both baselines and the dynobs method over N seeds, and prints "
+                "position and "
                 "velocity errors\n"
                 "beside the published ones; also plots estimated vs true speed (the paper's "
                 "Figure 6).\n"
               : "Runs the paper's Table 2 experiment (three random walkers among occluding boxes, "
                 "the drone\n"
-                "flying through at 1 m/s) for the paper's method and both baselines over N seeds, "
+                "flying through at 1 m/s) for the paper's method, both baselines and dynobs over N "
+                "seeds, "
                 "and prints\n"
                 "miss / false-positive / mismatch rates and MOTA beside the published ones.\n");
   struct Flags {
@@ -41,7 +43,7 @@ Action setup(const std::string& name, CLI::App& app) {
       ->type_name("N")
       ->check(unnamed(CLI::Range(1, 1000)));
   app.add_option("--first-seed", o.first_seed, "first seed (default 1)")->type_name("S");
-  app.add_option("--methods", f->methods, "default paper,baseline-nn,baseline-centroid-kf")
+  app.add_option("--methods", f->methods, "default paper,baseline-nn,baseline-centroid-kf,dynobs")
       ->type_name("LIST");
   app.add_option("--scenarios", f->scenarios,
                  "default " + default_scenarios + " (names in scenarios/ or paths)")
