@@ -12,8 +12,8 @@ namespace {
 
 Action setup(CLI::App& app) {
   describe(app,
-           "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf] [--out "
-           "DIR [--force]] [--video F.mp4]\n"
+           "usage: dynobs run SCENARIO [--method paper|baseline-nn|baseline-centroid-kf|dynobs] "
+           "[--out DIR [--force]] [--video F.mp4]\n"
            "                  [--seed N] [--duration S] [--set key=value]... [--param "
            "key=value]... [--json F]",
            "Runs sim -> perceive -> score in one process (no disk round trip) and prints the "
