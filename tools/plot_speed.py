@@ -20,6 +20,7 @@ LABELS = {
     "paper": "paper's method (OBB rigid-body KF + centre correction)",
     "baseline-centroid-kf": "baseline (b): centroid CV Kalman (ref [28] style)",
     "baseline-nn": "baseline (a): nearest-point motion",
+    "dynobs": "dynobs method (beyond the paper)",
 }
 
 

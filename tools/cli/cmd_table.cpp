@@ -70,8 +70,15 @@ Action setup(const std::string& name, CLI::App& app) {
     if (t3 && !app::plot_speed_figure(f->out, res))
       std::cerr << "dynobs table3: warning: the speed plot was not made (needs /usr/bin/python3 "
                    "with matplotlib)\n";
+    const bool mota_png = !t3 && app::plot_mota_figure(f->out);
+    if (!t3 && !mota_png)
+      std::cerr << "dynobs table2: warning: the MOTA plot was not made (needs /usr/bin/python3 "
+                   "with matplotlib)\n";
     std::cout << "\nwritten: " << f->out << "/" << name << ".md, .json, .csv"
-              << (t3 ? ", table3_speed.png" : "") << "\n";
+              << (t3         ? ", table3_speed.png"
+                  : mota_png ? ", table2_mota.png"
+                             : "")
+              << "\n";
     return 0;
   };
 }

@@ -157,7 +157,8 @@ std::string experiment_markdown(const ExperimentResult& res) {
     md << "## " << cell.scenario << "\n\n";
     if (!t3) {
       md << "| Method | Miss rate (%) | False positive rate (%) | Mismatch rate (%) | MOTA (%) | "
-            "MOTP (m) | Dynamic-point IoU (%) | Points labelled dynamic (%) | Detection latency (s) "
+            "MOTP (m) | Dynamic-point IoU (%) | Points labelled dynamic (%) | Detection latency "
+            "(s) "
             "| Dynamic track reports |\n"
             "|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& p : published(o.name))
@@ -322,6 +323,14 @@ bool plot_speed_figure(const std::string& out_dir, const ExperimentResult& res) 
   if (script.empty()) return false;
   const std::string cmd =
       "/usr/bin/python3 '" + script + "' '" + out_dir + "' '" + out_dir + "/table3_speed.png'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+bool plot_mota_figure(const std::string& out_dir) {
+  const std::string script = find_data_file("plot_mota.py");
+  if (script.empty()) return false;
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "/table2.json' '" +
+                          out_dir + "/table2_mota.png'";
   return std::system(cmd.c_str()) == 0;
 }
 

@@ -56,5 +56,9 @@ std::string write_experiment(const ExperimentResult& result, const std::string& 
 /// DIR/table3_speed_<scenario>_<method>.csv and plots them into DIR/table3_speed.png with
 /// /usr/bin/python3 and matplotlib; false if the plot could not be made.
 bool plot_speed_figure(const std::string& dir, const ExperimentResult& result);
+/// Draws DIR/table2_mota.png from DIR/table2.json (write_experiment first): MOTA per scenario and
+/// method with the seed spread, and the false reports of the static scenes. False when the plot
+/// script or its Python (matplotlib) is missing.
+bool plot_mota_figure(const std::string& dir);
 
 }  // namespace dynobs::app
