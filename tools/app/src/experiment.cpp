@@ -337,6 +337,14 @@ bool plot_speed_figure(const std::string& out_dir, const ExperimentResult& res) 
   return std::system(cmd.c_str()) == 0;
 }
 
+bool plot_mota_figure(const std::string& out_dir) {
+  const std::string script = find_data_file("plot_mota.py");
+  if (script.empty()) return false;
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "/table2.json' '" +
+                          out_dir + "/table2_mota.png'";
+  return std::system(cmd.c_str()) == 0;
+}
+
 std::string write_experiment(const ExperimentResult& res, const std::string& dir) {
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/" + res.options.name;
