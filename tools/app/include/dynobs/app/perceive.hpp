@@ -27,7 +27,7 @@ struct PerceiveOptions {
   std::string labels_dir;   ///< per-point labels per frame, DIR/NNNNNN.pcd ("": none)
   std::string stages_dir;   ///< each stage's cloud per frame ("": none)
   std::string params_file;  ///< the --params file the config came from (an input, never written)
-  bool force = false;       ///< empty non-empty labels_dir / stages_dir first (else refused)
+  bool force = false;       ///< replace non-empty labels/stages dirs whole (else refused)
   PipelineConfig config;
   bool progress = true;  ///< progress line (and notes) on stderr
 };

@@ -11,7 +11,7 @@ namespace dynobs::app {
 /// Where and how to record.
 struct RecordOptions {
   std::string out_dir;   ///< the recording directory (created; new or empty unless `force`)
-  bool force = false;    ///< empty a non-empty out_dir first
+  bool force = false;    ///< replace a non-empty out_dir whole (else refused)
   int threads = 0;       ///< ray-casting threads (0: the sensor's; the output is the same)
   bool progress = true;  ///< progress line on stderr
 };

@@ -35,7 +35,7 @@ struct RunOptions {
   std::vector<std::pair<std::string, std::string>>
       params;            ///< perception overrides (after the scenario's)
   std::string out_dir;   ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
-  bool force = false;    ///< empty a non-empty out_dir first (else it is refused)
+  bool force = false;    ///< replace a non-empty out_dir whole (else refused)
   std::string json;      ///< write run_json() here at the end ("": none)
   OutputPlan also;       ///< paths the caller writes too (e.g. a video), checked with the run's
   int threads = 0;       ///< ray-casting threads (0: the sensor config's)
