@@ -24,6 +24,8 @@ find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+# Formats of the ecosystem (tools/ only): PCD through PCL's I/O.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -142,7 +142,7 @@ TEST(IoPcd, ReadsAnyFieldOrderTypeAndSizeAndOptionalFields) {
   EXPECT_EQ(s.time, (std::vector<float>{0.f, 0.f}));  // no t field: time 0
   // Only x y z: label empty, line 0; non-finite points are dropped.
   write_text(d.file("g.pcd"),
-             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nDATA ascii\n"
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 3\nDATA ascii\n"
              "1 2 3\nnan nan nan\n4 5 6\n");
   const Scan g = dynobs::io::read_pcd(d.file("g.pcd"));
   ASSERT_EQ(g.points.size(), 2u);
@@ -317,4 +317,58 @@ TEST(IoPcd, FailingWriterLeavesNoPartialFile) {
   scan.time.assign(2, 0.f);  // wrong size: the writer must throw
   EXPECT_THROW(dynobs::io::write_pcd(d.file("f.pcd"), scan), std::invalid_argument);
   EXPECT_TRUE(d.entries().empty());
+}
+
+TEST(IoPcd, BinaryCompressedWrittenByPclRoundTrips) {
+  // PCL's own writer (PcdEncoding::BinaryCompressed is pcl::PCDWriter::writeBinaryCompressed)
+  // and reader, on every field of a scan and on an empty one.
+  TempDir d;
+  const Scan s = random_scan(3000, 11);
+  dynobs::io::write_pcd(d.file("c.pcd"), s, PcdEncoding::BinaryCompressed);
+  const std::string bytes = dynobs::util::read_file(d.file("c.pcd"));
+  EXPECT_NE(bytes.find("DATA binary_compressed\n"), std::string::npos);
+  EXPECT_LT(bytes.size(), 3000u * 21u);  // compressed
+  expect_same(s, dynobs::io::read_pcd(d.file("c.pcd")));
+  dynobs::io::write_pcd(d.file("e.pcd"), Scan{}, PcdEncoding::BinaryCompressed);
+  EXPECT_TRUE(dynobs::io::read_pcd(d.file("e.pcd")).points.empty());
+  dynobs::io::write_pcd(d.file("e2.pcd"), Scan{});
+  EXPECT_TRUE(dynobs::io::read_pcd(d.file("e2.pcd")).points.empty());
+}
+
+TEST(IoPcd, AbsurdSizesAreRefusedBeforeAllocating) {
+  // Headers announcing more data than the file holds: refused with the sizes named, before any
+  // buffer of that size exists (no std::bad_alloc, no crash).
+  TempDir d;
+  const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  write_text(d.file("big.pcd"), fields +
+                                    "WIDTH 2000000000\nHEIGHT 1\nPOINTS 2000000000\n"
+                                    "DATA binary\n" +
+                                    std::string(24, '\0'));
+  EXPECT_NE(error_of([&] {
+              dynobs::io::read_pcd(d.file("big.pcd"));
+            }).find("big.pcd: bad PCD header: 2000000000 points of 12 bytes exceed"),
+            std::string::npos);
+  // n * step wraps 32 bits (the raw-size word then matches a small buffer): refused.
+  const std::uint32_t wrap[2] = {4u, 0u};
+  write_text(d.file("wrap.pcd"),
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1073741824\n"
+             "WIDTH 1073741824\nHEIGHT 1\nPOINTS 1073741824\n"
+             "DATA binary_compressed\n" +
+                 bytes_of(wrap, 8) + std::string("\x03\0\0\0\0", 5));
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("wrap.pcd")); }).find("exceed the 4 GiB"),
+            std::string::npos);
+  // A raw size no LZF stream of that length can produce.
+  const std::uint32_t huge[2] = {5u, 120000000u};
+  write_text(d.file("lzf.pcd"), fields +
+                                    "WIDTH 10000000\nHEIGHT 1\nPOINTS 10000000\n"
+                                    "DATA binary_compressed\n" +
+                                    bytes_of(huge, 8) + std::string("\x03\0\0\0\0", 5));
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("lzf.pcd")); })
+                .find("lzf.pcd: corrupt binary_compressed data: 120000000 raw bytes cannot come "
+                      "from 5 compressed bytes"),
+            std::string::npos);
+  // PCL requires POINTS; so do we, saying so.
+  write_text(d.file("np.pcd"), fields + "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("np.pcd")); }).find("no POINTS line"),
+            std::string::npos);
 }

@@ -1,14 +1,20 @@
+// PCD through PCL: pcl::PCDReader reads the data (ascii, binary, binary_compressed), and
+// pcl::PCDWriter's header and encoders write it. Before PCL sees a file, its header is checked
+// here, strictly, so that errors name the file and the problem and so that no size announced by a
+// header is allocated before the file is known to hold it.
 #include "dynobs/io/pcd.hpp"
+
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "dynobs/io/pcl_cloud.hpp"
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
@@ -21,101 +27,6 @@ bool valid_type(char type, int size) {
   if (type == 'F') return size == 4 || size == 8;
   if (type == 'I' || type == 'U') return size == 1 || size == 2 || size == 4 || size == 8;
   return false;
-}
-
-// Appends `v` encoded as TYPE/SIZE (native little-endian byte order, as PCL does).
-void put_binary(std::string& out, double v, char type, int size) {
-  char bytes[8];
-  if (type == 'F') {
-    if (size == 4) {
-      const float f = static_cast<float>(v);
-      std::memcpy(bytes, &f, 4);
-    } else {
-      std::memcpy(bytes, &v, 8);
-    }
-  } else if (type == 'I') {
-    const std::int64_t i = static_cast<std::int64_t>(v);
-    if (size == 1) {
-      const auto x = static_cast<std::int8_t>(i);
-      std::memcpy(bytes, &x, 1);
-    }
-    if (size == 2) {
-      const auto x = static_cast<std::int16_t>(i);
-      std::memcpy(bytes, &x, 2);
-    }
-    if (size == 4) {
-      const auto x = static_cast<std::int32_t>(i);
-      std::memcpy(bytes, &x, 4);
-    }
-    if (size == 8) std::memcpy(bytes, &i, 8);
-  } else {
-    const std::uint64_t u = static_cast<std::uint64_t>(v);
-    if (size == 1) {
-      const auto x = static_cast<std::uint8_t>(u);
-      std::memcpy(bytes, &x, 1);
-    }
-    if (size == 2) {
-      const auto x = static_cast<std::uint16_t>(u);
-      std::memcpy(bytes, &x, 2);
-    }
-    if (size == 4) {
-      const auto x = static_cast<std::uint32_t>(u);
-      std::memcpy(bytes, &x, 4);
-    }
-    if (size == 8) std::memcpy(bytes, &u, 8);
-  }
-  out.append(bytes, static_cast<std::size_t>(size));
-}
-
-double get_binary(const char* p, char type, int size) {
-  if (type == 'F') {
-    if (size == 4) {
-      float f;
-      std::memcpy(&f, p, 4);
-      return f;
-    }
-    double d;
-    std::memcpy(&d, p, 8);
-    return d;
-  }
-  if (type == 'I') {
-    if (size == 1) {
-      std::int8_t x;
-      std::memcpy(&x, p, 1);
-      return x;
-    }
-    if (size == 2) {
-      std::int16_t x;
-      std::memcpy(&x, p, 2);
-      return x;
-    }
-    if (size == 4) {
-      std::int32_t x;
-      std::memcpy(&x, p, 4);
-      return x;
-    }
-    std::int64_t x;
-    std::memcpy(&x, p, 8);
-    return static_cast<double>(x);
-  }
-  if (size == 1) {
-    std::uint8_t x;
-    std::memcpy(&x, p, 1);
-    return x;
-  }
-  if (size == 2) {
-    std::uint16_t x;
-    std::memcpy(&x, p, 2);
-    return x;
-  }
-  if (size == 4) {
-    std::uint32_t x;
-    std::memcpy(&x, p, 4);
-    return x;
-  }
-  std::uint64_t x;
-  std::memcpy(&x, p, 8);
-  return static_cast<double>(x);
 }
 
 // Range of integers exactly representable by TYPE/SIZE (and by a double).
@@ -163,55 +74,6 @@ void check_cloud(const std::string& path, const PcdCloud& c) {
   }
 }
 
-std::string format_value(double v, char type) {
-  char buf[64];
-  if (type == 'F')
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-  else
-    std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
-  return buf;
-}
-
-struct HeaderField {
-  std::string name;
-  char type = 'F';
-  int size = 4;
-  int count = 1;
-  std::size_t offset = 0;  // bytes from the start of a binary point
-};
-
-// A parsed PCD file: header plus either the raw binary buffer or the ascii values as doubles.
-struct PcdData {
-  std::vector<HeaderField> fields;
-  std::size_t n = 0;     // points in the file
-  std::size_t step = 0;  // bytes per binary point
-  bool binary = true;
-  std::string bytes;  // whole file (binary data starts at data_pos)
-  std::size_t data_pos = 0;
-  std::vector<std::vector<double>> ascii;  // [field][point], first element of each field
-  int ix = -1, iy = -1, iz = -1;
-
-  double value(std::size_t k, std::size_t i) const {
-    if (!binary) return ascii[k][i];
-    return get_binary(bytes.data() + data_pos + i * step + fields[k].offset, fields[k].type,
-                      fields[k].size);
-  }
-  int find(const std::string& name) const {
-    for (std::size_t k = 0; k < fields.size(); ++k)
-      if (fields[k].name == name) return static_cast<int>(k);
-    return -1;
-  }
-  // Indices of points whose x, y, z are all finite (PCL marks invalid points with NaN).
-  std::vector<std::size_t> valid_points() const {
-    std::vector<std::size_t> keep;
-    keep.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(value(ix, i)) && std::isfinite(value(iy, i)) && std::isfinite(value(iz, i)))
-        keep.push_back(i);
-    return keep;
-  }
-};
-
 [[noreturn]] void bad(const std::string& path, const std::string& msg) {
   throw std::runtime_error(path + ": " + msg);
 }
@@ -223,59 +85,33 @@ long parse_long(const std::string& path, const std::string& key, const std::stri
   return v;
 }
 
-// LZF decompression (the codec of PCL's binary_compressed): control byte c < 32 copies c + 1
-// literal bytes; otherwise a back reference of length (c >> 5) + 2 (7: plus the next byte) at
-// distance ((c & 31) << 8) + next byte + 1. Every bound is checked.
-std::string lzf_decompress(const std::string& path, const char* in, std::size_t in_size,
-                           std::size_t out_size) {
-  std::string out(out_size, '\0');
-  std::size_t ip = 0, op = 0;
-  auto corrupt = [&]() {
-    bad(path, "corrupt binary_compressed data at compressed byte " + std::to_string(ip));
-  };
-  while (ip < in_size) {
-    const unsigned ctrl = static_cast<unsigned char>(in[ip++]);
-    if (ctrl < 32) {
-      const std::size_t len = ctrl + 1;
-      if (ip + len > in_size || op + len > out_size) corrupt();
-      std::memcpy(&out[op], in + ip, len);
-      ip += len;
-      op += len;
-    } else {
-      std::size_t len = ctrl >> 5;
-      if (len == 7) {
-        if (ip >= in_size) corrupt();
-        len += static_cast<unsigned char>(in[ip++]);
-      }
-      if (ip >= in_size) corrupt();
-      const std::size_t back = ((ctrl & 0x1fu) << 8) + static_cast<unsigned char>(in[ip++]) + 1;
-      len += 2;
-      if (back > op || op + len > out_size) corrupt();
-      for (std::size_t k = 0; k < len; ++k, ++op) out[op] = out[op - back];  // may overlap
-    }
-  }
-  if (op != out_size)
-    bad(path, "binary_compressed data decompresses to " + std::to_string(op) +
-                  " bytes, header "
-                  "announces " +
-                  std::to_string(out_size));
-  return out;
-}
+// Largest raw size LZF can reach from `compressed` bytes: a 3-byte back reference copies at
+// most 264 bytes (88:1); anything beyond is a damaged or crafted header.
+constexpr std::size_t kLzfMaxRatio = 88;
 
-PcdData load_pcd(const std::string& path) {
-  PcdData out;
-  out.bytes = util::read_file(path);
-  const std::string& data = out.bytes;
-  std::vector<HeaderField> fields;
+/// What a checked PCD header announces.
+struct PcdHeader {
+  std::string encoding;             // ascii | binary | binary_compressed
+  std::size_t points = 0;           // POINTS (= WIDTH * HEIGHT)
+  std::size_t step = 0;             // bytes per binary point
+  std::size_t tokens = 0;           // values per ascii point (sum of COUNT)
+  std::vector<std::string> names;   // FIELDS
+  std::vector<std::size_t> counts;  // COUNT of each field
+  std::size_t data_pos = 0;         // first byte after the DATA line
+  int data_line = 0;                // line number of the DATA line
+};
+
+// Parses and checks the header in `data`, and that the data section can hold what it announces.
+PcdHeader check_header(const std::string& path, const std::string& data) {
+  PcdHeader h;
   std::vector<std::string> sizes, types, counts;
   long width = -1, height = -1, points = -1;
-  std::string encoding;
   std::size_t pos = 0;
   int line_no = 0;
-  while (encoding.empty()) {
+  while (h.encoding.empty()) {
     if (pos >= data.size())
-      bad(path, fields.empty() && line_no == 0 ? "empty file (expected a PCD header)"
-                                               : "bad PCD header: no DATA line");
+      bad(path, h.names.empty() && line_no == 0 ? "empty file (expected a PCD header)"
+                                                : "bad PCD header: no DATA line");
     std::size_t nl = data.find('\n', pos);
     if (nl == std::string::npos) nl = data.size();
     std::string line = data.substr(pos, nl - pos);
@@ -290,7 +126,7 @@ PcdData load_pcd(const std::string& path) {
     if (key == "VERSION") {
       continue;
     } else if (key == "FIELDS" || key == "COLUMNS") {
-      for (const auto& v : vals) fields.push_back(HeaderField{v});
+      h.names.insert(h.names.end(), vals.begin(), vals.end());
     } else if (key == "SIZE") {
       sizes = vals;
     } else if (key == "TYPE") {
@@ -304,145 +140,156 @@ PcdData load_pcd(const std::string& path) {
     } else if (key == "VIEWPOINT") {
       if (vals.size() != 7) bad(path, where + "VIEWPOINT expects 7 numbers");
     } else if (key == "DATA") {
-      if (vals.size() != 1) bad(path, where + "DATA expects ascii or binary");
-      encoding = vals[0];
+      if (vals.size() != 1) bad(path, where + "DATA expects ascii, binary or binary_compressed");
+      h.encoding = vals[0];
+      h.data_line = line_no;
     } else {
       bad(path, where + "unknown keyword '" + key + "'");
     }
   }
-  if (encoding != "binary" && encoding != "ascii" && encoding != "binary_compressed")
+  h.data_pos = std::min(pos, data.size());
+  if (h.encoding != "binary" && h.encoding != "ascii" && h.encoding != "binary_compressed")
     bad(path,
-        "bad PCD header: DATA '" + encoding + "' (expected ascii, binary or binary_compressed)");
-  if (fields.empty()) bad(path, "bad PCD header: no FIELDS");
-  if (sizes.size() != fields.size() || types.size() != fields.size())
-    bad(path, "bad PCD header: FIELDS has " + std::to_string(fields.size()) + " names but SIZE " +
+        "bad PCD header: DATA '" + h.encoding + "' (expected ascii, binary or binary_compressed)");
+  const std::size_t nf = h.names.size();
+  if (nf == 0) bad(path, "bad PCD header: no FIELDS");
+  if (sizes.size() != nf || types.size() != nf)
+    bad(path, "bad PCD header: FIELDS has " + std::to_string(nf) + " names but SIZE " +
                   std::to_string(sizes.size()) + " and TYPE " + std::to_string(types.size()));
-  if (!counts.empty() && counts.size() != fields.size())
+  if (!counts.empty() && counts.size() != nf)
     bad(path, "bad PCD header: COUNT has " + std::to_string(counts.size()) + " entries for " +
-                  std::to_string(fields.size()) + " fields");
-  std::size_t step = 0;
-  for (std::size_t k = 0; k < fields.size(); ++k) {
-    HeaderField& f = fields[k];
-    f.size = static_cast<int>(parse_long(path, "SIZE", sizes[k]));
-    if (types[k].size() != 1) bad(path, "bad PCD header: TYPE '" + types[k] + "'");
-    f.type = types[k][0];
-    f.count = counts.empty() ? 1 : static_cast<int>(parse_long(path, "COUNT", counts[k]));
-    if (!valid_type(f.type, f.size))
-      bad(path, "bad PCD header: field '" + f.name + "' has unsupported TYPE/SIZE " + types[k] +
+                  std::to_string(nf) + " fields");
+  for (std::size_t k = 0; k < nf; ++k) {
+    const long size = parse_long(path, "SIZE", sizes[k]);
+    const long count = counts.empty() ? 1 : parse_long(path, "COUNT", counts[k]);
+    if (types[k].size() != 1 || !valid_type(types[k][0], static_cast<int>(size)))
+      bad(path, "bad PCD header: field '" + h.names[k] + "' has unsupported TYPE/SIZE " + types[k] +
                     "/" + sizes[k]);
-    if (f.count < 1) bad(path, "bad PCD header: field '" + f.name + "' has COUNT 0");
-    f.offset = step;
-    step += static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count);
+    if (count < 1) bad(path, "bad PCD header: field '" + h.names[k] + "' has COUNT 0");
+    // size <= 8 and count < 2^31: the sum over fields cannot overflow 64 bits.
+    h.step += static_cast<std::size_t>(size) * static_cast<std::size_t>(count);
+    h.tokens += static_cast<std::size_t>(count);
+    h.counts.push_back(static_cast<std::size_t>(count));
   }
-  if (points < 0) {
-    if (width < 0) bad(path, "bad PCD header: neither POINTS nor WIDTH given");
-    points = width * (height < 0 ? 1 : height);
-  } else if (width >= 0 && width * (height < 0 ? 1 : height) != points) {
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(h.names.begin(), h.names.end(), axis) == h.names.end())
+      bad(path, "missing field x, y or z (fields required: x y z)");
+  if (points < 0) bad(path, "bad PCD header: no POINTS line (PCD v0.7 requires it)");
+  if (width < 0) width = points;
+  if (height < 0) height = 1;
+  if (width * height != points)
     bad(path, "bad PCD header: POINTS " + std::to_string(points) + " but WIDTH*HEIGHT " +
-                  std::to_string(width * (height < 0 ? 1 : height)));
-  }
-  int ix = -1, iy = -1, iz = -1;
-  for (std::size_t k = 0; k < fields.size(); ++k) {
-    if (fields[k].name == "x") ix = static_cast<int>(k);
-    if (fields[k].name == "y") iy = static_cast<int>(k);
-    if (fields[k].name == "z") iz = static_cast<int>(k);
-  }
-  if (ix < 0 || iy < 0 || iz < 0) bad(path, "missing field x, y or z (fields required: x y z)");
+                  std::to_string(width * height));
+  h.points = static_cast<std::size_t>(points);
 
-  const std::size_t n = static_cast<std::size_t>(points);
-  std::vector<std::vector<double>> values;  // ascii only: first element of each field
-  if (encoding == "binary") {
-    const std::size_t have = data.size() >= pos ? data.size() - pos : 0;
-    if (have / (step ? step : 1) < n)
-      bad(path, "truncated binary data: " + std::to_string(n) + " points of " +
-                    std::to_string(step) + " bytes need " + std::to_string(n * step) +
-                    " bytes, file has " + std::to_string(have));
-    out.data_pos = pos;
-  } else if (encoding == "binary_compressed") {
-    // PCL layout: uint32 compressed size, uint32 raw size, LZF data of the fields one after the
-    // other (all points' field 0, then field 1, ...). Re-pack point by point like DATA binary.
-    if (data.size() < pos + 8) bad(path, "truncated binary_compressed data: no size words");
+  // The data section must hold what the header announces before anything is allocated for it.
+  // PCL indexes the point buffer with 32-bit sizes: more than 4 GiB is refused too.
+  std::size_t need = 0;
+  if (__builtin_mul_overflow(h.points, h.step, &need) || need > 0xffffffffu)
+    bad(path, "bad PCD header: " + std::to_string(h.points) + " points of " +
+                  std::to_string(h.step) + " bytes exceed the 4 GiB a PCD cloud can hold");
+  const std::size_t have = data.size() - h.data_pos;
+  if (h.encoding == "binary" && have < need)
+    bad(path, "truncated binary data: " + std::to_string(h.points) + " points of " +
+                  std::to_string(h.step) + " bytes need " + std::to_string(need) +
+                  " bytes, file has " + std::to_string(have));
+  if (h.encoding == "binary_compressed") {
+    if (have < 8) bad(path, "truncated binary_compressed data: no size words");
     std::uint32_t csize = 0, rsize = 0;
-    std::memcpy(&csize, data.data() + pos, 4);
-    std::memcpy(&rsize, data.data() + pos + 4, 4);
-    if (data.size() - pos - 8 < csize)
+    std::memcpy(&csize, data.data() + h.data_pos, 4);
+    std::memcpy(&rsize, data.data() + h.data_pos + 4, 4);
+    if (have - 8 < csize)
       bad(path, "truncated binary_compressed data: " + std::to_string(csize) +
-                    " compressed bytes announced, file has " +
-                    std::to_string(data.size() - pos - 8));
-    if (n > rsize || static_cast<std::size_t>(rsize) != n * step)
+                    " compressed bytes announced, file has " + std::to_string(have - 8));
+    if (rsize != need)
       bad(path, "binary_compressed data: raw size " + std::to_string(rsize) + " does not hold " +
-                    std::to_string(n) + " points of " + std::to_string(step) + " bytes");
-    const std::string soa = lzf_decompress(path, data.data() + pos + 8, csize, rsize);
-    std::string aos(n * step, '\0');
-    std::size_t field_start = 0;
-    for (const HeaderField& f : fields) {
-      const std::size_t w = static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count);
-      for (std::size_t i = 0; i < n; ++i)
-        std::memcpy(&aos[i * step + f.offset], &soa[field_start + i * w], w);
-      field_start += n * w;
-    }
-    out.bytes = std::move(aos);
-    out.data_pos = 0;
-  } else {
-    out.binary = false;
-    std::size_t tokens_per_point = 0;
-    for (const auto& f : fields) tokens_per_point += static_cast<std::size_t>(f.count);
-    values.resize(fields.size());
-    for (auto& v : values) v.reserve(std::min(n, data.size()));
-    std::size_t got = 0;
-    while (got < n) {
-      if (pos >= data.size())
-        bad(path, "truncated ascii data: expected " + std::to_string(n) + " points, got " +
-                      std::to_string(got));
-      std::size_t nl = data.find('\n', pos);
-      if (nl == std::string::npos) nl = data.size();
-      const std::string line = data.substr(pos, nl - pos);
-      pos = nl + 1;
-      ++line_no;
-      const std::vector<std::string> tok = text::split_words(line);
-      if (tok.empty()) continue;
-      if (tok.size() != tokens_per_point)
-        bad(path, "line " + std::to_string(line_no) + ": expected " +
-                      std::to_string(tokens_per_point) + " values, got " +
-                      std::to_string(tok.size()));
-      std::size_t t = 0;
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        const auto v = text::to_double(tok[t], true);  // PCL writes "nan" for invalid points
-        if (!v)
-          text::fail(
-              path + ": line " + std::to_string(line_no) + ": field '" + fields[k].name + "'",
-              "a number", tok[t]);
-        values[k].push_back(*v);
-        t += static_cast<std::size_t>(fields[k].count);
-      }
-      ++got;
-    }
+                    std::to_string(h.points) + " points of " + std::to_string(h.step) + " bytes");
+    if (need > kLzfMaxRatio * static_cast<std::size_t>(csize) + 16)
+      bad(path, "corrupt binary_compressed data: " + std::to_string(need) +
+                    " raw bytes cannot come from " + std::to_string(csize) +
+                    " compressed bytes (LZF expands at most 88:1)");
   }
-
-  out.fields = std::move(fields);
-  out.n = n;
-  out.step = step;
-  out.ascii = std::move(values);
-  out.ix = ix;
-  out.iy = iy;
-  out.iz = iz;
-  return out;
+  return h;
 }
 
-// PCL's header layout (pcl::PCDWriter::generateHeader) for x y z (F4) followed by `fields`.
-std::string pcd_header(const std::vector<PcdField>& fields, std::size_t n, PcdEncoding encoding) {
-  std::ostringstream h;
-  h << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z";
-  for (const auto& f : fields) h << ' ' << f.name;
-  h << "\nSIZE 4 4 4";
-  for (const auto& f : fields) h << ' ' << f.size;
-  h << "\nTYPE F F F";
-  for (const auto& f : fields) h << ' ' << f.type;
-  h << "\nCOUNT 1 1 1";
-  for (std::size_t k = 0; k < fields.size(); ++k) h << " 1";
-  h << "\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA "
-    << (encoding == PcdEncoding::Binary ? "binary" : "ascii") << "\n";
-  return h.str();
+// Every ascii point line must hold `tokens` numbers ("nan" allowed: PCL's invalid points); PCL's
+// own ascii reader would read a malformed value as 0 without a word.
+void check_ascii_body(const std::string& path, const std::string& data, const PcdHeader& h) {
+  std::size_t pos = h.data_pos, got = 0;
+  int line_no = h.data_line;
+  while (got < h.points) {
+    if (pos >= data.size())
+      bad(path, "truncated ascii data: expected " + std::to_string(h.points) + " points, got " +
+                    std::to_string(got));
+    std::size_t nl = data.find('\n', pos);
+    if (nl == std::string::npos) nl = data.size();
+    const std::vector<std::string> tok =
+        text::split_words(std::string_view(data).substr(pos, nl - pos));
+    pos = nl + 1;
+    ++line_no;
+    if (tok.empty()) continue;
+    if (tok.size() != h.tokens)
+      bad(path, "line " + std::to_string(line_no) + ": expected " + std::to_string(h.tokens) +
+                    " values, got " + std::to_string(tok.size()));
+    std::size_t t = 0;
+    for (std::size_t k = 0; k < h.names.size(); ++k)
+      for (std::size_t c = 0; c < h.counts[k]; ++c, ++t)
+        if (!text::to_double(tok[t], true))
+          text::fail(path + ": line " + std::to_string(line_no) + ": field '" + h.names[k] + "'",
+                     "a number", tok[t]);
+    ++got;
+  }
+}
+
+// Reads a checked PCD file with PCL (its console messages silenced: the checks above speak).
+pcl::PCLPointCloud2 pcl_read(const std::string& path, const std::string& encoding) {
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
+  pcl::PCLPointCloud2 cloud;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  if (pcl::PCDReader().read(path, cloud, origin, orientation, version) != 0)
+    bad(path, "corrupt " + encoding + " data (PCL could not decode it)");
+  return cloud;
+}
+
+// Writes `cloud` atomically through PCL's PCD writer in `encoding`.
+void pcl_write(const std::string& path, const pcl::PCLPointCloud2& cloud, PcdEncoding encoding) {
+  pcl::PCDWriter writer;
+  const Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  const Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  if (encoding == PcdEncoding::Ascii) {
+    util::AtomicFile file(path);
+    if (writer.writeASCII(file.temp_path(), cloud, origin, orientation, 9) != 0)
+      throw std::runtime_error(path + ": PCL could not write the ascii PCD file");
+    file.commit();
+    return;
+  }
+  std::string bytes;
+  if (encoding == PcdEncoding::Binary) {
+    // PCL's header; the body is PCL's binary layout, the point buffer itself (writeBinary would
+    // pad the file to a page and cannot write to a stream).
+    bytes = writer.generateHeaderBinary(cloud, origin, orientation) + "DATA binary\n";
+    bytes.append(reinterpret_cast<const char*>(cloud.data.data()), cloud.data.size());
+  } else {
+    std::ostringstream os;
+    if (writer.writeBinaryCompressed(os, cloud, origin, orientation) != 0)
+      throw std::runtime_error(path + ": PCL could not write the binary_compressed PCD file");
+    bytes = os.str();
+  }
+  util::write_file_atomic(path, bytes);
+}
+
+// Reads `path` (checked, then through PCL) as a PcdCloud.
+PcdCloud load_cloud(const std::string& path) {
+  const std::string data = util::read_file(path);
+  const PcdHeader h = check_header(path, data);
+  if (h.encoding == "ascii") check_ascii_body(path, data, h);
+  return from_pcl(pcl_read(path, h.encoding), path);
 }
 
 }  // namespace
@@ -453,53 +300,17 @@ const PcdField* PcdCloud::find(const std::string& name) const {
   return nullptr;
 }
 
+void check_pcd_cloud(const std::string& path, const PcdCloud& cloud) {
+  check_cloud(path, cloud);
+}
+
 PcdCloud read_pcd_cloud(const std::string& path) {
-  const PcdData d = load_pcd(path);
-  const std::vector<std::size_t> keep = d.valid_points();
-  PcdCloud cloud;
-  cloud.points.reserve(keep.size());
-  for (std::size_t i : keep)
-    cloud.points.emplace_back(static_cast<float>(d.value(d.ix, i)),
-                              static_cast<float>(d.value(d.iy, i)),
-                              static_cast<float>(d.value(d.iz, i)));
-  for (std::size_t k = 0; k < d.fields.size(); ++k) {
-    const int ki = static_cast<int>(k);
-    if (ki == d.ix || ki == d.iy || ki == d.iz || d.fields[k].name == "_") continue;  // _: padding
-    PcdField f{d.fields[k].name, d.fields[k].type, d.fields[k].size, {}};
-    f.values.reserve(keep.size());
-    for (std::size_t i : keep) f.values.push_back(d.value(k, i));
-    cloud.fields.push_back(std::move(f));
-  }
-  return cloud;
+  return load_cloud(path);
 }
 
 void write_pcd_cloud(const std::string& path, const PcdCloud& cloud, PcdEncoding encoding) {
   check_cloud(path, cloud);
-  const std::size_t n = cloud.points.size();
-  std::string out = pcd_header(cloud.fields, n, encoding);
-  if (encoding == PcdEncoding::Binary) {
-    std::size_t step = 12;
-    for (const auto& f : cloud.fields) step += static_cast<std::size_t>(f.size);
-    out.reserve(out.size() + n * step);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int a = 0; a < 3; ++a) put_binary(out, cloud.points[i][a], 'F', 4);
-      for (const auto& f : cloud.fields) put_binary(out, f.values[i], f.type, f.size);
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int a = 0; a < 3; ++a) {
-        if (a) out += ' ';
-        out += format_value(cloud.points[i][a], 'F');
-      }
-      for (const auto& f : cloud.fields) {
-        out += ' ';
-        out += format_value(
-            f.type == 'F' && f.size == 4 ? static_cast<float>(f.values[i]) : f.values[i], f.type);
-      }
-      out += '\n';
-    }
-  }
-  util::write_file_atomic(path, out);
+  pcl_write(path, to_pcl(cloud), encoding);
 }
 
 void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) {
@@ -512,68 +323,52 @@ void write_pcd(const std::string& path, const Scan& scan, PcdEncoding encoding) 
   check(scan.time.size(), "time");
   check(scan.line.size(), "line");
   check(scan.label.size(), "label");
-  if (encoding == PcdEncoding::Binary) {
-    // Fast path, byte-identical to the generic writer: pack x y z t line [label] directly.
-    std::vector<PcdField> fields = {{"t", 'F', 4, {}}, {"line", 'U', 1, {}}};
-    if (!scan.label.empty()) fields.push_back({"label", 'I', 4, {}});
-    std::string out = pcd_header(fields, n, encoding);
-    const std::size_t head = out.size(), step = scan.label.empty() ? 17 : 21;
-    out.resize(head + n * step);
-    char* p = out.data() + head;
-    for (std::size_t i = 0; i < n; ++i, p += step) {
-      const float xyzt[4] = {scan.points[i].x(), scan.points[i].y(), scan.points[i].z(),
-                             scan.time.empty() ? 0.0f : scan.time[i]};
-      std::memcpy(p, xyzt, 16);
-      p[16] = static_cast<char>(scan.line.empty() ? 0 : scan.line[i]);
-      if (!scan.label.empty()) std::memcpy(p + 17, &scan.label[i], 4);
-    }
-    util::write_file_atomic(path, out);
-    return;
+  // Pack x y z t line [label] straight into PCL's buffer (the same bytes as write_pcd_cloud).
+  PcdCloud layout;
+  layout.fields = {{"t", 'F', 4, {}}, {"line", 'U', 1, {}}};
+  if (!scan.label.empty()) layout.fields.push_back({"label", 'I', 4, {}});
+  pcl::PCLPointCloud2 c = to_pcl(layout);
+  const std::size_t step = c.point_step;
+  c.width = static_cast<std::uint32_t>(n);
+  c.row_step = static_cast<std::uint32_t>(step * n);
+  c.data.resize(step * n);
+  std::uint8_t* p = c.data.data();
+  for (std::size_t i = 0; i < n; ++i, p += step) {
+    const float xyzt[4] = {scan.points[i].x(), scan.points[i].y(), scan.points[i].z(),
+                           scan.time.empty() ? 0.0f : scan.time[i]};
+    std::memcpy(p, xyzt, 16);
+    p[16] = scan.line.empty() ? 0 : scan.line[i];
+    if (!scan.label.empty()) std::memcpy(p + 17, &scan.label[i], 4);
   }
-  PcdCloud c;
-  c.points = scan.points;
-  PcdField t{"t", 'F', 4, std::vector<double>(n, 0.0)};
-  for (std::size_t i = 0; i < scan.time.size(); ++i) t.values[i] = scan.time[i];
-  PcdField line{"line", 'U', 1, std::vector<double>(n, 0.0)};
-  for (std::size_t i = 0; i < scan.line.size(); ++i) line.values[i] = scan.line[i];
-  c.fields.push_back(std::move(t));
-  c.fields.push_back(std::move(line));
-  if (!scan.label.empty())
-    c.fields.push_back(PcdField{"label", 'I', 4, {scan.label.begin(), scan.label.end()}});
-  write_pcd_cloud(path, c, encoding);
+  pcl_write(path, c, encoding);
 }
 
 Scan read_pcd(const std::string& path) {
-  const PcdData d = load_pcd(path);
-  const std::vector<std::size_t> keep = d.valid_points();
-  const std::size_t n = keep.size();
+  const PcdCloud c = load_cloud(path);
+  const std::size_t n = c.points.size();
   Scan s;
-  s.points.resize(n);
+  s.points = c.points;
   s.time.assign(n, 0.0f);
   s.line.assign(n, 0);
-  for (std::size_t j = 0; j < n; ++j)
-    s.points[j] = Eigen::Vector3f(static_cast<float>(d.value(d.ix, keep[j])),
-                                  static_cast<float>(d.value(d.iy, keep[j])),
-                                  static_cast<float>(d.value(d.iz, keep[j])));
-  if (const int k = d.find("t"); k >= 0)
-    for (std::size_t j = 0; j < n; ++j) s.time[j] = static_cast<float>(d.value(k, keep[j]));
-  if (const int k = d.find("line"); k >= 0) {
+  if (const PcdField* f = c.find("t"))
+    for (std::size_t j = 0; j < n; ++j) s.time[j] = static_cast<float>(f->values[j]);
+  if (const PcdField* f = c.find("line")) {
     for (std::size_t j = 0; j < n; ++j) {
-      const double v = d.value(k, keep[j]);
+      const double v = f->values[j];
       if (!(v >= 0 && v <= 255) || std::floor(v) != v)
-        bad(path, "field 'line': point " + std::to_string(keep[j]) + " has " + std::to_string(v) +
+        bad(path, "field 'line': point " + std::to_string(j) + " has " + std::to_string(v) +
                       " (expected an integer 0..255)");
       s.line[j] = static_cast<std::uint8_t>(v);
     }
   }
-  if (const int k = d.find("label"); k >= 0) {
+  if (const PcdField* f = c.find("label")) {
     s.label.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
-      const double v = d.value(k, keep[j]);
+      const double v = f->values[j];
       if (!(v >= std::numeric_limits<std::int32_t>::min() &&
             v <= std::numeric_limits<std::int32_t>::max()) ||
           std::floor(v) != v)
-        bad(path, "field 'label': point " + std::to_string(keep[j]) + " has " + std::to_string(v) +
+        bad(path, "field 'label': point " + std::to_string(j) + " has " + std::to_string(v) +
                       " (expected an int32)");
       s.label[j] = static_cast<std::int32_t>(v);
     }

@@ -1,5 +1,5 @@
-// PCD v0.7 point clouds (the PCL format): binary and ASCII reading and writing.
-// Writers produce exactly PCL's header layout, so PCL, CloudCompare and Open3D open the files.
+// PCD v0.7 point clouds (the PCL format), read and written through PCL's PCD reader and writer
+// (pcl::io), behind a strict header check that names the file and the problem.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,16 +28,20 @@ struct PcdCloud {
   const PcdField* find(const std::string& name) const;
 };
 
-/// The DATA section encodings we write (reading also accepts binary_compressed).
-enum class PcdEncoding { Binary, Ascii };
+/// The DATA section encodings (PCL's three).
+enum class PcdEncoding { Binary, Ascii, BinaryCompressed };
+
+/// Throws std::invalid_argument naming `path` for bad field names, types, sizes or values.
+void check_pcd_cloud(const std::string& path, const PcdCloud& cloud);
 
 /// Writes `cloud` atomically; throws std::invalid_argument for bad field names, sizes or values.
 void write_pcd_cloud(const std::string& path, const PcdCloud& cloud,
                      PcdEncoding encoding = PcdEncoding::Binary);
 
-/// Reads a binary, binary_compressed (LZF, as PCL writes it) or ASCII PCD file (any field order,
-/// type and size). Points with non-finite x, y or z (PCL's "invalid point") are dropped. Throws
-/// naming the file for bad headers, missing x y z, and truncated or corrupt data.
+/// Reads a binary, binary_compressed or ASCII PCD file (any field order, type and size). Points
+/// with non-finite x, y or z (PCL's "invalid point") are dropped. Throws naming the file for bad
+/// headers (POINTS is required, as PCL requires it), missing x y z, sizes the file cannot hold
+/// (checked before anything is allocated), and truncated or corrupt data.
 PcdCloud read_pcd_cloud(const std::string& path);
 
 /// Writes a scan as binary PCD with fields `x y z t line label` (F4 F4 F4 F4 U1 I4, packed).
