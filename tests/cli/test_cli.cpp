@@ -224,9 +224,18 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
     in.close();
     std::ofstream(short_poses / "poses.txt") << text;
   }
+  // Frames past the poses are skipped with a warning (not fatal); poses on another clock are.
   r = sh("perceive " + short_poses.string() + " --quiet --out " + (short_poses / "t.csv").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("were skipped (poses.txt covers [0.000000, 0.59"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(fs::exists(short_poses / "t.csv"));
+  { std::ofstream(short_poses / "poses.txt") << "1000 0 0 0 0 0 0 1\n1001 0 0 0 0 0 0 1\n"; }
+  r = sh("perceive " + short_poses.string() + " --quiet --out " +
+         (short_poses / "t2.csv").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.out.find("pose"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no frame lies within the poses"), std::string::npos) << r.out;
   // Missing directory, and a header of the wrong layout.
   r = sh("perceive /nonexistent/rec --out /tmp/x.csv");
   EXPECT_EQ(r.code, 1);

@@ -21,7 +21,7 @@ Action setup(CLI::App& app) {
            "poses.txt in TUM format) and writes the tracks.\n");
   struct Flags {
     app::PerceiveOptions perceive;
-    std::string params_file, method;
+    std::string params_file, method, time_field, extrinsic;
     std::vector<std::string> params;
     bool list = false, quiet = false;
   };
@@ -45,19 +45,44 @@ Action setup(CLI::App& app) {
           ->type_name("key=value"));
   app.add_option("--method", f->method, "paper | baseline-nn | baseline-centroid-kf")
       ->type_name("M");
-  app.add_flag("--list-params", f->list, "print every parameter with its value and exit");
+  app.add_option("--time-field", f->time_field,
+                 "per-point time field and unit: NAME[:s|ms|us|ns], or none (default: the first "
+                 "of t, time, timestamp, offset_time; unit inferred from its span)")
+      ->type_name("NAME:UNIT");
+  app.add_option("--extrinsic", f->extrinsic,
+                 "the LiDAR's pose in the frame poses.txt is of (e.g. the IMU of LiDAR odometry): "
+                 "tx,ty,tz,qx,qy,qz,qw (default: poses.txt holds LiDAR poses)")
+      ->type_name("T");
+  app.add_option("--max-extrapolation", f->perceive.poses.max_extrapolation,
+                 "frames may reach this far (s) beyond the first and last pose, extrapolated at "
+                 "constant velocity (default 0.1); frames beyond are skipped with a warning")
+      ->type_name("S")
+      ->check(unnamed(CLI::Range(0.0, 10.0)));
+  app.add_flag("--keep-zero-points", f->perceive.read.keep_zero_points,
+               "keep (0,0,0) points (default: dropped as no-return slots)");
+  app.add_flag("--keep-noise", f->perceive.read.keep_noise,
+               "keep points a Livox `tag` field flags as noise (default: dropped)");
+  app.add_flag("--list-params", f->list,
+               "print every parameter with its value as YAML (a --params file) and exit");
   app.add_flag("--quiet", f->quiet, "no progress line");
   return [f] {
     const PipelineConfig cfg =
         app::perception_config(f->params_file, key_values(f->params, "param"), f->method);
     if (f->list) {
-      for (const auto& [k, v] : app::perception_params(cfg)) std::cout << k << " = " << v << "\n";
+      std::cout << app::perception_params_yaml(cfg);
       return 0;
     }
     if (f->perceive.recording.empty()) throw UsageError("missing DIR (a recording directory)");
     if (f->perceive.tracks_csv.empty()) throw UsageError("--out tracks.csv is required");
     f->perceive.config = cfg;
     f->perceive.progress = !f->quiet;
+    try {
+      if (!f->time_field.empty())
+        f->perceive.read.time_field = app::parse_time_field(f->time_field);
+      if (!f->extrinsic.empty()) f->perceive.poses.extrinsic = app::parse_extrinsic(f->extrinsic);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
     app::perceive_recording(f->perceive);
     return 0;
   };

@@ -1,5 +1,6 @@
 #include "dynobs/app/perceive.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -40,6 +41,14 @@ std::vector<std::pair<std::string, std::string>> perception_params(const Pipelin
   return list_params(config);
 }
 
+std::string perception_params_yaml(const PipelineConfig& config) {
+  return io::format_params_yaml(list_params(config));
+}
+
+io::TimeFieldSpec parse_time_field(const std::string& text) {
+  return io::parse_time_field(text);
+}
+
 void write_stage_clouds(const std::string& dir, const FrameResult& r) {
   std::vector<std::int32_t> ground, cluster, label;
   for (std::size_t i = 0; i < r.cloud.size(); ++i) {
@@ -55,29 +64,43 @@ void write_stage_clouds(const std::string& dir, const FrameResult& r) {
 
 PerceiveResult perceive_recording(const PerceiveOptions& o) {
   const std::string& dir = o.recording;
-  const io::RecordingReader rec(dir);
+  const io::RecordingReader rec(dir, o.read);
   if (rec.size() == 0) throw std::runtime_error(dir + ": the recording has no frames");
-  Trajectory trajectory;
-  for (const auto& p : rec.poses()) {
-    try {
-      trajectory.push(p);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(dir + "/poses.txt: " + e.what());
-    }
-  }
+  PerceiveResult result;
+  auto note = [&](const std::string& level, const std::string& text) {
+    if (level == "warning") result.warnings.push_back(text);
+    if (o.notes) std::cerr << "dynobs perceive: " << level << ": " << text << "\n";
+  };
+  note(rec.time_decoding().field.empty() ? "warning" : "note", rec.time_decoding().summary);
+  if (rec.poses().empty()) throw std::runtime_error(dir + "/poses.txt: no poses");
+  const Trajectory trajectory = sensor_trajectory(rec.poses(), o.poses, dir + "/poses.txt");
+  const double sample_begin = rec.poses().front().t, sample_end = rec.poses().back().t;
   for (const std::string& d : {o.labels_dir, o.stages_dir})
     if (!d.empty()) fs::create_directories(d);
   const auto dropped = rec.dropped_frames();
   if (!dropped.empty())
-    std::cerr << "dynobs perceive: note: " << dropped.size() << " dropped frame(s) in " << dir
-              << " (first: " << dropped.front() << "); the pipeline bridges the gaps\n";
+    note("note", std::to_string(dropped.size()) + " dropped frame(s) in " + dir + " (first: " +
+                     std::to_string(dropped.front()) + "); the pipeline bridges the gaps");
 
   Pipeline pipeline(o.config);
   std::vector<io::TrackRow> rows;
   std::vector<StageTimings> timings;
+  std::vector<int> skipped, extrapolated;
   Progress progress("perceive " + dir, static_cast<double>(rec.size()), o.progress);
   for (std::size_t i = 0; i < rec.size(); ++i) {
     const Scan scan = rec.frame(i);
+    // The span the pipeline needs poses for (Pipeline::process: every point's time).
+    double lo = scan.stamp, hi = scan.stamp;
+    if (!scan.time.empty()) {
+      const auto [a, b] = std::minmax_element(scan.time.begin(), scan.time.end());
+      lo = scan.stamp + *a;
+      hi = scan.stamp + *b;
+    }
+    if (!trajectory.covers(lo, hi)) {
+      skipped.push_back(scan.index);
+      continue;
+    }
+    if (lo < sample_begin || hi > sample_end) extrapolated.push_back(scan.index);
     FrameResult r;
     try {
       r = pipeline.process(scan, trajectory);
@@ -90,9 +113,40 @@ PerceiveResult perceive_recording(const PerceiveOptions& o) {
     if (!o.stages_dir.empty()) write_stage_clouds(o.stages_dir, r);
     progress.update(static_cast<double>(i + 1), "frame " + std::to_string(scan.index));
   }
+  if (skipped.size() == rec.size())
+    throw std::runtime_error(dir + ": no frame lies within the poses of poses.txt ([" +
+                             std::to_string(sample_begin) + ", " + std::to_string(sample_end) +
+                             "] s, extrapolated by at most " +
+                             std::to_string(o.poses.max_extrapolation) +
+                             " s): check that frames.csv and poses.txt use the same clock");
   io::write_tracks(o.tracks_csv, rows);
-  PerceiveResult result;
-  result.frames = rec.size();
+  auto frames_text = [](const std::vector<int>& v) {
+    std::string s = std::to_string(v.front());
+    if (v.size() > 1) s += (v.size() > 2 ? ", ..., " : ", ") + std::to_string(v.back());
+    return s;
+  };
+  char gap[64];
+  std::snprintf(gap, sizeof gap, "%g", o.poses.max_extrapolation);
+  if (!extrapolated.empty())
+    note("warning", std::to_string(extrapolated.size()) + " frame(s) (" +
+                        frames_text(extrapolated) +
+                        ") reach beyond the pose samples and were posed by constant-velocity "
+                        "extrapolation (at most " +
+                        gap + " s)");
+  if (!skipped.empty())
+    note("warning", std::to_string(skipped.size()) + " frame(s) (" + frames_text(skipped) +
+                        ") lie outside the poses even " + gap +
+                        " s extrapolated, and were skipped (poses.txt covers [" +
+                        std::to_string(sample_begin) + ", " + std::to_string(sample_end) + "] s)");
+  if (rec.dropped_zero_points() > 0)
+    note("note",
+         std::to_string(rec.dropped_zero_points()) + " zero points (no-return slots) dropped");
+  if (rec.dropped_noise_points() > 0)
+    note("note", std::to_string(rec.dropped_noise_points()) +
+                     " points dropped that their Livox tag flags as noise");
+  result.skipped = skipped.size();
+  result.extrapolated = extrapolated.size();
+  result.frames = rec.size() - skipped.size();
   result.track_rows = rows.size();
   result.timings = summarize_timings(timings);
   char summary[160];

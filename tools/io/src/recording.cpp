@@ -144,7 +144,44 @@ void RecordingWriter::finish() {
 
 // ---------------------------------------------------------------- reader
 
-RecordingReader::RecordingReader(std::string dir) : dir_(std::move(dir)) {
+bool livox_tag_is_noise(unsigned tag) {
+  const unsigned spatial = tag & 3u, intensity = (tag >> 2) & 3u;
+  return spatial == 1 || spatial == 2 || intensity == 1 || intensity == 2;
+}
+
+RecordingReader::RecordingReader(std::string dir, ReadOptions options)
+    : dir_(std::move(dir)), options_(std::move(options)) {
+  open_frames();
+  decide_period_and_time();
+}
+
+void RecordingReader::decide_period_and_time() {
+  if (auto it = meta_.find("frame_period"); it != meta_.end()) {
+    const auto v = text::to_double(it->second);
+    if (!v || !(*v > 0))
+      throw std::runtime_error(dir_ + "/meta.yaml: frame_period: expected a number > 0, got '" +
+                               it->second + "'");
+    period_ = *v;
+  } else if (frames_.size() >= 2) {
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < frames_.size(); ++i)
+      steps.push_back((frames_[i].stamp - frames_[i - 1].stamp) /
+                      (frames_[i].frame - frames_[i - 1].frame));
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    if (steps[steps.size() / 2] > 0) period_ = steps[steps.size() / 2];
+  }
+  std::vector<PcdCloud> sample;
+  std::vector<double> stamps;
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, frames_.size()); ++i) {
+    sample.push_back(read_pcd_cloud(frame_path(dir_, frames_[i].frame)));
+    stamps.push_back(frames_[i].stamp);
+  }
+  time_ = decide_time_decoding(sample, stamps, period_, options_.time_field,
+                               frame_path(dir_, frames_.empty() ? 0 : frames_.front().frame));
+  notes_.push_back(time_.summary);
+}
+
+void RecordingReader::open_frames() {
   const fs::path d(dir_);
   if (!fs::is_directory(d))
     throw std::runtime_error(dir_ + ": not a recording directory (missing)");
@@ -198,12 +235,51 @@ Scan RecordingReader::frame(std::size_t i) const {
                             " >= " + std::to_string(frames_.size()) + " frames");
   const FrameInfo& f = frames_[i];
   const std::string path = frame_path(dir_, f.frame);
-  Scan s = read_pcd(path);
-  if (f.points >= 0 && static_cast<long>(s.points.size()) != f.points)
-    throw std::runtime_error(path + ": has " + std::to_string(s.points.size()) +
+  const PcdCloud cloud = read_pcd_cloud(path);
+  if (f.points >= 0 && static_cast<long>(cloud.points.size()) != f.points)
+    throw std::runtime_error(path + ": has " + std::to_string(cloud.points.size()) +
                              " valid points but frames.csv says " + std::to_string(f.points));
+  return scan_of(cloud, f, path);
+}
+
+Scan RecordingReader::scan_of(const PcdCloud& c, const FrameInfo& f,
+                              const std::string& path) const {
+  const std::size_t n = c.points.size();
+  const std::vector<float> time = decode_times(c, f.stamp, period_, time_, path);
+  const PcdField* line = c.find("line");
+  const PcdField* label = c.find("label");
+  const PcdField* tag = options_.keep_noise ? nullptr : c.find("tag");
+  auto integer = [&](const PcdField& field, std::size_t j, double lo, double hi) {
+    const double v = field.values[j];
+    if (!(v >= lo && v <= hi) || std::floor(v) != v)
+      throw std::runtime_error(path + ": field '" + field.name + "': point " + std::to_string(j) +
+                               " has " + std::to_string(v) + " (expected an integer " +
+                               std::to_string(static_cast<long long>(lo)) + ".." +
+                               std::to_string(static_cast<long long>(hi)) + ")");
+    return v;
+  };
+  Scan s;
   s.index = f.frame;
   s.stamp = f.stamp;
+  s.points.reserve(n);
+  s.time.reserve(n);
+  s.line.reserve(n);
+  if (label) s.label.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!options_.keep_zero_points && c.points[j].isZero()) {
+      ++dropped_zero_;
+      continue;
+    }
+    if (tag && livox_tag_is_noise(static_cast<unsigned>(integer(*tag, j, 0, 255)))) {
+      ++dropped_noise_;
+      continue;
+    }
+    s.points.push_back(c.points[j]);
+    s.time.push_back(time[j]);
+    s.line.push_back(line ? static_cast<std::uint8_t>(integer(*line, j, 0, 255)) : 0);
+    if (label)
+      s.label.push_back(static_cast<std::int32_t>(integer(*label, j, -2147483648.0, 2147483647.0)));
+  }
   return s;
 }
 

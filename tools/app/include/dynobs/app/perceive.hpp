@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "dynobs/app/frame_outputs.hpp"
+#include "dynobs/app/sensor_poses.hpp"
+#include "dynobs/io/recording.hpp"
 #include "dynobs/perception/config.hpp"
 
 namespace dynobs::app {
@@ -20,6 +22,12 @@ PipelineConfig perception_config(const std::string& params_file,
 /// Every perception parameter of `config` with its value, in a stable order.
 std::vector<std::pair<std::string, std::string>> perception_params(const PipelineConfig& config);
 
+/// Every perception parameter as YAML that --params reads back.
+std::string perception_params_yaml(const PipelineConfig& config);
+
+/// A --time-field value (NAME, NAME:UNIT or none); std::invalid_argument naming it otherwise.
+io::TimeFieldSpec parse_time_field(const std::string& text);
+
 /// What to perceive and what to write.
 struct PerceiveOptions {
   std::string recording;   ///< the recording directory
@@ -27,17 +35,24 @@ struct PerceiveOptions {
   std::string labels_dir;  ///< per-point labels per frame, DIR/NNNNNN.pcd ("": none)
   std::string stages_dir;  ///< each stage's cloud per frame ("": none)
   PipelineConfig config;
-  bool progress = true;  ///< progress line (and notes) on stderr
+  io::ReadOptions read;  ///< time field, zero points, Livox noise tags
+  PoseOptions poses;     ///< extrinsic, extrapolation at the ends
+  bool progress = true;  ///< progress line on stderr
+  bool notes = true;     ///< notes and warnings on stderr
 };
 
 /// What the pipeline did.
 struct PerceiveResult {
   std::size_t frames = 0, track_rows = 0;
+  std::size_t skipped = 0;            ///< frames the poses could not cover (not perceived)
+  std::size_t extrapolated = 0;       ///< frames posed partly by extrapolation
+  std::vector<std::string> warnings;  ///< what was assumed or skipped, one line each
   TimingSummary timings;
 };
 
 /// Runs the pipeline over every frame of the recording and writes the tracks (and labels, stages).
-/// Dropped frames are bridged (and noted on stderr); errors name the frame file.
+/// Dropped frames are bridged; frames the poses cannot cover, even extrapolated, are skipped; both
+/// are warned about (PerceiveResult::warnings, and stderr when `notes`). Errors name the file.
 PerceiveResult perceive_recording(const PerceiveOptions& options);
 
 /// Writes DIR/NNNNNN_{filtered,ground,clusters,dynamic}.pcd: the cloud after each stage.

@@ -7,10 +7,12 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dynobs/io/gt.hpp"
+#include "dynobs/io/point_time.hpp"
 #include "dynobs/perception/types.hpp"
 
 namespace dynobs::io {
@@ -67,13 +69,27 @@ class RecordingWriter {
   bool finished_ = false;
 };
 
+/// How the frames of a recording are read into scans.
+struct ReadOptions {
+  std::optional<TimeFieldSpec> time_field;  ///< --time-field (empty: find it by name, infer unit)
+  bool keep_zero_points = false;            ///< keep (0,0,0) points (no-return slots) as points
+  bool keep_noise = false;                  ///< keep points a Livox `tag` flags as noise
+};
+
+/// True if a Livox `tag` byte flags its point as noise: spatial-position noise of high or
+/// moderate confidence (bits 1:0 = 01 or 10) or intensity noise (bits 3:2 = 01 or 10). Bits
+/// 5:4 (return number) and a low-confidence spatial flag (11) keep the point.
+bool livox_tag_is_noise(unsigned tag);
+
 /// Opens a recording directory and validates it: DIR, DIR/frames and poses.txt must exist; frames
 /// come from frames.csv, or (if absent) from the frames/ listing with stamp = frame *
 /// meta.yaml `frame_period` (+ optional `start_time`). gt.csv and meta.yaml are optional.
+/// The per-point time field, its unit and origin are decided once from the first frames
+/// (point_time.hpp); notes() says what was decided and assumed.
 class RecordingReader {
  public:
   /// Throws with a message naming the missing or bad file.
-  explicit RecordingReader(std::string dir);
+  explicit RecordingReader(std::string dir, ReadOptions options = {});
 
   /// The directory.
   const std::string& dir() const { return dir_; }
@@ -93,12 +109,31 @@ class RecordingReader {
   std::vector<GtRow> gt() const;
   /// meta.yaml contents (empty if absent).
   const Meta& meta() const { return meta_; }
+  /// The time between frames (s): meta.yaml frame_period, else the median stamp step, else 0.1.
+  double frame_period() const { return period_; }
+  /// How per-point times are read.
+  const TimeDecoding& time_decoding() const { return time_; }
+  /// What was decided or assumed while opening (time field, unit), one line each.
+  const std::vector<std::string>& notes() const { return notes_; }
+  /// Zero points (no-return slots) dropped by frame() so far.
+  std::size_t dropped_zero_points() const { return dropped_zero_; }
+  /// Points dropped by frame() so far because their Livox tag flags them as noise.
+  std::size_t dropped_noise_points() const { return dropped_noise_; }
 
  private:
+  void open_frames();
+  void decide_period_and_time();
+  Scan scan_of(const PcdCloud& cloud, const FrameInfo& f, const std::string& path) const;
+
   std::string dir_;
+  ReadOptions options_;
   std::vector<FrameInfo> frames_;
   std::vector<Pose> poses_;
   Meta meta_;
+  double period_ = 0.1;
+  TimeDecoding time_;
+  std::vector<std::string> notes_;
+  mutable std::size_t dropped_zero_ = 0, dropped_noise_ = 0;
 };
 
 }  // namespace dynobs::io
