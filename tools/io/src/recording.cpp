@@ -125,6 +125,16 @@ void RecordingWriter::write_frame(const Scan& scan) {
   finished_ = false;
 }
 
+void RecordingWriter::write_cloud_frame(int index, double stamp, const PcdCloud& cloud) {
+  if (!frames_.empty() && index <= frames_.back().frame)
+    throw std::invalid_argument(dir_ + ": frame " + std::to_string(index) +
+                                " written after frame " + std::to_string(frames_.back().frame) +
+                                " (frame numbers must increase)");
+  write_pcd_cloud(frame_path(dir_, index), cloud);
+  frames_.push_back(FrameInfo{index, stamp, static_cast<long>(cloud.points.size())});
+  finished_ = false;
+}
+
 void RecordingWriter::write_poses(const std::vector<Pose>& poses) {
   write_tum((fs::path(dir_) / "poses.txt").string(), poses);
 }

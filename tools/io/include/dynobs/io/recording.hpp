@@ -52,6 +52,8 @@ class RecordingWriter {
 
   /// Writes frames/NNNNNN.pcd for scan.index (>= 0, increasing) and records it in the index.
   void write_frame(const Scan& scan);
+  /// Writes frames/NNNNNN.pcd of a cloud with any fields (an imported frame) stamped `stamp`.
+  void write_cloud_frame(int index, double stamp, const PcdCloud& cloud);
   /// Writes poses.txt.
   void write_poses(const std::vector<Pose>& poses);
   /// Writes gt.csv.
