@@ -64,7 +64,7 @@ TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
   for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
-                          "scan-pattern", "sweep"}) {
+                          "scan-pattern", "sweep", "import", "export"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");
@@ -200,6 +200,29 @@ TEST(Cli, PerceiveAndScoreARecording) {
   const fs::path run = tmp("run");
   ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
   EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
+}
+
+TEST(Cli, ExportBagImportBagPerceiveGivesTheSameTracks) {
+  const fs::path out = tmp("bag");
+  fs::create_directories(out);
+  const std::string rec = recording().string(), tracks = (out / "tracks.csv").string();
+  ASSERT_EQ(sh("perceive " + rec + " --quiet --out " + tracks).code, 0);
+  auto r = sh("export bag " + rec + " --quiet --tracks " + tracks + " --out " +
+              (out / "rec.bag").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("(frames map, lidar)"), std::string::npos) << r.out;
+  r = sh("import bag " + (out / "rec.bag").string() + " --quiet --out " + (out / "in").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("from /dynobs/points"), std::string::npos) << r.out;
+  ASSERT_EQ(
+      sh("perceive " + (out / "in").string() + " --quiet --out " + (out / "again.csv").string())
+          .code,
+      0);
+  EXPECT_EQ(read_text(out / "again.csv"), read_text(tracks));
+  // Not a bag: exit 1 and the file named.
+  r = sh("import bag " + tracks + " --quiet --out " + (out / "x").string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("tracks.csv: cannot open as a ROS 1 bag"), std::string::npos) << r.out;
 }
 
 TEST(Cli, BadRecordingsGiveClearErrors) {

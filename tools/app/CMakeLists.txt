@@ -12,3 +12,9 @@ target_compile_definitions(dynobs_app PRIVATE DYNOBS_VERSION="${PROJECT_VERSION}
 file(GLOB DYNOBS_APP_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/view/*.cpp)
 add_library(dynobs_app_view STATIC ${DYNOBS_APP_VIEW_SOURCES})
 target_link_libraries(dynobs_app_view PUBLIC dynobs_app dynobs_render dynobs_viewer)
+
+# dynobs_app_bag: the use cases that speak ROS 1 bags — import and export (dynobs import bag,
+# dynobs export bag). Apart so that nothing else loads the ROS libraries.
+file(GLOB DYNOBS_APP_BAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bag/*.cpp)
+add_library(dynobs_app_bag STATIC ${DYNOBS_APP_BAG_SOURCES})
+target_link_libraries(dynobs_app_bag PUBLIC dynobs_app PRIVATE dynobs_bag)

@@ -45,7 +45,9 @@ io::Meta recording_meta(const io::Scenario& s, const sim::LidarConfig& l) {
   m["sensor_angle_noise_sigma_deg"] = num(l.angle_noise_sigma_deg);
   m["sensor_fov_h_deg"] = num(l.fov_h_deg);
   m["sensor_fov_v_deg"] = num(l.fov_v_deg);
-  m["sensor_frame"] = "x forward, y left, z up";
+  m["world_frame"] = "map";
+  m["sensor_frame"] = "lidar";
+  m["sensor_axes"] = "x forward, y left, z up";
   m["dynobs_version"] = DYNOBS_VERSION;
   m["mujoco_version"] = std::to_string(mj_version());
   m["point_labels"] = "-1 ground, 0 static world, k>=1 actor id k (gt.csv id)";
