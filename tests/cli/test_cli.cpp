@@ -73,6 +73,14 @@ TEST(Cli, EveryCommandHasHelp) {
   }
   EXPECT_EQ(sh("frobnicate").code, 2);
   EXPECT_EQ(sh("sim --no-such-option x").code, 2);
+  // dynobs help CMD is CMD's help; --version names the git revision.
+  const auto help = sh("help run");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_EQ(help.out, sh("run --help").out);
+  EXPECT_EQ(sh("help frobnicate").code, 2);
+  const auto version = sh("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out.rfind("dynobs 0.1.0 (git ", 0), 0u) << version.out;
 }
 
 TEST(Cli, FlagsAreCheckedAndRepeatable) {
@@ -88,7 +96,7 @@ TEST(Cli, FlagsAreCheckedAndRepeatable) {
   EXPECT_FALSE(fs::exists(tmp("rec") / "frames/000002.pcd"));
   // Values that are no number, out of range, or missing: exit code 2, naming the flag.
   for (const char* bad :
-       {"run table2_cuboid --threads many", "table2 --seeds 0", "view table2_cuboid --speed 0",
+       {"run table2_cuboid --threads many", "table2 --seeds 3..1", "view table2_cuboid --speed 0",
         "score --gt a.csv", "scan-pattern --frames 0 --out x.csv"}) {
     SCOPED_TRACE(bad);
     r = sh(bad);
@@ -112,9 +120,13 @@ TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
               (prefix / "bin/dynobs").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string meta = read_text(tmp("a") / "meta.yaml");
-  EXPECT_NE(meta.find((fs::canonical(share) / "scenarios/installed.yaml").string()),
+  // meta.yaml names it relative to the recording, and its numbers are plain YAML numbers.
+  EXPECT_NE(meta.find("scenario_file: \"../prefix/share/dynobs/scenarios/installed.yaml\""),
             std::string::npos)
       << meta;
+  EXPECT_NE(meta.find("\nseed: 1\n"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\nframe_period: 0.1\n"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\ndynobs_version: \"0.1.0\"\n"), std::string::npos) << meta;
   // $DYNOBS_SCENARIO_PATH comes first.
   const fs::path mine = tmp("mine");
   fs::create_directories(mine);
@@ -125,7 +137,7 @@ TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
   r = sh("sim installed --duration 0.2 --quiet --out " + tmp("b").string(),
          (prefix / "bin/dynobs").string(), "DYNOBS_SCENARIO_PATH=" + mine.string() + " ");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(read_text(tmp("b") / "meta.yaml").find((mine / "installed.yaml").string()),
+  EXPECT_NE(read_text(tmp("b") / "meta.yaml").find("scenario_file: \"../mine/installed.yaml\""),
             std::string::npos);
   // An unknown name says where it was looked for.
   r = sh("sim nowhere --out " + tmp("c").string());
@@ -200,6 +212,17 @@ TEST(Cli, PerceiveAndScoreARecording) {
   const fs::path run = tmp("run");
   ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
   EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
+  // dynobs score with its defaults scores as the run did (K and T from the run's meta.yaml).
+  const auto again = sh("score --gt " + (run / "gt.csv").string() + " --tracks " +
+                        (run / "tracks.csv").string() + " --json " + (out / "again.json").string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("K = 5 from"), std::string::npos) << again.out;
+  auto mota_line = [](const std::string& json) {
+    const auto at = json.find("\"mota\"");
+    return at == std::string::npos ? std::string("none")
+                                   : json.substr(at, json.find('\n', at) - at);
+  };
+  EXPECT_EQ(mota_line(read_text(out / "again.json")), mota_line(read_text(run / "metrics.json")));
 }
 
 TEST(Cli, ExportBagImportBagPerceiveGivesTheSameTracks) {

@@ -9,7 +9,7 @@ target_compile_definitions(dynobs_regression_tests PRIVATE DYNOBS_SOURCE_DIR="${
 gtest_discover_tests(dynobs_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression)
 
 add_test(NAME Experiments.Table2
-         COMMAND dynobs table2 --seeds 5 --out ${CMAKE_BINARY_DIR}/results --quiet)
+         COMMAND dynobs table2 --seeds 1..5 --out ${CMAKE_BINARY_DIR}/results --quiet)
 add_test(NAME Experiments.Table3
-         COMMAND dynobs table3 --seeds 5 --out ${CMAKE_BINARY_DIR}/results --quiet)
+         COMMAND dynobs table3 --seeds 1..5 --out ${CMAKE_BINARY_DIR}/results --quiet)
 set_tests_properties(Experiments.Table2 Experiments.Table3 PROPERTIES LABELS experiments TIMEOUT 3600)

@@ -3,6 +3,16 @@
 file(GLOB DYNOBS_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(dynobs main.cpp command.cpp ${DYNOBS_COMMANDS})
 target_link_libraries(dynobs PRIVATE dynobs_app_view dynobs_app_bag dynobs_app CLI11::CLI11)
+# dynobs --version: the project version and the git revision of the sources, taken at every build.
+add_custom_target(
+  dynobs_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${DYNOBS_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
+  COMMENT "git revision for dynobs --version")
+add_dependencies(dynobs dynobs_git_revision)
+target_include_directories(dynobs PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(dynobs PRIVATE DYNOBS_VERSION="${PROJECT_VERSION}")
 # build/dynobs: the path the README uses.
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

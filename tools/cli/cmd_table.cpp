@@ -12,35 +12,35 @@ namespace {
 Action setup(const std::string& name, CLI::App& app) {
   const bool t3 = name == "table3";
   const std::string default_scenarios = t3 ? "table3_wall_walker" : "table2_pedestrians";
-  describe(app,
-           "usage: dynobs " + name +
-               " [--seeds N] [--first-seed S] [--methods a,b,c] [--scenarios s1,s2] [--jobs J] "
-               "[--duration D]\n"
-               "       [--set key=value]... [--out DIR] [--quiet]",
-           t3 ? "Runs the paper's Table 3 experiment (a walker going back and forth along a wall "
-                "at 1.5 m/s) for\n"
-                "the paper's method and both baselines over N seeds, and prints position and "
-                "velocity errors\n"
-                "beside the published ones; also plots estimated vs true speed (the paper's "
-                "Figure 6).\n"
-              : "Runs the paper's Table 2 experiment (three random walkers among occluding boxes, "
-                "the drone\n"
-                "flying through at 1 m/s) for the paper's method and both baselines over N seeds, "
-                "and prints\n"
-                "miss / false-positive / mismatch rates and MOTA beside the published ones.\n");
+  describe(
+      app,
+      "usage: dynobs " + name +
+          " [--seeds A..B] [--methods a,b,c] [--scenarios s1,s2] [--jobs J] "
+          "[--duration D]\n"
+          "       [--set key=value]... [--out DIR] [--quiet]",
+      t3 ? "Runs the paper's Table 3 experiment (a walker going back and forth along a wall "
+           "at 1.5 m/s) for\n"
+           "the paper's method and both baselines over seeds A..B, and prints position and "
+           "velocity errors\n"
+           "beside the published ones; also plots estimated vs true speed (the paper's "
+           "Figure 6).\n"
+         : "Runs the paper's Table 2 experiment (three random walkers among occluding boxes, "
+           "the drone\n"
+           "flying through at 1 m/s) for the paper's method and both baselines over seeds A..B, "
+           "and prints\n"
+           "miss / false-positive / mismatch rates and MOTA beside the published ones.\n");
   struct Flags {
     app::ExperimentOptions experiment;
-    std::string methods, scenarios, out = "results";
+    std::string seeds = "1..5", methods, scenarios, out = "results";
     bool quiet = false;
   };
   auto f = std::make_shared<Flags>();
   f->scenarios = default_scenarios;
   app::ExperimentOptions& o = f->experiment;
   o.name = name;
-  app.add_option("--seeds", o.seeds, "seeds per method (default 5)")
-      ->type_name("N")
-      ->check(unnamed(CLI::Range(1, 1000)));
-  app.add_option("--first-seed", o.first_seed, "first seed (default 1)")->type_name("S");
+  app.add_option("--seeds", f->seeds,
+                 "seeds A to B, or the one seed S, as in dynobs sweep (default 1..5)")
+      ->type_name("A..B");
   app.add_option("--methods", f->methods, "default paper,baseline-nn,baseline-centroid-kf")
       ->type_name("LIST");
   app.add_option("--scenarios", f->scenarios,
@@ -58,6 +58,10 @@ Action setup(const std::string& name, CLI::App& app) {
   app.add_flag("--quiet", f->quiet, "no progress line");
   return [f, name, t3] {
     app::ExperimentOptions& o = f->experiment;
+    const auto [first, last] = seed_range(f->seeds);
+    if (last - first >= 1000) throw UsageError("--seeds " + f->seeds + ": at most 1000 seeds");
+    o.first_seed = first;
+    o.seeds = last - first + 1;
     if (!f->methods.empty()) o.methods = text::split_list(f->methods);
     o.scenarios = text::split_list(f->scenarios);
     o.progress = !f->quiet;

@@ -88,6 +88,16 @@ std::vector<std::pair<std::string, std::string>> key_values(const std::vector<st
   return out;
 }
 
+std::pair<int, int> seed_range(const std::string& s) {
+  const auto dots = s.find("..");
+  const auto a = text::to_int<int>(s.substr(0, dots));
+  const auto b = dots == std::string::npos ? a : text::to_int<int>(s.substr(dots + 2));
+  if (!a || !b || *a < 0)
+    throw UsageError("--seeds " + s + ": expected A..B (e.g. 1..5) or a single seed");
+  if (*b < *a) throw UsageError("--seeds " + s + ": expected A..B with A <= B");
+  return {*a, *b};
+}
+
 void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("SCENARIO", f.scenario, "a scenario YAML file, or a name from scenarios/")
       ->required()

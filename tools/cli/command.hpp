@@ -49,6 +49,10 @@ CLI::Option* repeatable(CLI::Option* option);
 std::vector<std::pair<std::string, std::string>> key_values(const std::vector<std::string>& texts,
                                                             const std::string& flag);
 
+/// `--seeds A..B` (seeds A to B) or `--seeds S` (the one seed S), with 0 <= A <= B, the meaning
+/// --seeds has in every command; UsageError naming the flag otherwise.
+std::pair<int, int> seed_range(const std::string& text);
+
 /// The flags every scenario command shares.
 struct ScenarioFlags {
   std::string scenario;           ///< SCENARIO: a file, or a name (see README "Scenarios")

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "git_revision.h"
 
 int main(int argc, char** argv) {
   using dynobs::cli::Action;
@@ -19,10 +20,23 @@ int main(int argc, char** argv) {
   for (const auto* c : dynobs::cli::commands())
     actions[c->name] = c->setup(*top.add_subcommand(c->name, c->summary));
 
+  top.add_flag("--version", "print the version and the git revision of the sources, and exit");
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "help") {
+  if (!args.empty() && args[0] == "--version") {
+    std::cout << "dynobs " << DYNOBS_VERSION << " (git " << DYNOBS_GIT_REVISION << ")\n";
+    return 0;
+  }
+  if (args.empty() || (args[0] == "help" && args.size() == 1)) {
     std::cout << top.help();
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "help") {  // dynobs help CMD: that command's --help
+    if (!actions.count(args[1])) {
+      std::cerr << "dynobs help: unknown command '" << args[1] << "' (see dynobs --help)\n";
+      return 2;
+    }
+    std::cout << top.get_subcommand(args[1])->help();
+    return 0;
   }
   if (args[0][0] != '-' && !actions.count(args[0])) {
     std::cerr << "dynobs: unknown command '" << args[0] << "' (see dynobs --help)\n";

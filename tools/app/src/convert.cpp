@@ -2,7 +2,10 @@
 
 #include <mujoco/mujoco.h>
 
+#include <filesystem>
 #include <sstream>
+
+namespace fs = std::filesystem;
 
 namespace dynobs::app {
 
@@ -18,7 +21,16 @@ std::vector<io::TrackRow> track_rows(int frame, double time, const std::vector<T
   return rows;
 }
 
-io::Meta recording_meta(const io::Scenario& s, const sim::LidarConfig& l) {
+io::Meta recording_meta(const io::Scenario& s, const sim::LidarConfig& l, const std::string& dir) {
+  // A path as seen from the recording directory ("" stays "").
+  auto relative = [&](const std::string& path) {
+    if (path.empty()) return path;
+    std::error_code ec;
+    const fs::path from = fs::weakly_canonical(fs::absolute(dir), ec);
+    const fs::path to = fs::weakly_canonical(fs::absolute(path), ec);
+    const fs::path rel = to.lexically_relative(from);
+    return rel.empty() ? path : rel.generic_string();
+  };
   auto num = [](double v) {
     std::ostringstream os;
     os.imbue(std::locale::classic());
@@ -28,14 +40,16 @@ io::Meta recording_meta(const io::Scenario& s, const sim::LidarConfig& l) {
   };
   io::Meta m;
   m["scenario"] = s.name();
-  m["scenario_file"] = s.file;
-  m["scene"] = s.sim.scene;
+  m["scenario_file"] = relative(s.file);
+  m["scene"] = relative(s.sim.scene);
   m["seed"] = std::to_string(s.sim.seed);
   m["duration"] = num(s.sim.duration);
   m["timestep"] = num(s.sim.timestep);
   m["frame_period"] = num(l.frame_period);
   m["start_time"] = "0";
   m["moving_threshold"] = num(s.sim.moving_threshold);
+  m["scoring_max_dist"] = num(s.scoring.max_dist);  // what dynobs run scores with; dynobs score
+  m["scoring_min_visible_points"] = std::to_string(s.scoring.min_visible_points);  // reads them
   m["sensor_preset"] = l.preset;
   m["sensor_points_per_frame"] = std::to_string(l.points_per_frame);
   m["sensor_min_range"] = num(l.min_range);

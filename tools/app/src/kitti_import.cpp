@@ -129,9 +129,10 @@ KittiImportResult import_kitti(const KittiImportOptions& o) {
   if (res.labelled) writer.write_gt(gt);
   io::Meta meta;
   meta["source"] = "KITTI sequence " + seq.filename().string();
-  meta["world_frame"] = "world (KITTI camera 0 at the first scan)";
+  meta["world_frame"] = "world";
+  meta["world_axes"] = "the velodyne's at the first scan (pose = Tr^-1 * P_i * Tr)";
   meta["sensor_frame"] = "velodyne";
-  meta["poses_frame"] = "velodyne (Tr^-1 * P * Tr)";
+  meta["poses_frame"] = "velodyne";
   meta["frame_period"] = "0.1";
   if (res.labelled)
     meta["point_labels"] = "-1 ground classes, 0 other, k>=1 moving object k (gt.csv id)";

@@ -27,7 +27,7 @@ RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& 
   }
   writer.write_poses(simulation.sensor_poses());
   writer.write_gt(gt);
-  writer.write_meta(recording_meta(scenario, simulation.lidar_config()));
+  writer.write_meta(recording_meta(scenario, simulation.lidar_config(), writer.dir()));
   writer.finish();
   result.frames = simulation.frames();
   char summary[160];

@@ -113,7 +113,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   if (writer) {
     writer->write_poses(simulation.sensor_poses());
     writer->write_gt(all_gt);
-    io::Meta meta = recording_meta(scenario, simulation.lidar_config());
+    io::Meta meta = recording_meta(scenario, simulation.lidar_config(), options.out_dir);
     meta["method"] = result.method;
     writer->write_meta(meta);
     writer->finish();

@@ -1,9 +1,35 @@
 #include "dynobs/app/score.hpp"
 
+#include <filesystem>
+#include <stdexcept>
+
 #include "dynobs/io/gt.hpp"
+#include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::app {
+
+std::string scoring_from_meta(ScoreOptions& o, const std::string& path, bool keep_max_dist,
+                              bool keep_k) {
+  if (path.empty() || !std::filesystem::exists(path)) return "";
+  const io::Meta meta = io::read_meta(path);
+  std::string taken;
+  if (const auto it = meta.find("scoring_max_dist"); it != meta.end() && !keep_max_dist) {
+    const auto v = text::to_double(it->second);
+    if (!v || *v <= 0) text::fail(path + ": scoring_max_dist", "a distance > 0 (m)", it->second);
+    o.max_dist = *v;
+    taken += "T = " + it->second + " m";
+  }
+  if (const auto it = meta.find("scoring_min_visible_points"); it != meta.end() && !keep_k) {
+    const auto v = text::to_int<int>(it->second);
+    if (!v || *v < 0)
+      text::fail(path + ": scoring_min_visible_points", "a point count >= 0", it->second);
+    o.min_visible_points = *v;
+    taken += std::string(taken.empty() ? "" : ", ") + "K = " + it->second;
+  }
+  return taken.empty() ? "" : taken + " from " + path;
+}
 
 eval::EvalReport score_files(const ScoreOptions& o) {
   eval::MotOptions mot;

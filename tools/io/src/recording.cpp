@@ -61,7 +61,20 @@ Meta read_meta(const std::string& path) {
 void write_meta(const std::string& path, const Meta& meta) {
   YAML::Emitter e;
   e << YAML::BeginMap;
-  for (const auto& [k, v] : meta) e << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
+  // Numbers and booleans plain, so that YAML readers see them typed; every other text quoted
+  // (a version "0.1.0" or a name "yes" stays a string).
+  auto plain = [](const std::string& v) {
+    if (v == "true" || v == "false") return true;
+    if (v.empty() || v.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
+    return text::to_double(v).has_value();
+  };
+  for (const auto& [k, v] : meta) {
+    e << YAML::Key << k << YAML::Value;
+    if (plain(v))
+      e << v;
+    else
+      e << YAML::DoubleQuoted << v;
+  }
   e << YAML::EndMap;
   if (!e.good()) throw std::invalid_argument(path + ": cannot emit YAML: " + e.GetLastError());
   util::write_file_atomic(path, std::string(e.c_str()) + "\n");

@@ -17,7 +17,10 @@ std::vector<io::GtRow> gt_rows(const sim::SimFrame& frame);
 /// The track rows of one perceived frame.
 std::vector<io::TrackRow> track_rows(int frame, double time, const std::vector<Track>& tracks);
 
-/// meta.yaml of a recording of `scenario` (deterministic: no dates, no host names).
-io::Meta recording_meta(const io::Scenario& scenario, const sim::LidarConfig& lidar);
+/// meta.yaml of a recording of `scenario` written to `dir` (deterministic: no dates, no host
+/// names; the scenario and scene files as paths relative to `dir`, so that the recording can move
+/// together with its sources).
+io::Meta recording_meta(const io::Scenario& scenario, const sim::LidarConfig& lidar,
+                        const std::string& dir);
 
 }  // namespace dynobs::app

@@ -1,5 +1,6 @@
 // A KITTI / SemanticKITTI sequence as a recording directory (dynobs import kitti). The LiDAR's
-// pose in the world is Tr^-1 * P_i * Tr (P_i: camera 0 in the world, Tr: velodyne -> camera 0).
+// pose in the world is Tr^-1 * P_i * Tr (P_i: camera 0 in the world, Tr: velodyne -> camera 0):
+// the world frame ("world") has the velodyne's axes at the first scan.
 // KITTI scans carry no per-point time: perceive warns and takes every point at the scan's time.
 // With labels/, moving classes 252-259 become per-point ground truth (label = object id: the
 // instance, or 100000 + class without one; ground classes -1, the rest 0) and gt.csv rows (the

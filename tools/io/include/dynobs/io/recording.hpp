@@ -32,7 +32,8 @@ std::string frame_path(const std::string& dir, int frame);
 
 /// Reads a flat YAML map of scalars (nested values are kept as flow-style YAML text).
 Meta read_meta(const std::string& path);
-/// Writes a flat YAML map atomically, keys sorted (deterministic).
+/// Writes a flat YAML map atomically, keys sorted (deterministic): numbers and true/false plain,
+/// every other value double-quoted.
 void write_meta(const std::string& path, const Meta& meta);
 
 /// Reads frames.csv (frame,stamp,points; frame numbers strictly increasing).
