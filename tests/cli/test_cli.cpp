@@ -64,7 +64,7 @@ TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
   for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
-                          "scan-pattern", "sweep", "import", "export"}) {
+                          "scan-pattern", "sweep", "import", "export", "scenarios"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");
@@ -139,6 +139,17 @@ TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(read_text(tmp("b") / "meta.yaml").find("scenario_file: \"../mine/installed.yaml\""),
             std::string::npos);
+  // dynobs scenarios lists what a name finds, the scenario path's first.
+  r = sh("scenarios --paths", (prefix / "bin/dynobs").string(),
+         "DYNOBS_SCENARIO_PATH=" + mine.string() + " ");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("installed  " + (mine / "installed.yaml").string() + "\n"),
+            std::string::npos)
+      << r.out;
+  r = sh("scenarios");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("table2_pedestrians"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Table 2 / Figure 4a"), std::string::npos) << r.out;
   // An unknown name says where it was looked for.
   r = sh("sim nowhere --out " + tmp("c").string());
   EXPECT_EQ(r.code, 1);

@@ -18,6 +18,17 @@ std::vector<std::string> data_dirs();
 /// DATA_DIR/scenarios of each data directory.
 std::vector<std::string> scenario_dirs();
 
+/// A scenario that a name finds.
+struct ScenarioEntry {
+  std::string name;     ///< what SCENARIO takes (the file name without .yaml)
+  std::string path;     ///< the file
+  std::string summary;  ///< its first comment line ("" if none)
+};
+
+/// Every scenario a name finds, in the order of scenario_dirs() (the first of a name wins), sorted
+/// by name within a directory.
+std::vector<ScenarioEntry> list_scenarios();
+
 /// The path of data file `name` (e.g. "plot_speed.py") in the first data directory that has it,
 /// or "" if none has.
 std::string find_data_file(const std::string& name);
