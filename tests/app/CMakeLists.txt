@@ -1,4 +1,5 @@
-# Tests of dynobs_app (prefix App): the output-path plan every command checks before it starts.
+# Tests of dynobs_app (prefix App): the output-path plan every command checks before it starts, and
+# the use cases' own outputs that need no simulation (the experiment tables' layout).
 if(NOT TARGET dynobs_app)
   return()
 endif()

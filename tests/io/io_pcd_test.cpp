@@ -142,7 +142,7 @@ TEST(IoPcd, ReadsAnyFieldOrderTypeAndSizeAndOptionalFields) {
   EXPECT_EQ(s.time, (std::vector<float>{0.f, 0.f}));  // no t field: time 0
   // Only x y z: label empty, line 0; non-finite points are dropped.
   write_text(d.file("g.pcd"),
-             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nDATA ascii\n"
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 3\nDATA ascii\n"
              "1 2 3\nnan nan nan\n4 5 6\n");
   const Scan g = dynobs::io::read_pcd(d.file("g.pcd"));
   ASSERT_EQ(g.points.size(), 2u);
@@ -319,47 +319,67 @@ TEST(IoPcd, FailingWriterLeavesNoPartialFile) {
   EXPECT_TRUE(d.entries().empty());
 }
 
-TEST(IoPcd, AHeaderWhoseSizesOverflowIsRefusedNotCrashed) {
-  // Crafted binary_compressed file: 65536 points of 12 + 65536 * 2^32 bytes; n * step wrapped to
-  // the 786432 raw bytes announced, and the re-packing memcpy wrote far outside its buffer.
-  std::string fields = "FIELDS x y z", sizes = "SIZE 4 4 4", types = "TYPE F F F",
-              counts = "COUNT 1 1 1";
-  for (int k = 0; k < 65536; ++k) {
-    fields += " f" + std::to_string(k);
-    sizes += " 4";
-    types += " F";
-    counts += " 1073741824";
-  }
-  const std::uint32_t raw = 65536u * 12u;
-  std::string lzf;
-  for (std::uint32_t k = 0; k < raw / 32; ++k) lzf += std::string(1, '\x1f') + std::string(32, 0);
-  const std::uint32_t words[2] = {static_cast<std::uint32_t>(lzf.size()), raw};
+TEST(IoPcd, BinaryCompressedWrittenByPclRoundTrips) {
+  // PCL's own writer (PcdEncoding::BinaryCompressed is pcl::PCDWriter::writeBinaryCompressed)
+  // and reader, on every field of a scan and on an empty one.
   TempDir d;
-  write_text(d.file("o.pcd"),
-             fields + "\n" + sizes + "\n" + types + "\n" + counts +
-                 "\nWIDTH 65536\nHEIGHT 1\nPOINTS 65536\nDATA binary_compressed\n" +
-                 bytes_of(words, 8) + lzf);
-  const std::string e = error_of([&] { dynobs::io::read_pcd(d.file("o.pcd")); });
-  EXPECT_NE(e.find("o.pcd: bad PCD header: field 'f0' has COUNT 1073741824 (at most 65536)"),
-            std::string::npos)
-      << e;
+  const Scan s = random_scan(3000, 11);
+  dynobs::io::write_pcd(d.file("c.pcd"), s, PcdEncoding::BinaryCompressed);
+  const std::string bytes = dynobs::util::read_file(d.file("c.pcd"));
+  EXPECT_NE(bytes.find("DATA binary_compressed\n"), std::string::npos);
+  EXPECT_LT(bytes.size(), 3000u * 21u);  // compressed
+  expect_same(s, dynobs::io::read_pcd(d.file("c.pcd")));
+  dynobs::io::write_pcd(d.file("e.pcd"), Scan{}, PcdEncoding::BinaryCompressed);
+  EXPECT_TRUE(dynobs::io::read_pcd(d.file("e.pcd")).points.empty());
+  dynobs::io::write_pcd(d.file("e2.pcd"), Scan{});
+  EXPECT_TRUE(dynobs::io::read_pcd(d.file("e2.pcd")).points.empty());
 }
 
-TEST(IoPcd, ABoundedHeaderStillNamesEveryLimit) {
+TEST(IoPcd, AbsurdSizesAreRefusedBeforeAllocating) {
+  // Headers announcing more data than the file holds: refused with the sizes named, before any
+  // buffer of that size exists (no std::bad_alloc, no crash).
   TempDir d;
-  auto err = [&](const std::string& text) {
-    write_text(d.file("h.pcd"), text);
-    return error_of([&] { dynobs::io::read_pcd(d.file("h.pcd")); });
-  };
-  // A field named twice: the second x was silently taken as x.
-  EXPECT_NE(err("FIELDS x y z x\nSIZE 4 4 4 4\nTYPE F F F F\nPOINTS 1\nDATA ascii\n1 2 3 4\n")
-                .find("h.pcd: bad PCD header: field 'x' is named twice in FIELDS"),
+  const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  write_text(d.file("big.pcd"), fields +
+                                    "WIDTH 2000000000\nHEIGHT 1\nPOINTS 2000000000\n"
+                                    "DATA binary\n" +
+                                    std::string(24, '\0'));
+  EXPECT_NE(error_of([&] {
+              dynobs::io::read_pcd(d.file("big.pcd"));
+            }).find("big.pcd: bad PCD header: 2000000000 points of 12 bytes exceed"),
             std::string::npos);
-  EXPECT_NE(err("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2147483647\nHEIGHT 4\nDATA ascii\n")
-                .find("WIDTH*HEIGHT 8589934588 points (at most 2147483647)"),
+  // n * step wraps 32 bits (the raw-size word then matches a small buffer): refused.
+  const std::uint32_t wrap[2] = {4u, 0u};
+  write_text(d.file("wrap.pcd"),
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1073741824\n"
+             "WIDTH 1073741824\nHEIGHT 1\nPOINTS 1073741824\n"
+             "DATA binary_compressed\n" +
+                 bytes_of(wrap, 8) + std::string("\x03\0\0\0\0", 5));
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("wrap.pcd")); }).find("exceed the 4 GiB"),
             std::string::npos);
-  EXPECT_NE(err("FIELDS x y z a b c\nSIZE 4 4 4 8 8 8\nTYPE F F F F F F\n"
-                "COUNT 1 1 1 65536 65536 65536\nPOINTS 1\nDATA binary\n")
-                .find("bad PCD header: 1572876 bytes per point (at most 1048576)"),
+  // A raw size no LZF stream of that length can produce.
+  const std::uint32_t huge[2] = {5u, 120000000u};
+  write_text(d.file("lzf.pcd"), fields +
+                                    "WIDTH 10000000\nHEIGHT 1\nPOINTS 10000000\n"
+                                    "DATA binary_compressed\n" +
+                                    bytes_of(huge, 8) + std::string("\x03\0\0\0\0", 5));
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("lzf.pcd")); })
+                .find("lzf.pcd: corrupt binary_compressed data: 120000000 raw bytes cannot come "
+                      "from 5 compressed bytes"),
+            std::string::npos);
+  // PCL requires POINTS; so do we, saying so.
+  write_text(d.file("np.pcd"), fields + "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(error_of([&] { dynobs::io::read_pcd(d.file("np.pcd")); }).find("no POINTS line"),
+            std::string::npos);
+}
+
+TEST(IoPcd, AFieldNamedTwiceIsAnError) {
+  // FIELDS x y z x: the second x was silently taken as x.
+  TempDir d;
+  write_text(d.file("h.pcd"),
+             "FIELDS x y z x\nSIZE 4 4 4 4\nTYPE F F F F\nPOINTS 1\nDATA ascii\n1 2 3 4\n");
+  EXPECT_NE(error_of([&] {
+              dynobs::io::read_pcd(d.file("h.pcd"));
+            }).find("h.pcd: bad PCD header: field 'x' is named twice in FIELDS"),
             std::string::npos);
 }

@@ -32,7 +32,7 @@ RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& 
   }
   writer.write_poses(simulation.sensor_poses());
   writer.write_gt(gt);
-  writer.write_meta(recording_meta(scenario, simulation.lidar_config()));
+  writer.write_meta(recording_meta(scenario, simulation.lidar_config(), writer.dir()));
   writer.finish();
   stage.commit();
   result.frames = simulation.frames();
