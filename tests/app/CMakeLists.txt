@@ -1,0 +1,7 @@
+# Tests of dynobs_app's sweep machinery (prefix App): seed lists, sweep plans, result files and
+# their merge, the summary statistics, the Slurm command lines and scripts, running programs.
+file(GLOB DYNOBS_APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(dynobs_app_tests ${DYNOBS_APP_TEST_SOURCES})
+target_link_libraries(dynobs_app_tests PRIVATE dynobs_app dynobs_test_support GTest::gtest_main)
+target_compile_definitions(dynobs_app_tests PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
+gtest_discover_tests(dynobs_app_tests DISCOVERY_TIMEOUT 60)
