@@ -272,6 +272,44 @@ TEST(Cli, SweepRunsJobsAndResumes) {
   EXPECT_EQ(read_text(d / "sweep.csv"), csv);  // deterministic jobs: the same merged result
 }
 
+TEST(Cli, SweepArrayTasksByHandMergeToTheLocalBytes) {
+  // --backend print: the manifest and the array script; the tasks run in any order, as Slurm
+  // would run them; --resume merges. The merged file is the local backend's, byte for byte.
+  const std::string spec =
+      "sweep table2_cuboid --duration 1 --seeds 1..2 --set perception.dbscan.eps=0.3,0.4 --quiet ";
+  const fs::path local = tmp("sweep_local"), d = tmp("sweep_print");
+  ASSERT_EQ(sh(spec + "--jobs 2 --out " + local.string()).code, 0);
+  auto r = sh(spec + "--backend print --jobs-per-task 3 --slurm-args \"--time=5 --mem=1G\" --out " +
+              d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(
+      r.out.find("sbatch --parsable --array=0-1 --time=5 --mem=1G " + d.string() + "/sweep.sbatch"),
+      std::string::npos)
+      << r.out;
+  EXPECT_TRUE(fs::exists(d / "manifest.json"));
+  EXPECT_NE(read_text(d / "sweep.sbatch").find(" sweep-task '" + d.string() + "' "),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "sweep.csv"));
+  r = sh("sweep-task " + d.string() + " 2");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("has tasks 0..1"), std::string::npos) << r.out;
+  r = sh("sweep-task " + d.string() + " 1");  // the last chunk first
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 jobs run, 0 already complete"), std::string::npos) << r.out;
+  r = sh("sweep --resume " + d.string());  // not complete: prints the command for task 0 only
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("--array=0 "), std::string::npos) << r.out;
+  ASSERT_EQ(sh("sweep-task " + d.string() + " 0").code, 0);
+  r = sh("sweep --resume " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("4 jobs, 4 already complete"), std::string::npos) << r.out;
+  EXPECT_EQ(read_text(d / "sweep.csv"), read_text(local / "sweep.csv"));
+  EXPECT_EQ(read_text(d / "summary.csv"), read_text(local / "summary.csv"));
+  // A resume takes nothing but the directory and the way of running it.
+  r = sh("sweep --resume " + d.string() + " --seeds 1..3");
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
 TEST(Cli, RenderWritesAVideoAndRejectsBadOptions) {
   const fs::path d = tmp("render");
   fs::create_directories(d);
