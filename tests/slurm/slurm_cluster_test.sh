@@ -8,8 +8,11 @@
 #   2. the same sweep again, one array task cancelled on purpose: the sweep reports that task,
 #      --resume resubmits exactly it, and the merged result is again the local one.
 # usage: slurm_cluster_test.sh DYNOBS      exit 0 pass, 1 fail, 77 skipped (Slurm cannot start)
+#        slurm_cluster_test.sh DYNOBS SWEEP-ARGS...   instead of the test, time that sweep on the
+#        cluster with --backend slurm (README "Running wide": the local-cluster throughput)
 set -euo pipefail
-dynobs=$(readlink -f "${1:?usage: slurm_cluster_test.sh DYNOBS}")
+dynobs=$(readlink -f "${1:?usage: slurm_cluster_test.sh DYNOBS [SWEEP-ARGS...]}")
+shift
 
 skip() { echo "SKIP: $*"; exit 77; }
 fail() { echo "FAIL: $*"; exit 1; }
@@ -31,7 +34,7 @@ netns_up() {
 if [ -z "${DYNOBS_SLURM_TEST_NS:-}" ]; then
   if unshare --net --pid --fork --mount-proc bash -c "$(declare -f netns_up); netns_up" 2>/dev/null; then
     export DYNOBS_SLURM_TEST_NS=1
-    exec unshare --net --pid --fork --mount-proc bash "$0" "$dynobs"
+    exec unshare --net --pid --fork --mount-proc bash "$0" "$dynobs" "$@"
   fi
   echo "note: no network/PID namespace here; the cluster runs beside the host's processes"
   export DYNOBS_SLURM_TEST_NS=host
@@ -126,6 +129,16 @@ for _ in $(seq 300); do
 done
 [ "$state" = idle ] || skip "the Slurm node does not come up here (state '$state'): $(tail -n 3 "$t/log/slurmd.log" 2>/dev/null)"
 echo "cluster up: slurmctld on 127.0.0.1:${ports[0]}, node dynobs1 idle with $(nproc) CPUs"
+
+if [ $# -gt 0 ]; then
+  start=$(date +%s.%N)
+  "$dynobs" "$@" --backend slurm --poll 0.5 --quiet --out "$t/measure" || fail "the sweep failed"
+  end=$(date +%s.%N)
+  jobs=$(ls "$t/measure/jobs" | grep -c '\.json$')
+  python3 -c "import sys; j, s = int(sys.argv[1]), float(sys.argv[3]) - float(sys.argv[2]); print(f'throughput: {j} jobs in {s:.1f} s on $(nproc) CPUs = {j / s * 3600:.0f} jobs per hour')" \
+    "$jobs" "$start" "$end"
+  exit 0
+fi
 
 spec=(sweep table2_pedestrians --duration 2 --seeds 1..2 --set perception.dbscan.eps=0.3,0.5 --quiet)
 
