@@ -23,8 +23,9 @@ for c in munged slurmctld slurmd sbatch squeue scancel scontrol sinfo; do
 done
 
 # Into fresh network and PID namespaces, once: nothing reaches out, and every daemon dies with
-# PID 1. Slurm resolves its listening address with AI_ADDRCONFIG, which ignores loopback: a veth
-# pair inside the namespace (connected to nothing) gives it one non-loopback address.
+# PID 1, which dies with unshare (--kill-child): even a test killed on timeout leaves no daemon.
+# Slurm resolves its listening address with AI_ADDRCONFIG, which ignores loopback: a veth pair
+# inside the namespace (connected to nothing) gives it one non-loopback address.
 netns_up() {
   ip link set lo up &&
     ip link add dynobs0 type veth peer name dynobs1 &&
@@ -34,7 +35,7 @@ netns_up() {
 if [ -z "${DYNOBS_SLURM_TEST_NS:-}" ]; then
   if unshare --net --pid --fork --mount-proc bash -c "$(declare -f netns_up); netns_up" 2>/dev/null; then
     export DYNOBS_SLURM_TEST_NS=1
-    exec unshare --net --pid --fork --mount-proc bash "$0" "$dynobs" "$@"
+    exec unshare --net --pid --fork --mount-proc --kill-child bash "$0" "$dynobs" "$@"
   fi
   echo "note: no network/PID namespace here; the cluster runs beside the host's processes"
   export DYNOBS_SLURM_TEST_NS=host

@@ -1,4 +1,4 @@
-// Seed lists, the one syntax of every command that runs over seeds: a seed ("5"), a range
+// Seed lists, the syntax of `dynobs sweep --seeds`: a seed ("5"), a range
 // ("1..5", both ends included) or a comma-separated list of them ("1,3", "1..3,7,10..12").
 #pragma once
 
