@@ -64,7 +64,7 @@ TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
   for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
-                          "scan-pattern", "sweep"}) {
+                          "scan-pattern", "sweep", "sweep-task"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");
