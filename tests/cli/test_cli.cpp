@@ -278,7 +278,8 @@ TEST(Cli, SweepArrayTasksByHandMergeToTheLocalBytes) {
   const std::string spec =
       "sweep table2_cuboid --duration 1 --seeds 1..2 --set perception.dbscan.eps=0.3,0.4 --quiet ";
   const fs::path local = tmp("sweep_local"), d = tmp("sweep_print");
-  ASSERT_EQ(sh(spec + "--jobs 2 --out " + local.string()).code, 0);
+  ASSERT_EQ(sh(spec + "--jobs 2 --plot --out " + local.string()).code, 0);
+  EXPECT_EQ(read_text(local / "sweep.png").substr(0, 4), "\x89PNG");  // MOTA against eps
   auto r = sh(spec + "--backend print --jobs-per-task 3 --slurm-args \"--time=5 --mem=1G\" --out " +
               d.string());
   ASSERT_EQ(r.code, 0) << r.out;
