@@ -64,7 +64,7 @@ TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
   for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
-                          "scan-pattern", "sweep", "sweep-task"}) {
+                          "scan-pattern", "sweep", "sweep-task", "import", "export", "scenarios"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");
@@ -73,6 +73,14 @@ TEST(Cli, EveryCommandHasHelp) {
   }
   EXPECT_EQ(sh("frobnicate").code, 2);
   EXPECT_EQ(sh("sim --no-such-option x").code, 2);
+  // dynobs help CMD is CMD's help; --version names the git revision.
+  const auto help = sh("help run");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_EQ(help.out, sh("run --help").out);
+  EXPECT_EQ(sh("help frobnicate").code, 2);
+  const auto version = sh("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out.rfind("dynobs 0.1.0 (git ", 0), 0u) << version.out;
 }
 
 TEST(Cli, FlagsAreCheckedAndRepeatable) {
@@ -88,7 +96,7 @@ TEST(Cli, FlagsAreCheckedAndRepeatable) {
   EXPECT_FALSE(fs::exists(tmp("rec") / "frames/000002.pcd"));
   // Values that are no number, out of range, or missing: exit code 2, naming the flag.
   for (const char* bad :
-       {"run table2_cuboid --threads many", "table2 --seeds 0", "view table2_cuboid --speed 0",
+       {"run table2_cuboid --threads many", "table2 --seeds 3..1", "view table2_cuboid --speed 0",
         "score --gt a.csv", "scan-pattern --frames 0 --out x.csv"}) {
     SCOPED_TRACE(bad);
     r = sh(bad);
@@ -112,9 +120,13 @@ TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
               (prefix / "bin/dynobs").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string meta = read_text(tmp("a") / "meta.yaml");
-  EXPECT_NE(meta.find((fs::canonical(share) / "scenarios/installed.yaml").string()),
+  // meta.yaml names it relative to the recording, and its numbers are plain YAML numbers.
+  EXPECT_NE(meta.find("scenario_file: \"../prefix/share/dynobs/scenarios/installed.yaml\""),
             std::string::npos)
       << meta;
+  EXPECT_NE(meta.find("\nseed: 1\n"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\nframe_period: 0.1\n"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\ndynobs_version: \"0.1.0\"\n"), std::string::npos) << meta;
   // $DYNOBS_SCENARIO_PATH comes first.
   const fs::path mine = tmp("mine");
   fs::create_directories(mine);
@@ -125,8 +137,19 @@ TEST(Cli, ScenarioNamesResolveBesideTheBinaryAndOnTheScenarioPath) {
   r = sh("sim installed --duration 0.2 --quiet --out " + tmp("b").string(),
          (prefix / "bin/dynobs").string(), "DYNOBS_SCENARIO_PATH=" + mine.string() + " ");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(read_text(tmp("b") / "meta.yaml").find((mine / "installed.yaml").string()),
+  EXPECT_NE(read_text(tmp("b") / "meta.yaml").find("scenario_file: \"../mine/installed.yaml\""),
             std::string::npos);
+  // dynobs scenarios lists what a name finds, the scenario path's first.
+  r = sh("scenarios --paths", (prefix / "bin/dynobs").string(),
+         "DYNOBS_SCENARIO_PATH=" + mine.string() + " ");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("installed  " + (mine / "installed.yaml").string() + "\n"),
+            std::string::npos)
+      << r.out;
+  r = sh("scenarios");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("table2_pedestrians"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Table 2 / Figure 4a"), std::string::npos) << r.out;
   // An unknown name says where it was looked for.
   r = sh("sim nowhere --out " + tmp("c").string());
   EXPECT_EQ(r.code, 1);
@@ -200,6 +223,40 @@ TEST(Cli, PerceiveAndScoreARecording) {
   const fs::path run = tmp("run");
   ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
   EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
+  // dynobs score with its defaults scores as the run did (K and T from the run's meta.yaml).
+  const auto again = sh("score --gt " + (run / "gt.csv").string() + " --tracks " +
+                        (run / "tracks.csv").string() + " --json " + (out / "again.json").string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("K = 5 from"), std::string::npos) << again.out;
+  auto mota_line = [](const std::string& json) {
+    const auto at = json.find("\"mota\"");
+    return at == std::string::npos ? std::string("none")
+                                   : json.substr(at, json.find('\n', at) - at);
+  };
+  EXPECT_EQ(mota_line(read_text(out / "again.json")), mota_line(read_text(run / "metrics.json")));
+}
+
+TEST(Cli, ExportBagImportBagPerceiveGivesTheSameTracks) {
+  const fs::path out = tmp("bag");
+  fs::create_directories(out);
+  const std::string rec = recording().string(), tracks = (out / "tracks.csv").string();
+  ASSERT_EQ(sh("perceive " + rec + " --quiet --out " + tracks).code, 0);
+  auto r = sh("export bag " + rec + " --quiet --tracks " + tracks + " --out " +
+              (out / "rec.bag").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("(frames map, lidar)"), std::string::npos) << r.out;
+  r = sh("import bag " + (out / "rec.bag").string() + " --quiet --out " + (out / "in").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("from /dynobs/points"), std::string::npos) << r.out;
+  ASSERT_EQ(
+      sh("perceive " + (out / "in").string() + " --quiet --out " + (out / "again.csv").string())
+          .code,
+      0);
+  EXPECT_EQ(read_text(out / "again.csv"), read_text(tracks));
+  // Not a bag: exit 1 and the file named.
+  r = sh("import bag " + tracks + " --quiet --out " + (out / "x").string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("tracks.csv: cannot open as a ROS 1 bag"), std::string::npos) << r.out;
 }
 
 TEST(Cli, BadRecordingsGiveClearErrors) {
@@ -224,9 +281,18 @@ TEST(Cli, BadRecordingsGiveClearErrors) {
     in.close();
     std::ofstream(short_poses / "poses.txt") << text;
   }
+  // Frames past the poses are skipped with a warning (not fatal); poses on another clock are.
   r = sh("perceive " + short_poses.string() + " --quiet --out " + (short_poses / "t.csv").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("were skipped (poses.txt covers [0.000000, 0.59"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(fs::exists(short_poses / "t.csv"));
+  { std::ofstream(short_poses / "poses.txt") << "1000 0 0 0 0 0 0 1\n1001 0 0 0 0 0 0 1\n"; }
+  r = sh("perceive " + short_poses.string() + " --quiet --out " +
+         (short_poses / "t2.csv").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.out.find("pose"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no frame lies within the poses"), std::string::npos) << r.out;
   // Missing directory, and a header of the wrong layout.
   r = sh("perceive /nonexistent/rec --out /tmp/x.csv");
   EXPECT_EQ(r.code, 1);
