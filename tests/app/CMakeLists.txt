@@ -1,5 +1,7 @@
-# Tests of dynobs_app (prefix App): the output-path plan every command checks before it starts, and
-# the use cases' own outputs that need no simulation (the experiment tables' layout).
+# Tests of dynobs_app that need no simulation (prefix App): the output-path plan every command
+# checks before it starts, the experiment tables' layout, and the sweep machinery — seed lists,
+# sweep plans, result files and their merge, the summary statistics, the Slurm command lines and
+# scripts, running programs.
 if(NOT TARGET dynobs_app)
   return()
 endif()
