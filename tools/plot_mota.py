@@ -7,6 +7,7 @@ scenes, MOTA n/a) are drawn as the number of dynamic track reports per run inste
 """
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -85,7 +86,10 @@ def main():
     fig.suptitle(f"dynobs table2: mean and sample std over seeds {seeds[0]}..{seeds[-1]}"
                  if seeds else "dynobs table2")
     fig.tight_layout(rect=(0, 0, 1, 0.86))
-    fig.savefig(sys.argv[2], dpi=110)
+    out = sys.argv[2]
+    tmp = out + ".tmp.png"  # written whole, then renamed: never a half-written picture
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, out)
 
 
 if __name__ == "__main__":
