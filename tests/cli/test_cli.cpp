@@ -433,3 +433,20 @@ TEST(Cli, RunRendersWhileItRuns) {
   EXPECT_GT(fs::file_size(d / "v.mp4"), 1000u);
   EXPECT_NE(read_text(d / "m.json").find("\"mota\""), std::string::npos);
 }
+
+TEST(Cli, Table2WritesItsTablesAndTheMotaPicture) {
+  const fs::path out = tmp("table2");
+  const auto r =
+      sh("table2 --seeds 1 --duration 1.5 --methods paper,dynobs --scenarios "
+         "table2_cuboid,static_only --quiet --out " +
+         out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"table2.md", "table2.json", "table2.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The picture is a whole PNG under its final name, with no temporary file left beside it.
+  const std::string png = read_text(out / "table2_mota.png");
+  ASSERT_GT(png.size(), 1000u) << r.out;
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_FALSE(fs::exists(out / "table2_mota.png.tmp.png"));
+  EXPECT_NE(r.out.find("table2_mota.png"), std::string::npos) << r.out;
+}
