@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dynobs/io/csv.hpp"
+#include "dynobs/util/text.hpp"
 #include "temp_dir.hpp"
 
 using dynobs::io::CsvTable;
@@ -55,4 +56,20 @@ TEST(IoCsv, FormatFixedIsDeterministic) {
   EXPECT_EQ(dynobs::io::format_fixed(-2.5, 1), "-2.5");
   EXPECT_EQ(dynobs::io::format_fixed(1e300, 2).size(), 304u);  // no truncation
   EXPECT_THROW(dynobs::io::check_csv_text("a,b", "class"), std::invalid_argument);
+}
+
+TEST(IoCsv, FormatExactReadsBackTheSameDouble) {
+  using dynobs::io::format_exact;
+  EXPECT_EQ(format_exact(0.1), "0.1");
+  EXPECT_EQ(format_exact(3 * 0.1), "0.30000000000000004");
+  EXPECT_EQ(format_exact(12.0), "12");
+  EXPECT_EQ(format_exact(-0.0), "0");
+  EXPECT_EQ(format_exact(-2.5), "-2.5");
+  EXPECT_EQ(format_exact(std::nan("")), "nan");
+  for (const double v : {1e300, -1e-300, 5e-324, 1.7976931348623157e308, 1200.0000000000002})
+    EXPECT_EQ(*dynobs::text::to_double(format_exact(v)), v) << format_exact(v);
+  for (int k = 0; k < 10000; ++k) {
+    const double v = k * 0.005;  // the simulator's clock: steps times the step
+    ASSERT_EQ(*dynobs::text::to_double(format_exact(v)), v) << k;
+  }
 }

@@ -63,13 +63,13 @@ TEST(IoRecording, WriterReaderRoundTrip) {
   write_recording(dir);
   EXPECT_TRUE(std::filesystem::exists(dir + "/frames/000003.pcd"));
   EXPECT_EQ(dynobs::util::read_file(dir + "/frames.csv"),
-            "frame,stamp,points\n0,0.000000000,5\n1,0.100000000,6\n3,0.300000000,8\n");
+            "frame,stamp,points\n0,0,5\n1,0.1,6\n3,0.30000000000000004,8\n");  // exact
   dynobs::io::RecordingReader r(dir);
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r.dropped_frames(), std::vector<int>{2});
   const Scan s = r.frame(2);
   EXPECT_EQ(s.index, 3);
-  EXPECT_DOUBLE_EQ(s.stamp, 0.3);
+  EXPECT_EQ(s.stamp, 0.1 * 3);  // bit for bit, not 0.3
   const Scan ref = frame_scan(3, 8);
   EXPECT_EQ(s.points, ref.points);
   EXPECT_EQ(s.time, ref.time);
@@ -82,6 +82,13 @@ TEST(IoRecording, WriterReaderRoundTrip) {
   EXPECT_EQ(r.meta().at("seed"), "42");
   EXPECT_EQ(r.meta().at("empty"), "");
   EXPECT_THROW(r.frame(3), std::out_of_range);
+  // A recording written before the stamps were exact, with 9 decimals, still reads.
+  dynobs::test::write_text(dir + "/frames.csv",
+                           "frame,stamp,points\n0,0.000000000,5\n1,0.100000000,6\n"
+                           "3,0.300000000,8\n");
+  const dynobs::io::RecordingReader old(dir);
+  ASSERT_EQ(old.size(), 3u);
+  EXPECT_EQ(old.frame(2).stamp, 0.3);
 }
 
 TEST(IoRecording, WriterIsDeterministic) {

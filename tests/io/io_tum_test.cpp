@@ -26,8 +26,8 @@ TEST(IoTum, RoundTripsPosesExactly) {
   const std::vector<Pose> back = dynobs::io::read_tum(d.file("poses.txt"));
   ASSERT_EQ(back.size(), poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    EXPECT_NEAR(back[i].t, poses[i].t, 5e-10);  // time: 9 decimals (ns)
-    EXPECT_EQ(back[i].p, poses[i].p);           // pose: 17 significant digits, exact
+    EXPECT_EQ(back[i].t, poses[i].t);  // time: the fewest decimals that read back exactly
+    EXPECT_EQ(back[i].p, poses[i].p);  // pose: 17 significant digits, exact
     EXPECT_EQ(back[i].q.coeffs(), poses[i].q.coeffs());
   }
   // Deterministic bytes, TUM order: timestamp tx ty tz qx qy qz qw.
@@ -40,7 +40,17 @@ TEST(IoTum, RoundTripsPosesExactly) {
   one.q = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);  // (w, x, y, z)
   EXPECT_EQ(dynobs::io::format_tum({one}),
             "# timestamp tx ty tz qx qy qz qw\n"
-            "0.500000000 1 2 3 0.5 -0.5 0.5 0.5\n");
+            "0.5 1 2 3 0.5 -0.5 0.5 0.5\n");
+  // Step 35 of 5 ms: 9 decimals ("0.175000000") would read back 1 ulp from it.
+  one.t = 35 * 0.005;
+  EXPECT_EQ(dynobs::io::format_tum({one}),
+            "# timestamp tx ty tz qx qy qz qw\n"
+            "0.17500000000000002 1 2 3 0.5 -0.5 0.5 0.5\n");
+  // Files written with 9 decimals (before the times were exact) still read.
+  write_text(d.file("old.txt"), "0.500000000 1 2 3 0.5 -0.5 0.5 0.5\n");
+  const std::vector<Pose> old = dynobs::io::read_tum(d.file("old.txt"));
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].t, 0.5);
 }
 
 TEST(IoTum, CommentsBlankLinesAndUnnormalisedQuaternions) {

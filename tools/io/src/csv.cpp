@@ -1,5 +1,6 @@
 #include "dynobs/io/csv.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -119,6 +120,18 @@ std::string format_fixed(double v, int digits) {
   // "-0.000" -> "0.000": the same value must always print the same bytes.
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
+}
+
+std::string format_exact(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == 0) return "0";  // and -0
+  // The shortest round trip (std::to_chars) in fixed notation is under 330 characters (1e308 has
+  // 309 digits, 5e-324 has 323 zeros after the point).
+  char buf[400];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  if (r.ec != std::errc()) throw std::logic_error("format_exact: buffer too small");
+  return std::string(buf, r.ptr);
 }
 
 void check_csv_text(const std::string& field, const std::string& what) {

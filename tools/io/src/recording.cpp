@@ -103,8 +103,8 @@ std::vector<FrameInfo> read_frame_index(const std::string& path) {
 void write_frame_index(const std::string& path, const std::vector<FrameInfo>& frames) {
   std::string out = "frame,stamp,points\n";
   for (const FrameInfo& f : frames)
-    out += std::to_string(f.frame) + "," + format_fixed(f.stamp, 9) + "," +
-           std::to_string(f.points) + "\n";
+    out += std::to_string(f.frame) + "," + format_exact(f.stamp) + "," + std::to_string(f.points) +
+           "\n";
   util::write_file_atomic(path, out);
 }
 

@@ -62,10 +62,11 @@ std::string format_tum(const std::vector<Pose>& poses) {
   std::string out = "# timestamp tx ty tz qx qy qz qw\n";
   for (const Pose& p : poses) {
     const double v[8] = {p.t, p.p.x(), p.p.y(), p.p.z(), p.q.x(), p.q.y(), p.q.z(), p.q.w()};
-    // Time with 9 decimals (ns); the pose with 17 significant digits, which round-trips a double
-    // exactly, so `dynobs perceive` on a recording gives the same tracks as `dynobs run`
-    // in-process.
-    out += format_fixed(v[0], 9);
+    // Every number reads back as the very double written (the time as the fewest decimals that
+    // do, the pose with 17 significant digits), so `dynobs perceive` on a recording sees the poses
+    // `dynobs run` saw in-process. 9 decimals are not enough: step 35 of 5 ms is at
+    // 35 * 0.005 = 0.17500000000000002 s, which "0.175000000" reads back 1 ulp away from.
+    out += format_exact(v[0]);
     for (int k = 1; k < 8; ++k) {
       char buf[40];
       std::snprintf(buf, sizeof buf, " %.17g", v[k]);

@@ -63,6 +63,11 @@ class CsvTable {
 /// `v` printed with exactly `digits` decimals ("%.*f"); negative zero prints as zero, NaN as "nan".
 std::string format_fixed(double v, int digits);
 
+/// `v` in fixed notation with the fewest decimals that read back as exactly `v` ("0.1",
+/// "0.30000000000000004", "12"); negative zero prints as zero, NaN as "nan". For times that a
+/// replay must see bit for bit.
+std::string format_exact(double v);
+
 /// Throws std::invalid_argument unless `field` can be written unquoted in a CSV file.
 void check_csv_text(const std::string& field, const std::string& what);
 

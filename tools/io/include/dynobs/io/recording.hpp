@@ -41,7 +41,7 @@ void write_meta(const std::string& path, const Meta& meta);
 
 /// Reads frames.csv (frame,stamp,points; frame numbers strictly increasing).
 std::vector<FrameInfo> read_frame_index(const std::string& path);
-/// Writes frames.csv atomically (stamp with 9 decimals).
+/// Writes frames.csv atomically (each stamp with the fewest decimals that read back exactly).
 void write_frame_index(const std::string& path, const std::vector<FrameInfo>& frames);
 
 /// Writes a recording directory; every file is written atomically. frames.csv is (re)written by

@@ -21,7 +21,8 @@ std::vector<Pose> read_tum(const std::string& path);
 /// Parses TUM text; `source` names the file in messages.
 std::vector<Pose> parse_tum(const std::string& text, const std::string& source);
 
-/// Writes poses atomically, every number with 9 decimals ("%.9f"), one pose per line.
+/// Writes poses atomically, one pose per line, every number so that it reads back exactly: the
+/// time with the fewest decimals that do (format_exact), the pose with 17 significant digits.
 void write_tum(const std::string& path, const std::vector<Pose>& poses);
 
 /// The exact bytes write_tum() writes.
