@@ -143,7 +143,7 @@ struct Lidar::Batch {
   const RayCaster* caster = nullptr;
   const std::vector<std::int32_t>* geom_label = nullptr;
   bool labelled = false;
-  double stamp = 0.0, t0 = 0.0, inv_frame = 0.0;
+  double stamp = 0.0, t0 = 0.0, t1 = 0.0, inv_frame = 0.0;
   std::vector<double> seg_start;  // segment start times (ascending)
   std::vector<Segment> segs;
   // per sample of the batch
@@ -213,6 +213,7 @@ void Lidar::scan_impl(double t0, double t1, const Pose* path, int path_size,
   b.labelled = !out.label.empty() || out.points.empty();
   b.stamp = out.stamp;
   b.t0 = t0;
+  b.t1 = t1;
   b.inv_frame = 1.0 / (t1 - t0);
   for (int i = 0; i + 1 < path_size; ++i) {
     const Pose &a = path[i], &c = path[i + 1];
@@ -358,8 +359,13 @@ void Lidar::scan_samples(Batch& b, std::int64_t k0, int n, int first) const {
     }
     const auto o = static_cast<std::size_t>(first + i);
     b.point[o] = (range * d).cast<float>();
-    // max(): with the 1 ns slack of first_at_or_after a sample may precede the stamp by < 1 ns
-    b.time[o] = static_cast<float>(std::max(0.0, smp[i].t - b.stamp));
+    // max(): with the 1 ns slack of first_at_or_after a sample may precede the stamp by < 1 ns.
+    // The offset is float32, as a recording stores it, and never rounds past the interval's last
+    // pose t1: a few ns past it, `dynobs run` (which has no later pose yet) takes the end pose
+    // while `dynobs perceive` on the recording interpolates towards the next frame's first pose.
+    float off = static_cast<float>(std::max(0.0, smp[i].t - b.stamp));
+    while (off > 0.0f && b.stamp + static_cast<double>(off) > b.t1) off = std::nextafter(off, 0.0f);
+    b.time[o] = off;
     b.line[o] = static_cast<std::uint8_t>(smp[i].line);
     if (b.labelled)
       b.label[o] =

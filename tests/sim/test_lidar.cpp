@@ -256,6 +256,23 @@ TEST(Lidar, MotionDistortionYawingSensor) {
   EXPECT_GT(off_wall_if_undistorted, static_cast<int>(s.points.size()) / 2);
 }
 
+// A point's float32 time offset never rounds past the end of its interval: a sample 1.5 ns before
+// t1 = 0.1 s rounds to 0.100000001490116 s as a float, past the last pose of the frame.
+TEST(Lidar, PointTimesNeverRoundPastTheInterval) {
+  auto m = lidar_test::load_mjcf(kWall);
+  RayCaster rc(m.get());
+  const auto pattern =
+      dynobs::sim::ScanPattern::from_table({{0.0, 0.0, 0.0, 0}, {0.1 - 1.5e-9, 0.0, 0.0, 0}}, 1);
+  ASSERT_GT(static_cast<double>(static_cast<float>(0.1 - 1.5e-9)), 0.1);
+  const Lidar lidar(quiet(), 1, pattern);
+  const Scan s = scan_once(lidar, rc, at(0), at(0.1));
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.time[0], 0.0f);
+  EXPECT_LE(s.stamp + static_cast<double>(s.time[1]), 0.1);
+  EXPECT_GT(s.time[1], 0.0999999f);  // the largest float that does not pass it
+  EXPECT_GT(static_cast<double>(std::nextafter(s.time[1], 1.0f)), 0.1);
+}
+
 TEST(Lidar, RejectsImpossibleConfigs) {
   LidarConfig c = lidar_preset("avia");
   c.min_range = 20.0;
