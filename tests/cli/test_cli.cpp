@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
 
 #include "temp_dir.hpp"
 
@@ -234,6 +236,35 @@ TEST(Cli, PerceiveAndScoreARecording) {
                                    : json.substr(at, json.find('\n', at) - at);
   };
   EXPECT_EQ(mota_line(read_text(out / "again.json")), mota_line(read_text(run / "metrics.json")));
+}
+
+// Issue 13: perceive on the recording that run --out wrote gives the run's very bytes: the same
+// tracks.csv and every frame's labels. Frame 3 is stamped 3 * 0.1 = 0.30000000000000004 s, and
+// with the times printed to 9 decimals its replay saw 0.3 s and one point more or fewer.
+TEST(Cli, PerceiveOnARunsRecordingGivesTheRunsTracksAndLabels) {
+  for (const std::string method : {"paper", "dynobs"}) {
+    SCOPED_TRACE(method);
+    const fs::path run = tmp("replay_run_" + method), out = tmp("replay_" + method);
+    auto r = sh("run table2_pedestrians --duration 3 --quiet --method " + method + " --out " +
+                run.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    fs::create_directories(out);
+    r = sh("perceive " + run.string() + " --quiet --method " + method + " --out " +
+           (out / "tracks.csv").string() + " --labels " + (out / "labels").string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
+    int frames = 0;
+    for (const auto& e : fs::directory_iterator(run / "labels")) {
+      const fs::path name = e.path().filename();
+      ASSERT_TRUE(fs::exists(out / "labels" / name)) << name;
+      // Binary PCDs: say which frame differs, not its bytes.
+      EXPECT_TRUE(read_text(e.path()) == read_text(out / "labels" / name)) << name << " differs";
+      ++frames;
+    }
+    EXPECT_EQ(frames, 30);
+    EXPECT_EQ(std::distance(fs::directory_iterator(out / "labels"), fs::directory_iterator()),
+              frames);
+  }
 }
 
 TEST(Cli, ExportBagImportBagPerceiveGivesTheSameTracks) {
