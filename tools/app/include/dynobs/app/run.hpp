@@ -31,8 +31,8 @@ struct StepEvent {
 
 /// How to run.
 struct RunOptions {
-  std::string
-      method;  ///< "" = the scenario's; else paper | baseline-nn | baseline-centroid-kf | dynobs
+  /// "" = the scenario's; else paper | baseline-nn | baseline-centroid-kf | dynobs
+  std::string method;
   std::vector<std::pair<std::string, std::string>>
       params;            ///< perception overrides (after the scenario's)
   std::string out_dir;   ///< keep everything here (recording, tracks.csv, labels/, metrics.json)
