@@ -10,30 +10,19 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
+using Result = dynobs::test::CliResult;
 
 /// Runs `prefix` + BINARY + " " + args (stdout and stderr); `binary` defaults to the built one.
 Result sh(const std::string& args, const std::string& binary = DYNOBS_BIN,
           const std::string& prefix = "") {
-  const std::string cmd = prefix + binary + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return dynobs::test::dynobs_cli(args, prefix, binary);
 }
 
 using dynobs::test::read_text;
