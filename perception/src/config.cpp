@@ -120,6 +120,14 @@ ParamTable table(PipelineConfig& c) {
   real(t, "split.max_age", c.split.max_age, 0.0, 100.0);
   real(t, "split.absorb_margin", c.split.absorb_margin, -1.0, 10.0);
   real(t, "split.absorb_fraction", c.split.absorb_fraction, 0.0, 1.0);
+  t.boolean("split.heads", c.split.heads);
+  real(t, "split.head_layer", c.split.head_layer, 0.01, 10.0);
+  real(t, "split.head_eps", c.split.head_eps, 0.01, 10.0);
+  real(t, "split.head_min_separation", c.split.head_min_separation, 0.0, 100.0);
+  real(t, "split.head_min_ratio", c.split.head_min_ratio, 0.0, 1.0);
+  integer(t, "split.head_min_points", c.split.head_min_points, 1, 1e9);
+  real(t, "split.head_min_height", c.split.head_min_height, 0.0, 100.0);
+  real(t, "split.head_max_extent", c.split.head_max_extent, 0.0, 1000.0);
   t.boolean("free_space.enabled", c.free_space.enabled);
   real(t, "free_space.min_age", c.free_space.min_age, 0.0, 10.0);
   real(t, "free_space.max_age", c.free_space.max_age, 0.0, 10.0);

@@ -11,6 +11,7 @@
 #include "dynobs/perception/dbscan.hpp"
 #include "dynobs/perception/decision.hpp"
 #include "dynobs/perception/obb.hpp"
+#include "dynobs/perception/head_split.hpp"
 #include "dynobs/perception/split.hpp"
 #include "dynobs/perception/voxel_filter.hpp"
 
@@ -197,9 +198,9 @@ void Pipeline::cluster(FrameResult& out) {
 void Pipeline::split_clusters(double t, FrameResult& out) {
   std::vector<std::vector<int>> parts(out.clusters.size());
   for (std::size_t c = 0; c < out.clusters.size(); ++c) parts[c] = out.clusters[c].indices;
-  if (split_by_boxes(out.cloud, tracker_.last_boxes(t, config_.split.max_age), config_.split,
-                     parts) == 0)
-    return;
+  const int by_boxes = split_by_boxes(out.cloud, tracker_.last_boxes(t, config_.split.max_age),
+                                      config_.split, parts);
+  if (by_boxes + split_by_heads(out.cloud, config_.split, parts) == 0) return;
   out.clusters.resize(parts.size());
   for (std::size_t c = 0; c < parts.size(); ++c) {
     out.clusters[c].indices = std::move(parts[c]);

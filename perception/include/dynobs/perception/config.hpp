@@ -89,6 +89,27 @@ struct SplitConfig {
   /// object and joins its cluster (a walker's swinging arm, a cuboid's second face). < 0 disables.
   double absorb_margin = 0.3;
   double absorb_fraction = 0.8;
+  /// Clusters no track box explains are split by their upper parts (head_split.hpp): two walkers
+  /// DBSCAN joined still have two heads. A cluster at least head_min_height (m) tall and at most
+  /// head_max_extent (m) wide whose points within head_layer (m) of its top form pieces of at least
+  /// head_min_points, connected in x, y within head_eps (m), is split between the two largest when
+  /// their centres are at least head_min_separation (m) apart and the gap between them is empty in
+  /// the head_layer below the layer (a box's top, sampled sparsely, falls into pieces too, but its
+  /// faces fill the gap below).
+  /// The smaller piece must also hold head_min_ratio of the larger's points: stray returns beside a
+  /// box's top are a piece of their own, a second head is not much smaller than the first.
+  /// Set on seeds 1-5: MOTA crowd 88.0 -> 88.8 %, crossing_stop_go 85.5 -> 86.8 %;
+  /// table2_pedestrians, table2_cuboid, table2_cuboids3, cuboids_fast_slow, terrain,
+  /// table3_wall_walker and the static scenes unchanged. A first version without the gap, upright,
+  /// ratio and length rules split box faces apart (table2_cuboid 86.3 -> 74.7 %).
+  bool heads = true;
+  double head_min_separation = 0.35;
+  double head_min_ratio = 0.3;
+  double head_layer = 0.5;
+  double head_eps = 0.2;
+  int head_min_points = 4;
+  double head_min_height = 1.0;
+  double head_max_extent = 3.0;
 };
 
 /// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.
