@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "dynobs/app/run.hpp"
 #include "dynobs/io/scenario.hpp"
@@ -79,3 +82,30 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, Regression, ::testing::ValuesIn(scenario_fil
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+TEST(SharedSimulation, EveryMethodGetsWhatItsOwnRunGives) {
+  // dynobs table2/table3 simulate a seed once and give its frames to every method: each method's
+  // result must be the one of a run of its own (perception keeps no state across methods).
+  dynobs::io::Scenario s =
+      dynobs::io::load_scenario(std::string(DYNOBS_SOURCE_DIR) + "/scenarios/table2_cuboid.yaml");
+  s.sim.duration = 2.0;
+  s.sim.seed = 3;
+  dynobs::app::RunOptions o;
+  o.progress = false;
+  o.threads = 1;
+  const std::vector<std::string> methods = {"paper", "baseline-nn", "dynobs"};
+  const auto shared = dynobs::app::run_scenario_methods(s, o, methods);
+  ASSERT_EQ(shared.size(), methods.size());
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    SCOPED_TRACE(methods[i]);
+    o.method = methods[i];
+    const auto alone = dynobs::app::run_scenario(s, o);
+    EXPECT_EQ(shared[i].method, methods[i]);
+    EXPECT_EQ(dynobs::app::run_json(shared[i]).dump(), dynobs::app::run_json(alone).dump());
+  }
+  // The methods differ, so the comparison above could tell them apart.
+  EXPECT_NE(dynobs::app::run_json(shared[0]).dump(), dynobs::app::run_json(shared[1]).dump());
+  o.method.clear();
+  o.json = "x.json";
+  EXPECT_THROW(dynobs::app::run_scenario_methods(s, o, methods), std::invalid_argument);
+}

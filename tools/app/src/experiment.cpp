@@ -109,8 +109,10 @@ OutputPlan experiment_outputs(const ExperimentOptions& o,
 ExperimentResult run_experiment(const ExperimentOptions& o) {
   ExperimentResult result;
   result.options = o;
+  // One job per (scenario, seed): the seed is simulated once and every method perceives the
+  // same frames (a method does not change what the simulator produces).
   struct Job {
-    std::size_t cell;
+    std::size_t scenario;
     int seed;
   };
   std::vector<Job> jobs;
@@ -120,34 +122,35 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     for (const auto& m : o.methods) {
       result.cells.push_back(ExperimentCell{s.name(), m, {}});
       result.cells.back().runs.resize(static_cast<std::size_t>(o.seeds));
-      for (int k = 0; k < o.seeds; ++k)
-        jobs.push_back(Job{result.cells.size() - 1, o.first_seed + k});
     }
+    for (int k = 0; k < o.seeds; ++k) jobs.push_back(Job{scenarios.size(), o.first_seed + k});
     scenarios.push_back(std::move(s));
   }
   experiment_outputs(o, scenarios).prepare(false);
   const std::size_t per_scenario = o.methods.size();
-  Progress progress(o.name, static_cast<double>(jobs.size()), o.progress);
+  const std::size_t total_runs = jobs.size() * per_scenario;
+  Progress progress(o.name, static_cast<double>(total_runs), o.progress);
   std::mutex mutex;
-  int done = 0;
+  std::size_t done = 0;
   run_parallel(static_cast<int>(jobs.size()), o.jobs, [&](int i) {
     const Job& job = jobs[static_cast<std::size_t>(i)];
-    ExperimentCell& cell = result.cells[job.cell];
-    io::Scenario s = scenarios[job.cell / per_scenario];
+    io::Scenario s = scenarios[job.scenario];
     s.sim.seed = static_cast<std::uint64_t>(job.seed);
     RunOptions ro;
-    ro.method = cell.method;
     ro.threads = 1;  // parallelism comes from running several jobs at once
     ro.progress = false;
-    RunResult r = run_scenario(s, ro);
+    std::vector<RunResult> runs = run_scenario_methods(s, ro, o.methods);
     std::lock_guard<std::mutex> lock(mutex);
-    cell.runs[static_cast<std::size_t>(job.seed - o.first_seed)] = std::move(r);
-    ++done;
-    progress.update(done, std::to_string(done) + "/" + std::to_string(jobs.size()) +
-                              " runs (last: " + s.name() + " " + cell.method + " seed " +
-                              std::to_string(job.seed) + ")");
+    for (std::size_t m = 0; m < per_scenario; ++m)
+      result.cells[job.scenario * per_scenario + m]
+          .runs[static_cast<std::size_t>(job.seed - o.first_seed)] = std::move(runs[m]);
+    done += per_scenario;
+    progress.update(static_cast<double>(done),
+                    std::to_string(done) + "/" + std::to_string(total_runs) +
+                        " runs (last: " + s.name() + " seed " + std::to_string(job.seed) + ", " +
+                        std::to_string(per_scenario) + " methods)");
   });
-  progress.finish(std::to_string(jobs.size()) + " runs");
+  progress.finish(std::to_string(total_runs) + " runs");
   return result;
 }
 

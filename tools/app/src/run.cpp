@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "dynobs/app/convert.hpp"
 #include "dynobs/app/progress.hpp"
@@ -38,25 +40,118 @@ OutputPlan run_outputs(const io::Scenario& scenario, const RunOptions& options) 
   return plan;
 }
 
-RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
-  run_outputs(scenario, options).prepare(options.force);
-  RunResult result;
-  result.scenario = scenario.name();
-  result.seed = scenario.sim.seed;
-  const PipelineConfig cfg = pipeline_config(scenario, options);
-  result.method = to_string(cfg.method);
+namespace {
 
-  sim::Simulation simulation(scenario.sim, options.threads);
-  Pipeline pipeline(cfg);
+/// One method's perception and scoring of a run's frames.
+class MethodRun {
+ public:
+  MethodRun(const io::Scenario& scenario, const RunOptions& options, const std::string& method)
+      : pipeline_(config(scenario, options, method)), mot_(mot_options(scenario, options)) {
+    result_.scenario = scenario.name();
+    result_.seed = scenario.sim.seed;
+    result_.method = to_string(pipeline_.config().method);
+  }
+
+  /// Perceives and scores one frame; the output stays available as out() until the next one.
+  void perceive(const sim::SimFrame& frame, const Trajectory& trajectory) {
+    const auto t_per = Clock::now();
+    out_ = pipeline_.process(frame.scan, trajectory);
+    result_.wall_perception += seconds_since(t_per);
+    timings_.push_back(out_.timings);
+
+    mot_.add_frame(frame.scan.index, out_.time, frame.gt, out_.tracks);
+    if (!out_.gt_label.empty())
+      points_.add_frame(out_.gt_label, out_.point_label, eval::moving_ids(frame.gt));
+    for (const auto& t : out_.tracks)
+      if (t.label == ObjectLabel::Dynamic) ++result_.dynamic_track_frames;
+    result_.points += static_cast<long>(frame.scan.points.size());
+    ++result_.frames;
+  }
+
+  /// The result once every frame is in.
+  RunResult finish(double sim_time, double wall_sim) {
+    result_.sim_time = sim_time;
+    result_.wall_sim = wall_sim;
+    result_.report = eval::make_report(mot_);
+    result_.report.points = points_.metrics();
+    result_.timings = summarize_timings(timings_);
+    return std::move(result_);
+  }
+
+  const FrameResult& out() const { return out_; }
+  const eval::MotAccumulator& mot() const { return mot_; }
+  const std::string& method() const { return result_.method; }
+
+ private:
+  static PipelineConfig config(const io::Scenario& scenario, RunOptions options,
+                               const std::string& method) {
+    options.method = method;
+    return pipeline_config(scenario, options);
+  }
+  static eval::MotOptions mot_options(const io::Scenario& scenario, const RunOptions& options) {
+    eval::MotOptions o;
+    o.max_dist = scenario.scoring.max_dist;
+    o.min_visible_points = scenario.scoring.min_visible_points;
+    o.count_uncertain = options.count_uncertain;
+    return o;
+  }
+
+  Pipeline pipeline_;
+  eval::MotAccumulator mot_;
+  eval::PointMetricsAccumulator points_;
+  std::vector<StageTimings> timings_;
+  RunResult result_;
+  FrameResult out_;
+};
+
+/// The simulation stepped to its end; `on_frame` gets every completed frame with the sensor
+/// poses so far, `on_step` every physics step. Returns the wall seconds spent simulating.
+template <typename OnFrame, typename OnStep>
+double simulate(sim::Simulation& simulation, OnFrame on_frame, OnStep on_step) {
   Trajectory trajectory;
   std::size_t poses_fed = 0;
+  sim::SimFrame frame;
+  bool have_frame = false;
+  double wall_sim = 0;
+  while (!simulation.done()) {
+    const auto t_sim = Clock::now();
+    const bool ready = simulation.step();
+    wall_sim += seconds_since(t_sim);
+    if (ready) {
+      frame = simulation.take_frame();
+      have_frame = true;
+      const auto& poses = simulation.sensor_poses();
+      for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);
+      trajectory.trim_before(frame.scan.stamp - 2.0);
+      on_frame(frame, trajectory);
+    }
+    on_step(have_frame ? &frame : nullptr, ready);
+  }
+  return wall_sim;
+}
 
-  eval::MotOptions mot_options;
-  mot_options.max_dist = scenario.scoring.max_dist;
-  mot_options.min_visible_points = scenario.scoring.min_visible_points;
-  mot_options.count_uncertain = options.count_uncertain;
-  eval::MotAccumulator mot(mot_options);
-  eval::PointMetricsAccumulator points;
+void update_progress(Progress& progress, const sim::SimFrame& frame, const MethodRun& run) {
+  const auto m = run.mot().metrics();
+  char detail[128];
+  std::snprintf(detail, sizeof detail, "t=%.1fs  MOTA %.1f%%  %.1f ms/frame", frame.end_time,
+                100.0 * (std::isfinite(m.mota) ? m.mota : 0.0), run.out().timings.total);
+  progress.update(frame.end_time, detail);
+}
+
+void finish_progress(Progress& progress, const RunResult& result) {
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
+                100.0 * result.report.mot.mota, result.frames,
+                result.sim_time / std::max(1e-9, progress.elapsed()));
+  progress.finish(summary);
+}
+
+}  // namespace
+
+RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
+  run_outputs(scenario, options).prepare(options.force);
+  MethodRun run(scenario, options, options.method);
+  sim::Simulation simulation(scenario.sim, options.threads);
 
   std::unique_ptr<io::RecordingWriter> writer;
   std::vector<io::GtRow> all_gt;
@@ -70,56 +165,27 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   }
 
   Progress progress(
-      scenario.name() + " [" + result.method + ", seed " + std::to_string(scenario.sim.seed) + "]",
+      scenario.name() + " [" + run.method() + ", seed " + std::to_string(scenario.sim.seed) + "]",
       scenario.sim.duration, options.progress);
-  std::vector<StageTimings> timings;
-  sim::SimFrame frame;
-  FrameResult out;
-  bool have_frame = false;
-  while (!simulation.done()) {
-    const auto t_sim = Clock::now();
-    const bool ready = simulation.step();
-    result.wall_sim += seconds_since(t_sim);
-    if (ready) {
-      frame = simulation.take_frame();
-      have_frame = true;
-      const auto& poses = simulation.sensor_poses();
-      for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);
-      trajectory.trim_before(frame.scan.stamp - 2.0);
-
-      const auto t_per = Clock::now();
-      out = pipeline.process(frame.scan, trajectory);
-      result.wall_perception += seconds_since(t_per);
-      timings.push_back(out.timings);
-
-      mot.add_frame(frame.scan.index, out.time, frame.gt, out.tracks);
-      if (!out.gt_label.empty())
-        points.add_frame(out.gt_label, out.point_label, eval::moving_ids(frame.gt));
-      for (const auto& t : out.tracks)
-        if (t.label == ObjectLabel::Dynamic) ++result.dynamic_track_frames;
-      result.points += static_cast<long>(frame.scan.points.size());
-      ++result.frames;
-      if (writer) {
-        writer->write_frame(frame.scan);
-        for (auto& r : gt_rows(frame)) all_gt.push_back(std::move(r));
-        for (auto& r : track_rows(frame.scan.index, out.time, out.tracks))
-          all_tracks.push_back(std::move(r));
-        write_point_labels(dir + "/labels", out);
-      }
-      const auto m = mot.metrics();
-      char detail[128];
-      std::snprintf(detail, sizeof detail, "t=%.1fs  MOTA %.1f%%  %.1f ms/frame", frame.end_time,
-                    100.0 * (std::isfinite(m.mota) ? m.mota : 0.0), out.timings.total);
-      progress.update(frame.end_time, detail);
-    }
-    if (options.on_step)
-      options.on_step(StepEvent{simulation, have_frame ? &frame : nullptr,
-                                have_frame ? &out : nullptr, mot, ready});
-  }
-  result.sim_time = simulation.time();
-  result.report = eval::make_report(mot);
-  result.report.points = points.metrics();
-  result.timings = summarize_timings(timings);
+  const double wall_sim = simulate(
+      simulation,
+      [&](const sim::SimFrame& frame, const Trajectory& trajectory) {
+        run.perceive(frame, trajectory);
+        if (writer) {
+          writer->write_frame(frame.scan);
+          for (auto& r : gt_rows(frame)) all_gt.push_back(std::move(r));
+          for (auto& r : track_rows(frame.scan.index, run.out().time, run.out().tracks))
+            all_tracks.push_back(std::move(r));
+          write_point_labels(dir + "/labels", run.out());
+        }
+        update_progress(progress, frame, run);
+      },
+      [&](const sim::SimFrame* frame, bool ready) {
+        if (options.on_step)
+          options.on_step(
+              StepEvent{simulation, frame, frame ? &run.out() : nullptr, run.mot(), ready});
+      });
+  RunResult result = run.finish(simulation.time(), wall_sim);
 
   if (writer) {
     writer->write_poses(simulation.sensor_poses());
@@ -137,12 +203,35 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     stage.commit();
   }
   if (!options.json.empty()) write_run_json(options.json, result);
-  char summary[160];
-  std::snprintf(summary, sizeof summary, "MOTA %.1f%%, %d frames, %.1fx real time",
-                100.0 * result.report.mot.mota, result.frames,
-                result.sim_time / std::max(1e-9, progress.elapsed()));
-  progress.finish(summary);
+  finish_progress(progress, result);
   return result;
+}
+
+std::vector<RunResult> run_scenario_methods(const io::Scenario& scenario, const RunOptions& options,
+                                            const std::vector<std::string>& methods) {
+  if (!options.out_dir.empty() || !options.json.empty() || options.on_step)
+    throw std::invalid_argument(
+        "run_scenario_methods: out_dir, json and on_step are for one method (run_scenario)");
+  if (methods.empty()) return {};
+  run_outputs(scenario, options).prepare(options.force);
+  std::vector<std::unique_ptr<MethodRun>> runs;
+  for (const auto& m : methods) runs.push_back(std::make_unique<MethodRun>(scenario, options, m));
+  sim::Simulation simulation(scenario.sim, options.threads);
+
+  Progress progress(scenario.name() + " [" + std::to_string(methods.size()) + " methods, seed " +
+                        std::to_string(scenario.sim.seed) + "]",
+                    scenario.sim.duration, options.progress);
+  const double wall_sim = simulate(
+      simulation,
+      [&](const sim::SimFrame& frame, const Trajectory& trajectory) {
+        for (auto& run : runs) run->perceive(frame, trajectory);
+        update_progress(progress, frame, *runs.front());
+      },
+      [](const sim::SimFrame*, bool) {});
+  std::vector<RunResult> results;
+  for (auto& run : runs) results.push_back(run->finish(simulation.time(), wall_sim));
+  finish_progress(progress, results.front());
+  return results;
 }
 
 eval::Json run_json(const RunResult& r) {

@@ -69,6 +69,14 @@ OutputPlan run_outputs(const io::Scenario& scenario, const RunOptions& options);
 /// Runs `scenario` end to end; run_outputs() is prepared (checked) before anything starts.
 RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options);
 
+/// Simulates `scenario` once and perceives and scores the same frames with every method of
+/// `methods` (names as RunOptions::method, "" the scenario's): one result per method, in order,
+/// each the same as run_scenario() with that method gives. For tables and sweeps over methods;
+/// options.out_dir, json and on_step are for one method and must be empty
+/// (std::invalid_argument).
+std::vector<RunResult> run_scenario_methods(const io::Scenario& scenario, const RunOptions& options,
+                                            const std::vector<std::string>& methods);
+
 /// The run as JSON: scenario, method, seed, every metric of the report (deterministic).
 eval::Json run_json(const RunResult& result);
 
