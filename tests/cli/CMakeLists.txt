@@ -4,10 +4,13 @@
 if(NOT TARGET dynobs)
   return()
 endif()
+include(GNUInstallDirs)
 add_executable(dynobs_cli_tests test_cli.cpp)
 target_link_libraries(dynobs_cli_tests PRIVATE dynobs_test_support GTest::gtest_main)
-target_compile_definitions(dynobs_cli_tests PRIVATE DYNOBS_BIN="$<TARGET_FILE:dynobs>"
-                                                    DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
+target_compile_definitions(
+  dynobs_cli_tests PRIVATE DYNOBS_BIN="$<TARGET_FILE:dynobs>" DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}"
+                           DYNOBS_DRAW_MODULE_FILE="$<TARGET_FILE:dynobs_draw>"
+                           DYNOBS_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 add_dependencies(dynobs_cli_tests dynobs)
 gtest_discover_tests(dynobs_cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -427,6 +427,46 @@ TEST(Cli, RenderWritesAVideoAndRejectsBadOptions) {
   EXPECT_FALSE(fs::exists(d / "x.mp4"));
 }
 
+TEST(Cli, OnlyCommandsThatDrawLoadTheRenderingStack) {
+  // The shared objects a process opens, as the dynamic loader reports them.
+  const auto opened = [](const std::string& args, const std::string& binary = DYNOBS_BIN) {
+    return sh(args, binary, "LD_DEBUG=files ");
+  };
+  for (const std::string args : {"--help", "scenarios", "perceive --help"}) {
+    SCOPED_TRACE(args);
+    const auto r = opened(args);
+    ASSERT_EQ(r.code, 0) << r.out;
+    ASSERT_NE(r.out.find("libmujoco"), std::string::npos) << r.out;  // the loader did report
+    for (const char* lib : {"libOSMesa", "libLLVM", "libavcodec", "libglfw", "libdynobs_draw"})
+      EXPECT_EQ(r.out.find(lib), std::string::npos) << lib;
+  }
+  const fs::path d = tmp("draw_module");
+  fs::create_directories(d);
+  const std::string still =
+      "render table2_cuboid --duration 0.2 --quiet --size 64x48 --still-at "
+      "0.1 --still ";
+  auto r = opened(still + (d / "a.png").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("libOSMesa"), std::string::npos);
+  EXPECT_NE(r.out.find("libdynobs_draw.so"), std::string::npos);
+  // Installed, PREFIX/bin/dynobs finds PREFIX/LIBDIR/dynobs/libdynobs_draw.so; without it, the
+  // error names where it looked.
+  const fs::path prefix = tmp("draw_prefix"), lib = prefix / DYNOBS_INSTALL_LIBDIR / "dynobs";
+  fs::create_directories(prefix / "bin");
+  fs::copy_file(DYNOBS_BIN, prefix / "bin/dynobs");
+  fs::copy(fs::path(DYNOBS_BIN).parent_path() / "share", prefix / "share",
+           fs::copy_options::recursive | fs::copy_options::copy_symlinks);
+  r = sh(still + (d / "b.png").string(), (prefix / "bin/dynobs").string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find((lib / "libdynobs_draw.so").string() + ": not found"), std::string::npos)
+      << r.out;
+  fs::create_directories(lib);
+  fs::copy_file(DYNOBS_DRAW_MODULE_FILE, lib / "libdynobs_draw.so");
+  r = sh(still + (d / "b.png").string(), (prefix / "bin/dynobs").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(read_text(d / "a.png"), read_text(d / "b.png"));
+}
+
 TEST(Cli, ViewShowsFramesUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run not installed";

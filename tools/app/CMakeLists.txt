@@ -5,10 +5,14 @@ file(GLOB DYNOBS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 add_library(dynobs_app STATIC ${DYNOBS_APP_SOURCES})
 target_include_directories(dynobs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dynobs_app PUBLIC dynobs_sim dynobs_perception dynobs_io dynobs_eval)
-target_compile_definitions(dynobs_app PRIVATE DYNOBS_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+target_compile_definitions(dynobs_app PRIVATE DYNOBS_VERSION="${PROJECT_VERSION}"
+                                              DYNOBS_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# draw.cpp loads the drawing module (libdynobs_draw.so, tools/cli) with dlopen.
+target_link_libraries(dynobs_app PRIVATE ${CMAKE_DL_LIBS})
 
 # dynobs_app_view: the use cases that draw — videos and stills of a run, the live view, and the
-# one overlay they share.
+# one overlay they share. The dynobs executable reaches them through libdynobs_draw.so (draw.hpp).
 file(GLOB DYNOBS_APP_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/view/*.cpp)
 add_library(dynobs_app_view STATIC ${DYNOBS_APP_VIEW_SOURCES})
 target_link_libraries(dynobs_app_view PUBLIC dynobs_app dynobs_render dynobs_viewer)

@@ -1,8 +1,17 @@
 # The dynobs executable: main + one cmd_<name>.cpp per subcommand (each registers itself), flags
-# parsed by CLI11. Commands call dynobs_app only (and dynobs_app_view for videos and the view).
+# parsed by CLI11. Commands call dynobs_app only; videos and the view go through the drawing
+# module below, so the executable links no GL, GLFW or libav and loads them only to draw.
 file(GLOB DYNOBS_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(dynobs main.cpp command.cpp ${DYNOBS_COMMANDS})
-target_link_libraries(dynobs PRIVATE dynobs_app_view dynobs_app_bag dynobs_app CLI11::CLI11)
+target_link_libraries(dynobs PRIVATE dynobs_app_bag dynobs_app CLI11::CLI11)
+
+# libdynobs_draw.so: dynobs_app_view (OSMesa, MuJoCo's renderer, libav, GLFW) behind one entry
+# point, dlopen-ed by app/draw.cpp. Its copies of the static libraries stay private to it.
+add_library(dynobs_draw MODULE draw_module.cpp)
+target_link_libraries(dynobs_draw PRIVATE dynobs_app_view)
+target_link_options(dynobs_draw PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined)
+set_target_properties(dynobs_draw PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(dynobs dynobs_draw)
 # dynobs --version: the project version and the git revision of the sources, taken at every build.
 add_custom_target(
   dynobs_git_revision
@@ -25,6 +34,7 @@ foreach(item scenarios scenes tools/plot_speed.py tools/plot_mota.py tools/plot_
   file(CREATE_LINK ${DYNOBS_SOURCE_DIR}/${item} ${CMAKE_BINARY_DIR}/share/dynobs/${name} SYMBOLIC)
 endforeach()
 install(TARGETS dynobs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dynobs_draw LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/dynobs)
 install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs
         FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)

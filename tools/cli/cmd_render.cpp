@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "command.hpp"
+#include "dynobs/app/draw.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/app/video.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -60,7 +60,7 @@ Action setup(CLI::App& app) {
     f->video.overlay.ground_points = !f->no_ground;
     f->run.params = key_values(f->params, "param");
     f->run.progress = !f->quiet;
-    const auto r = app::run_with_video(scenario, f->run, f->video);
+    const auto r = app::draw_module().run_with_video(scenario, f->run, f->video);
     std::cout << "rendered " << r.scenario << " (" << r.frames << " LiDAR frames)";
     if (!f->video.path.empty()) std::cout << " -> " << f->video.path;
     if (!f->video.still.empty()) std::cout << ", still -> " << f->video.still;

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "command.hpp"
+#include "dynobs/app/draw.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/app/video.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -55,8 +55,9 @@ Action setup(CLI::App& app) {
     const auto scenario = app::load_scenario_with(s.scenario, s.seed, s.duration, s.sets);
     f->run.params = key_values(f->params, "param");
     f->run.progress = !f->quiet;
-    const auto r = f->video.path.empty() ? app::run_scenario(scenario, f->run)
-                                         : app::run_with_video(scenario, f->run, f->video);
+    const auto r = f->video.path.empty()
+                       ? app::run_scenario(scenario, f->run)
+                       : app::draw_module().run_with_video(scenario, f->run, f->video);
     std::cout << app::run_summary(r);
     return 0;
   };

@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "command.hpp"
+#include "dynobs/app/draw.hpp"
 #include "dynobs/app/scenario_args.hpp"
-#include "dynobs/app/view.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -38,7 +38,8 @@ Action setup(CLI::App& app) {
     const auto& s = f->scenario;
     const auto scenario = app::load_scenario_with(s.scenario, s.seed, s.duration, s.sets);
     f->run.progress = false;
-    std::cout << "view: showed " << app::view_run(scenario, f->run, f->view) << " frames\n";
+    std::cout << "view: showed " << app::draw_module().view_run(scenario, f->run, f->view)
+              << " frames\n";
     return 0;
   };
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dynobs/app/overlay.hpp"
 #include "dynobs/render/camera.hpp"
 #include "dynobs/render/png.hpp"
 #include "dynobs/render/scene_renderer.hpp"

@@ -2,16 +2,11 @@
 // tracks, the ground truth, the LiDAR-view inset and the HUD. Part of dynobs_app_view.
 #pragma once
 
+#include "dynobs/app/draw_options.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/render/overlay.hpp"
 
 namespace dynobs::app {
-
-/// What the overlay shows.
-struct OverlayOptions {
-  bool ground_truth = false;  ///< draw the ground-truth boxes of the moving actors
-  bool ground_points = true;  ///< draw ground points (grey)
-};
 
 /// The overlay of one run state: labelled points, tracks (render::add_tracks), HUD, inset.
 render::Overlay make_overlay(const StepEvent& event, const OverlayOptions& options);
