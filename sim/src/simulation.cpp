@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 namespace dynobs::sim {
 
@@ -64,7 +65,9 @@ bool Simulation::step() {
   lidar_->scan_path(path_, *caster_, world_->geom_labels(), current_);
   caster_->record(world_->data(), 0);  // the next frame starts here
 
-  ready_.scan = std::move(current_);
+  // The finished frame goes out; current_ takes the buffers of the frame the caller last gave
+  // back (take_frame(SimFrame&)), so that frames reuse their memory.
+  std::swap(ready_.scan, current_);
   ready_.end_time = after.t;
   ready_.gt = world_->ground_truth();
   std::map<int, int> counts;
@@ -72,7 +75,10 @@ bool Simulation::step() {
     if (l >= 1) ++counts[l];
   for (auto& g : ready_.gt) g.visible_points = counts[g.id];
   ++frame_index_;
-  current_ = Scan{};
+  current_.points.clear();
+  current_.time.clear();
+  current_.line.clear();
+  current_.label.clear();
   current_.index = frame_index_;
   current_.stamp = static_cast<double>(frame_index_) * lidar_cfg_.frame_period;
   return true;
@@ -80,6 +86,10 @@ bool Simulation::step() {
 
 SimFrame Simulation::take_frame() {
   return std::move(ready_);
+}
+
+void Simulation::take_frame(SimFrame& out) {
+  std::swap(out, ready_);
 }
 
 bool Simulation::done() const {
@@ -90,7 +100,7 @@ bool Simulation::next_frame(SimFrame& out) {
   if (done()) return false;
   while (!step()) {
   }
-  out = take_frame();
+  take_frame(out);
   return true;
 }
 

@@ -118,7 +118,7 @@ double simulate(sim::Simulation& simulation, OnFrame on_frame, OnStep on_step) {
     const bool ready = simulation.step();
     wall_sim += seconds_since(t_sim);
     if (ready) {
-      frame = simulation.take_frame();
+      simulation.take_frame(frame);  // reuses the last frame's buffers
       have_frame = true;
       const auto& poses = simulation.sensor_poses();
       for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);

@@ -32,7 +32,11 @@ class Simulation {
   bool step();
   /// The frame completed by the last step() that returned true.
   SimFrame take_frame();
-  /// Steps until the next frame is complete; false once the configured duration is reached.
+  /// The same, moved into `out`, whose old buffers the next frame reuses: a caller that keeps one
+  /// SimFrame allocates no per-frame point buffers.
+  void take_frame(SimFrame& out);
+  /// Steps until the next frame is complete (into `out`, as take_frame(SimFrame&)); false once
+  /// the configured duration is reached.
   bool next_frame(SimFrame& out);
   bool done() const;
   double time() const { return world_->time(); }
