@@ -1,6 +1,7 @@
 // MP4 and PNG output, checked with the independent ffprobe / ffmpeg tools.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -90,6 +91,39 @@ TEST_F(RenderOutput, Mp4DecodesWithTheExpectedFramesSizeAndCodec) {
   EXPECT_EQ(kv["pix_fmt"], "yuv420p");
   EXPECT_EQ(kv["nb_read_frames"], "24");
   EXPECT_NEAR(std::stod(kv["duration"].empty() ? "0" : kv["duration"]), 2.0, 0.01);
+}
+
+TEST_F(RenderOutput, BackgroundEncodingWritesTheSameFileAsEncodingInLine) {
+  // The frames are overwritten as soon as write() returns: the writer must have copied them.
+  const auto encode = [&](const std::string& name, bool background) {
+    const std::string path = (dir / name).string();
+    VideoConfig cfg;
+    cfg.background = background;
+    VideoWriter video(path, 320, 240, 12, cfg);
+    std::vector<std::uint8_t> rgb;
+    for (int k = 0; k < 30; ++k) {
+      rgb = test_frame(320, 240, k);
+      video.write(rgb.data());
+      std::fill(rgb.begin(), rgb.end(), std::uint8_t{0});
+    }
+    EXPECT_EQ(video.frames(), 30);
+    video.close();
+    return dynobs::test::read_text(path);
+  };
+  const std::string inline_bytes = encode("inline.mp4", false);
+  ASSERT_GT(inline_bytes.size(), 1000u);
+  EXPECT_TRUE(inline_bytes == encode("background.mp4", true));
+  EXPECT_EQ(probe((dir / "background.mp4").string())["nb_read_frames"], "30");
+}
+
+TEST_F(RenderOutput, AbandonedBackgroundVideoStopsAndLeavesNoFile) {
+  {
+    VideoConfig cfg;
+    cfg.background = true;
+    VideoWriter video((dir / "gone.mp4").string(), 320, 240, 12, cfg);
+    for (int k = 0; k < 10; ++k) video.write(test_frame(320, 240, k).data());
+  }
+  EXPECT_TRUE(files().empty());
 }
 
 TEST_F(RenderOutput, Mpeg4FallbackAlsoDecodes) {

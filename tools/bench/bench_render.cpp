@@ -1,5 +1,6 @@
-// Off-screen rendering throughput: MuJoCo frame + 24k-point overlay + readback (frames/s), and
-// the H.264 encode cost per frame, separately. Target (brief): >= 30 fps at 1280x720.
+// Off-screen rendering throughput: MuJoCo frame + 24k-point overlay + readback (frames/s), the
+// H.264 encode cost per frame, and both together as dynobs render runs them. Target (brief): >= 30
+// fps at 1280x720.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 #include <unistd.h>
@@ -145,6 +146,7 @@ void BM_EncodeFrame(benchmark::State& state, bool h264) {
   const std::string path = "/tmp/dynobs_bench_render_" + std::to_string(::getpid()) + ".mp4";
   VideoConfig cfg;
   cfg.prefer_h264 = h264;
+  cfg.background = false;  // the encoder alone, on this thread
   auto video = std::make_unique<VideoWriter>(path, w, h, 30, cfg);
   size_t k = 0;
   for (auto _ : state) video->write(frames[k++ % frames.size()].data());
@@ -158,6 +160,41 @@ BENCHMARK_CAPTURE(BM_EncodeFrame, h264, true)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_EncodeFrame, mpeg4, false)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// What dynobs render does per video frame: render 1280x720 with the 24k-point overlay, then
+// encode it (H.264); in line (the encoder waits for the renderer and the other way round) or on
+// the writer's own thread, rendering frame N+1 while N is encoded. Items/s = video frames/s.
+void BM_RenderAndEncode(benchmark::State& state, bool background) {
+  const int w = 1280, h = 720;
+  World world;
+  SceneRenderer renderer(world.m, w, h);
+  const Overlay ov = full_overlay();
+  CameraSpec cam = parse_camera("chase:drone,6,-20");
+  std::vector<std::uint8_t> rgb;
+  renderer.render(world.d, cam, ov, rgb);  // warm-up
+  const std::string path = "/tmp/dynobs_bench_render_" + std::to_string(::getpid()) + ".mp4";
+  VideoConfig cfg;
+  cfg.background = background;
+  auto video = std::make_unique<VideoWriter>(path, w, h, 30, cfg);
+  int k = 0;
+  for (auto _ : state) {
+    cam.azimuth = 0.5 * (k++ % 16);
+    renderer.render(world.d, cam, ov, rgb);
+    video->write(rgb.data());
+  }
+  video->close();  // the frames still queued are part of the cost
+  state.SetLabel(video->codec() + (background ? ", background" : ", in line"));
+  state.SetItemsProcessed(state.iterations());
+  std::remove(path.c_str());
+}
+BENCHMARK_CAPTURE(BM_RenderAndEncode, in_line, false)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RenderAndEncode, background, true)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -7,8 +7,16 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
+#include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "av_util.hpp"
 #include "dynobs/util/atomic_file.hpp"
@@ -27,6 +35,17 @@ struct VideoWriter::Impl {
   AVPacket* packet = nullptr;
   SwsContext* sws = nullptr;
 
+  // The background encoder: frames wait in `pending`, their buffers are reused from `spare`.
+  bool background = false;
+  std::size_t queue = 2;
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::vector<std::uint8_t>> pending;
+  std::vector<std::vector<std::uint8_t>> spare;
+  bool stopping = false;
+  std::exception_ptr error;  // the worker's first failure
+
   [[noreturn]] void fail(const std::string& what, int code) const {
     throw std::runtime_error("VideoWriter: " + path + ": " + what +
                              (code < 0 ? " (" + detail::av_error_text(code) + ")" : ""));
@@ -43,6 +62,55 @@ struct VideoWriter::Impl {
       avformat_free_context(format);
       format = nullptr;
     }
+  }
+
+  // Converts one RGB frame to YUV and encodes it as frame number `index`.
+  void encode_rgb(const std::uint8_t* rgb, int index) {
+    int rc = av_frame_make_writable(frame);
+    if (rc < 0) fail("frame not writable", rc);
+    const std::uint8_t* src[1] = {rgb};
+    const int src_stride[1] = {3 * width};
+    sws_scale(sws, src, src_stride, 0, height, frame->data, frame->linesize);
+    frame->pts = index;
+    encode(frame);
+  }
+
+  // The worker: encodes pending frames in order until stopped; on a failure it keeps the
+  // exception and drops what is left.
+  void run_worker() {
+    int index = 0;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      changed.wait(lock, [&] { return stopping || !pending.empty(); });
+      if (pending.empty()) return;  // stopping, and everything encoded
+      std::vector<std::uint8_t> rgb = std::move(pending.front());
+      pending.pop_front();
+      lock.unlock();
+      std::exception_ptr failed;
+      if (!error) {
+        try {
+          encode_rgb(rgb.data(), index++);
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      }
+      lock.lock();
+      if (failed && !error) error = failed;
+      spare.push_back(std::move(rgb));
+      changed.notify_all();
+    }
+  }
+
+  // Ends the worker once every pending frame is encoded (`drop`: once the current one is).
+  void stop_worker(bool drop = false) {
+    if (!worker.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stopping = true;
+      if (drop) pending.clear();
+    }
+    changed.notify_all();
+    worker.join();
   }
 
   // Sends `f` (null: flush) and writes every packet the encoder has ready.
@@ -70,6 +138,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   s.width = width;
   s.height = height;
   s.fps = fps;
+  s.background = config.background;
+  s.queue = static_cast<std::size_t>(std::max(1, config.queue));
   if (width < 16 || height < 16 || width > 8192 || height > 8192) {
     throw std::invalid_argument("VideoWriter: " + path + ": size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " is not in 16..8192");
@@ -152,10 +222,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     s.file->discard();
     throw;
   }
+  if (s.background) s.worker = std::thread([&s] { s.run_worker(); });
 }
 
 VideoWriter::~VideoWriter() {
   if (!impl_) return;
+  impl_->stop_worker(/*drop=*/true);  // not closed: the file is discarded anyway
   impl_->release();  // then the AtomicFile removes the temporary unless it was committed
 }
 
@@ -163,13 +235,27 @@ void VideoWriter::write(const std::uint8_t* rgb) {
   Impl& s = *impl_;
   if (s.closed) s.fail("write() after close()", 0);
   if (rgb == nullptr) throw std::invalid_argument("VideoWriter: " + s.path + ": null frame");
-  int rc = av_frame_make_writable(s.frame);
-  if (rc < 0) s.fail("frame not writable", rc);
-  const std::uint8_t* src[1] = {rgb};
-  const int src_stride[1] = {3 * s.width};
-  sws_scale(s.sws, src, src_stride, 0, s.height, s.frame->data, s.frame->linesize);
-  s.frame->pts = s.frames;
-  s.encode(s.frame);
+  if (!s.background) {
+    s.encode_rgb(rgb, s.frames);
+    ++s.frames;
+    return;
+  }
+  const std::size_t bytes = static_cast<std::size_t>(s.width) * s.height * 3;
+  std::unique_lock<std::mutex> lock(s.mutex);
+  s.changed.wait(lock, [&] { return s.error || s.pending.size() < s.queue; });
+  if (s.error) std::rethrow_exception(s.error);
+  std::vector<std::uint8_t> copy;
+  if (!s.spare.empty()) {
+    copy = std::move(s.spare.back());
+    s.spare.pop_back();
+  }
+  lock.unlock();
+  copy.resize(bytes);
+  std::memcpy(copy.data(), rgb, bytes);
+  lock.lock();
+  s.pending.push_back(std::move(copy));
+  lock.unlock();
+  s.changed.notify_all();
   ++s.frames;
 }
 
@@ -177,6 +263,8 @@ void VideoWriter::close() {
   Impl& s = *impl_;
   if (s.closed) return;
   try {
+    s.stop_worker();
+    if (s.error) std::rethrow_exception(s.error);
     s.encode(nullptr);
     const int rc = av_write_trailer(s.format);
     if (rc < 0) s.fail("cannot finish the MP4", rc);

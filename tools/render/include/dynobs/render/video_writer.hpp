@@ -16,6 +16,12 @@ struct VideoConfig {
   int threads = 0;                  ///< encoder threads, 0 = libavcodec's choice
   bool faststart = true;            ///< moov atom first, so players start before the end
   bool quiet = true;                ///< set libav's (process-wide) log level to errors only
+  /// Encode on a thread of the writer's own while the caller renders the next frame: write()
+  /// copies the frame and returns, at most `queue` frames wait. The file is the same either way.
+  /// Off by default: libx264 already encodes on frame threads of its own, and on 2 cores the
+  /// extra thread measured slower (bench_render BM_RenderAndEncode: 12 vs 19 frames/s, under load).
+  bool background = false;
+  int queue = 2;
 };
 
 /// Writes an MP4 (H.264 yuv420p, or MPEG-4 when libx264 is absent). Frames go to a temporary
@@ -30,7 +36,8 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  /// Encodes one frame of width*height*3 bytes, RGB, top row first.
+  /// Encodes one frame of width*height*3 bytes, RGB, top row first (in the background: copies
+  /// it, waiting while `queue` frames are pending). An encoder error is thrown here or by close().
   void write(const std::uint8_t* rgb);
   /// Flushes the encoder, finishes the MP4 and renames it to its final path (idempotent).
   void close();
