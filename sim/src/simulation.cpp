@@ -78,6 +78,15 @@ bool Simulation::step() {
   return true;
 }
 
+void Simulation::release_poses() {
+  // The frame being cast needs the pose at its start and every one after it.
+  const std::size_t needed = static_cast<std::size_t>(step_count_ % steps_per_frame_) + 1;
+  if (poses_.size() <= needed) return;
+  const std::size_t drop = poses_.size() - needed;
+  poses_.erase(poses_.begin(), poses_.begin() + static_cast<std::ptrdiff_t>(drop));
+  released_ += drop;
+}
+
 SimFrame Simulation::take_frame() {
   return std::move(ready_);
 }

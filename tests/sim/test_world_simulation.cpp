@@ -171,3 +171,29 @@ TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
   EXPECT_GT(hits, 300);
   EXPECT_GT(off_at_end, hits / 4) << "the test must be able to tell ray time from frame time";
 }
+
+TEST(WorldSimulation, ReleasedPosesChangeNoFrameAndKeepMemoryBounded) {
+  // A run that forgets its poses after every frame (dynobs run without --out) casts the very
+  // same frames and holds one pose between frames, not one per physics step so far.
+  const SimConfig s = small_scene(2);
+  Simulation keep(s), release(s);
+  SimFrame a, b;
+  std::size_t seen = 0;
+  while (keep.next_frame(a)) {
+    ASSERT_TRUE(release.next_frame(b));
+    ASSERT_EQ(release.sensor_poses().size(), 21u);  // the frame's 20 steps and its start
+    EXPECT_EQ(release.sensor_poses().back().t, keep.sensor_poses().back().t);
+    EXPECT_TRUE(release.sensor_poses().back().p == keep.sensor_poses().back().p);
+    seen += release.sensor_poses().size() - (seen == 0 ? 0 : 1);
+    release.release_poses();
+    EXPECT_EQ(release.sensor_poses().size(), 1u);
+    ASSERT_EQ(a.scan.points.size(), b.scan.points.size());
+    EXPECT_EQ(std::memcmp(a.scan.points.data(), b.scan.points.data(),
+                          a.scan.points.size() * sizeof(a.scan.points[0])),
+              0);
+    EXPECT_EQ(a.scan.time, b.scan.time);
+  }
+  EXPECT_FALSE(release.next_frame(b));
+  EXPECT_EQ(seen, keep.sensor_poses().size());
+  EXPECT_EQ(release.released_poses() + 1, keep.sensor_poses().size());
+}

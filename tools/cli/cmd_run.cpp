@@ -55,6 +55,7 @@ Action setup(CLI::App& app) {
     const auto scenario = app::load_scenario_with(s.scenario, s.seed, s.duration, s.sets);
     f->run.params = key_values(f->params, "param");
     f->run.progress = !f->quiet;
+    f->run.keep_history = !f->run.out_dir.empty();  // flat memory in long runs
     const auto r = f->video.path.empty() ? app::run_scenario(scenario, f->run)
                                          : app::run_with_video(scenario, f->run, f->video);
     std::cout << app::run_summary(r);

@@ -55,6 +55,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   mot_options.max_dist = scenario.scoring.max_dist;
   mot_options.min_visible_points = scenario.scoring.min_visible_points;
   mot_options.count_uncertain = options.count_uncertain;
+  mot_options.keep_history = options.keep_history || !options.out_dir.empty();
   eval::MotAccumulator mot(mot_options);
   eval::PointMetricsAccumulator points;
 
@@ -72,7 +73,9 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   Progress progress(
       scenario.name() + " [" + result.method + ", seed " + std::to_string(scenario.sim.seed) + "]",
       scenario.sim.duration, options.progress);
-  std::vector<StageTimings> timings;
+  std::vector<StageTimings> timings;  // reserved whole: no doubling in a long run
+  timings.reserve(static_cast<std::size_t>(
+      std::max(0.0, scenario.sim.duration / simulation.lidar_config().frame_period) + 1));
   sim::SimFrame frame;
   FrameResult out;
   bool have_frame = false;
@@ -86,6 +89,10 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
       const auto& poses = simulation.sensor_poses();
       for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);
       trajectory.trim_before(frame.scan.stamp - 2.0);
+      if (!writer) {  // nothing writes them at the end: keep only what the next frame needs
+        simulation.release_poses();
+        poses_fed = simulation.sensor_poses().size();
+      }
 
       const auto t_per = Clock::now();
       out = pipeline.process(frame.scan, trajectory);

@@ -21,7 +21,8 @@ bool is_hypothesis(const Track& track, const MotOptions& options) {
          (options.count_uncertain && track.label == ObjectLabel::Uncertain);
 }
 
-MotAccumulator::MotAccumulator(MotOptions options) : options_(options) {
+MotAccumulator::MotAccumulator(MotOptions options)
+    : options_(options), motion_(options.keep_history) {
   if (!(options_.max_dist >= 0))
     throw std::invalid_argument("MotOptions.max_dist must be >= 0, got " +
                                 std::to_string(options_.max_dist));
@@ -47,6 +48,10 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObjec
   }
   any_frame_ = true;
   last_frame_ = frame;
+  if (!options_.keep_history) {
+    pairs_.clear();
+    frames_.clear();
+  }
 
   // Objects and hypotheses of this frame, sorted by id so results never depend on input order.
   std::vector<const GtObject*> objs, occluded;
@@ -132,6 +137,8 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObjec
     last_match_[g.id] = h.id;
     dist_sum_ += p.dist;
     (p.is_switch ? st.switches : st.matches) += 1;
+    if (p.label == ObjectLabel::Dynamic) first_dynamic_.emplace(p.gt_id, FirstSeen{frame, time});
+    motion_.add(p);
     pairs_.push_back(p);
   }
   // 3. Unmatched hypotheses: excused if they cover an occluded moving actor, else false positives.
@@ -146,21 +153,27 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObjec
     st.ignored = static_cast<long>(match_within(d, options_.max_dist).size());
   }
   st.fp = static_cast<long>(left.size()) - st.ignored;
+  totals_.num_gt += st.num_gt;
+  totals_.matches += st.matches;
+  totals_.switches += st.switches;
+  totals_.misses += st.misses;
+  totals_.fp += st.fp;
+  totals_.num_hypotheses += st.num_hypotheses;
+  totals_.ignored += st.ignored;
+  ++num_frames_;
   frames_.push_back(st);
 }
 
 MotMetrics MotAccumulator::metrics() const {
   MotMetrics m;
-  for (const auto& f : frames_) {
-    m.num_gt += f.num_gt;
-    m.num_matches += f.matches;
-    m.num_switches += f.switches;
-    m.num_misses += f.misses;
-    m.num_fp += f.fp;
-    m.num_hypotheses += f.num_hypotheses;
-    m.num_ignored += f.ignored;
-  }
-  m.num_frames = static_cast<long>(frames_.size());
+  m.num_gt = totals_.num_gt;
+  m.num_matches = totals_.matches;
+  m.num_switches = totals_.switches;
+  m.num_misses = totals_.misses;
+  m.num_fp = totals_.fp;
+  m.num_hypotheses = totals_.num_hypotheses;
+  m.num_ignored = totals_.ignored;
+  m.num_frames = num_frames_;
   m.num_detections = m.num_matches + m.num_switches;
   m.num_objects = static_cast<long>(first_seen_.size());
   if (m.num_gt > 0) {

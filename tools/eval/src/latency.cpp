@@ -7,9 +7,7 @@ namespace dynobs::eval {
 
 LatencyResult detection_latency(const MotAccumulator& acc) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::map<int, const MotPair*> first_dynamic;
-  for (const MotPair& p : acc.pairs())  // pairs are in frame order
-    if (p.label == ObjectLabel::Dynamic) first_dynamic.emplace(p.gt_id, &p);
+  const std::map<int, FirstSeen>& first_dynamic = acc.first_dynamic();
   LatencyResult r;
   double sum = 0;
   r.max = nan;
@@ -22,8 +20,8 @@ LatencyResult detection_latency(const MotAccumulator& acc) {
     o.latency = nan;
     auto it = first_dynamic.find(id);
     if (it != first_dynamic.end()) {
-      o.detected_frame = it->second->frame;
-      o.detected_time = it->second->time;
+      o.detected_frame = it->second.frame;
+      o.detected_time = it->second.time;
       o.latency = o.detected_time - o.first_time;
       o.latency_frames = o.detected_frame - o.first_frame;
       sum += o.latency;

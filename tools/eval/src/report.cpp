@@ -37,7 +37,7 @@ EvalReport make_report(const MotAccumulator& acc) {
   EvalReport r;
   r.options = acc.options();
   r.mot = acc.metrics();
-  r.motion = motion_errors(acc.pairs());
+  r.motion = acc.motion_errors();
   r.latency = detection_latency(acc);
   return r;
 }

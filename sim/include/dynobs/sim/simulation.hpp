@@ -39,8 +39,15 @@ class Simulation {
 
   const World& world() const { return *world_; }
   const LidarConfig& lidar_config() const { return lidar_cfg_; }
-  /// The sensor pose at every physics step so far (including t = 0).
+  /// The sensor pose at every physics step so far (including t = 0), but those forgotten by
+  /// release_poses().
   const std::vector<Pose>& sensor_poses() const { return poses_; }
+  /// Forgets the poses the next frame does not need (all but the last after a completed frame),
+  /// so that a long run that does not write them keeps bounded memory; sensor_poses() then
+  /// starts later, and released_poses() of them are gone.
+  void release_poses();
+  /// Poses forgotten by release_poses() so far.
+  std::size_t released_poses() const { return released_; }
   /// Frames completed so far.
   int frames() const { return frame_index_; }
 
@@ -58,6 +65,7 @@ class Simulation {
   int steps_per_frame_ = 1;
   int motion_stride_ = 1;  // physics steps between the ray caster's motion time steps
   long step_count_ = 0;
+  std::size_t released_ = 0;
 };
 
 }  // namespace dynobs::sim

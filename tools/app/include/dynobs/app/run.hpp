@@ -41,7 +41,11 @@ struct RunOptions {
   OutputPlan also;       ///< paths the caller writes too (e.g. a video), checked with the run's
   int threads = 0;       ///< ray-casting threads (0: the sensor config's)
   bool progress = true;  ///< progress line on stderr
-  bool count_uncertain = false;                   ///< score uncertain tracks as hypotheses too
+  bool count_uncertain = false;  ///< score uncertain tracks as hypotheses too
+  /// Keep the speed series of every matched pair (RunResult::report.motion.series, speed.csv).
+  /// False keeps a run without out_dir at flat memory however long it is: every metric is the
+  /// same, only the series is empty. (Without out_dir the sensor poses are never kept.)
+  bool keep_history = true;
   std::function<void(const StepEvent&)> on_step;  ///< called after every physics step
 };
 

@@ -13,6 +13,8 @@
 #include <map>
 #include <vector>
 
+#include "dynobs/eval/mot_pair.hpp"
+#include "dynobs/eval/motion_error.hpp"
 #include "dynobs/io/gt.hpp"
 #include "dynobs/io/tracks_csv.hpp"
 #include "dynobs/perception/types.hpp"
@@ -28,6 +30,11 @@ struct MotOptions {
   /// occluded obstacle a tracker may rightly predict) are neither false positives nor matches
   /// (like MOTChallenge's distractors). Static actors never absorb hypotheses.
   bool ignore_near_occluded = true;
+  /// Keep every matched pair, every frame's counts and the speed series (pairs(), frames(),
+  /// MotionErrors::series). False bounds the memory of a long run: pairs() and frames() then
+  /// hold the last frame's only, and the series is empty; every total, error statistic and
+  /// latency is the same to the last bit (they are summed as the frames come).
+  bool keep_history = true;
 };
 
 /// Totals. Counting follows py-motmetrics: num_matches excludes switches, so
@@ -43,17 +50,6 @@ struct MotMetrics {
   long num_hypotheses = 0;  ///< hypotheses summed over frames
   long num_ignored = 0;     ///< hypotheses excused by ignore_near_occluded
   long num_objects = 0;     ///< distinct GT ids that were ever GT objects
-};
-
-/// One matched object-hypothesis pair.
-struct MotPair {
-  int frame = 0;
-  double time = 0;
-  int gt_id = 0, track_id = 0;
-  ObjectLabel label = ObjectLabel::Dynamic;  ///< the track's label
-  double dist = 0;                           ///< centre distance (m)
-  bool is_switch = false;
-  Eigen::Vector3d gt_p, gt_v, est_p, est_v;  ///< centres and velocities (v may be NaN)
 };
 
 /// Counts of one frame.
@@ -82,10 +78,14 @@ class MotAccumulator {
 
   /// Totals so far.
   MotMetrics metrics() const;
-  /// All matched pairs, in frame order.
+  /// All matched pairs, in frame order (the last frame's only without keep_history).
   const std::vector<MotPair>& pairs() const { return pairs_; }
-  /// Per-frame counts, in frame order.
+  /// Per-frame counts, in frame order (the last frame's only without keep_history).
   const std::vector<MotFrameStats>& frames() const { return frames_; }
+  /// Position and velocity errors of every matched pair so far.
+  MotionErrors motion_errors() const { return motion_.result(); }
+  /// The first pair of each GT id whose track was labelled dynamic (detection).
+  const std::map<int, FirstSeen>& first_dynamic() const { return first_dynamic_; }
   /// First frame each GT id counted as a GT object.
   const std::map<int, FirstSeen>& first_seen() const { return first_seen_; }
   /// The options in use.
@@ -97,6 +97,10 @@ class MotAccumulator {
   std::map<int, FirstSeen> first_seen_;
   std::vector<MotPair> pairs_;
   std::vector<MotFrameStats> frames_;
+  std::map<int, FirstSeen> first_dynamic_;
+  MotFrameStats totals_;  // every frame's counts summed
+  long num_frames_ = 0;
+  MotionErrorAccumulator motion_;
   double dist_sum_ = 0;
   bool any_frame_ = false;
   int last_frame_ = 0;

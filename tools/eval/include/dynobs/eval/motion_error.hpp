@@ -5,7 +5,7 @@
 #include <map>
 #include <vector>
 
-#include "dynobs/eval/clear_mot.hpp"
+#include "dynobs/eval/mot_pair.hpp"
 
 namespace dynobs::eval {
 
@@ -35,6 +35,31 @@ struct MotionErrors {
   MotionErrorSummary overall;
   std::map<int, MotionErrorSummary> per_object;  ///< keyed by GT id
   std::vector<SpeedSample> series;
+};
+
+/// The errors of pairs given one at a time, in frame order: the same sums in the same order as
+/// motion_errors() of the whole list, so the same bits; memory bounded by the number of objects
+/// unless the series is kept.
+class MotionErrorAccumulator {
+ public:
+  explicit MotionErrorAccumulator(bool keep_series = true) : keep_series_(keep_series) {}
+  void add(const MotPair& pair);
+  /// The statistics so far (and the series, if kept).
+  MotionErrors result() const;
+
+ private:
+  struct Sums {
+    long count = 0;
+    double sum = 0, sq = 0, max = 0;
+  };
+  struct ObjectSums {
+    Sums pos, vel;
+  };
+  static ErrorStats stats(const Sums& s);
+  bool keep_series_;
+  ObjectSums all_;
+  std::map<int, ObjectSums> per_;
+  std::vector<SpeedSample> series_;
 };
 
 /// Computes the errors over `pairs` (e.g. MotAccumulator::pairs()).
