@@ -54,8 +54,9 @@ const fs::path& recording() {
 TEST(Cli, EveryCommandHasHelp) {
   const auto top = sh("--help");
   EXPECT_EQ(top.code, 0);
-  for (const char* cmd : {"sim", "perceive", "score", "run", "table2", "table3", "render", "view",
-                          "scan-pattern", "sweep", "sweep-task", "import", "export", "scenarios"}) {
+  for (const char* cmd :
+       {"sim", "perceive", "score", "run", "table2", "table3", "render", "view", "scan-pattern",
+        "sweep", "sweep-task", "import", "export", "scenarios", "faults"}) {
     SCOPED_TRACE(cmd);
     EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << top.out;
     const auto r = sh(std::string(cmd) + " --help");

@@ -20,7 +20,8 @@ set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 # build/share/dynobs/* link to the sources, installed they are copies under PREFIX/share/dynobs.
 include(GNUInstallDirs)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/dynobs)
-foreach(item scenarios scenes tools/plot_speed.py tools/plot_mota.py tools/plot_sweep.py)
+foreach(item scenarios scenes tools/plot_speed.py tools/plot_mota.py tools/plot_sweep.py
+             tools/plot_faults.py)
   get_filename_component(name ${item} NAME)
   file(CREATE_LINK ${DYNOBS_SOURCE_DIR}/${item} ${CMAKE_BINARY_DIR}/share/dynobs/${name} SYMBOLIC)
 endforeach()
@@ -29,4 +30,5 @@ install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DAT
         FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
 install(PROGRAMS ${DYNOBS_SOURCE_DIR}/tools/plot_speed.py ${DYNOBS_SOURCE_DIR}/tools/plot_mota.py
-                 ${DYNOBS_SOURCE_DIR}/tools/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
+                 ${DYNOBS_SOURCE_DIR}/tools/plot_sweep.py ${DYNOBS_SOURCE_DIR}/tools/plot_faults.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
