@@ -147,6 +147,41 @@ TEST(IoPointTime, NonsenseTimesAreClearErrors) {
             std::string::npos);
 }
 
+TEST(IoPointTime, AFrameWhoseTimesAreAllNaNIsAnErrorNamingThatFrame) {
+  // Issue 13: such a frame must never be dropped without a word. Whether the frame is one of the
+  // first three (read to decide how times are decoded) or a later one, the error names its file.
+  TempDir d;
+  const std::string dir = make_recording(d, "t", 'F', 4, 1.0, false);
+  PcdCloud c = dynobs::io::read_pcd_cloud(dynobs::io::frame_path(dir, 2));
+  for (double& v : c.fields[0].values) v = std::nan("");
+  dynobs::io::write_pcd_cloud(dynobs::io::frame_path(dir, 2), c);
+  const std::string msg = error_of([&] { RecordingReader r(dir); });
+  EXPECT_NE(msg.find(dynobs::io::frame_path(dir, 2) + ": time field 't': point 0 has a non-finite"),
+            std::string::npos)
+      << msg;
+  // A later frame (5 frames; the decoding is decided on frames 0..2, which are fine).
+  const std::string later = make_recording(d, "time", 'F', 4, 1.0, false);
+  for (int k = 3; k < 5; ++k) {
+    PcdCloud f = dynobs::io::read_pcd_cloud(dynobs::io::frame_path(later, 0));
+    if (k == 4)
+      for (double& v : f.fields[0].values) v = std::nan("");
+    dynobs::io::write_pcd_cloud(dynobs::io::frame_path(later, k), f);
+  }
+  std::string index = "frame,stamp,points\n";
+  for (int k = 0; k < 5; ++k) {
+    char line[64];
+    std::snprintf(line, sizeof line, "%d,%.9f,100\n", k, kBase + 0.1 * k);
+    index += line;
+  }
+  dynobs::util::write_file_atomic(later + "/frames.csv", index);
+  const RecordingReader r(later);
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_NO_THROW(r.frame(3));
+  const std::string late = error_of([&] { r.frame(4); });
+  EXPECT_NE(late.find(dynobs::io::frame_path(later, 4) + ": time field 'time'"), std::string::npos)
+      << late;
+}
+
 TEST(IoPointTime, ZeroPointsAndLivoxNoiseTagsAreDropped) {
   TempDir d;
   const std::string dir = make_recording(d, "offset_time", 'U', 4, 1e9, false);

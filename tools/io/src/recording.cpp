@@ -193,12 +193,15 @@ void RecordingReader::decide_period_and_time() {
   }
   std::vector<PcdCloud> sample;
   std::vector<double> stamps;
+  std::vector<std::string> paths;
   for (std::size_t i = 0; i < std::min<std::size_t>(3, frames_.size()); ++i) {
-    sample.push_back(read_pcd_cloud(frame_path(dir_, frames_[i].frame)));
+    paths.push_back(frame_path(dir_, frames_[i].frame));
+    sample.push_back(read_pcd_cloud(paths.back()));
     stamps.push_back(frames_[i].stamp);
   }
-  time_ = decide_time_decoding(sample, stamps, period_, options_.time_field,
-                               frame_path(dir_, frames_.empty() ? 0 : frames_.front().frame));
+  time_ =
+      decide_time_decoding(sample, stamps, period_, options_.time_field,
+                           frame_path(dir_, frames_.empty() ? 0 : frames_.front().frame), paths);
   notes_.push_back(time_.summary);
 }
 
