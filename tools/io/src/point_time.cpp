@@ -79,8 +79,7 @@ const std::vector<std::string>& time_field_names() {
 TimeDecoding decide_time_decoding(const std::vector<PcdCloud>& frames,
                                   const std::vector<double>& stamps, double period,
                                   const std::optional<TimeFieldSpec>& spec,
-                                  const std::string& source,
-                                  const std::vector<std::string>& frame_sources) {
+                                  const std::string& source) {
   TimeDecoding d;
   if (spec && spec->name == "none") {
     d.summary = "time field ignored (--time-field none): every point at its frame's stamp";
@@ -113,7 +112,7 @@ TimeDecoding decide_time_decoding(const std::vector<PcdCloud>& frames,
     const PcdField* f = frames[k].find(d.field);
     if (!f)
       throw std::runtime_error(source + ": some frames lack the time field '" + d.field + "'");
-    const Range r = range_of(*f, k < frame_sources.size() ? frame_sources[k] : source);
+    const Range r = range_of(*f, source);
     if (r.empty()) continue;
     if (!seen || r.hi - r.lo > span) {
       span = r.hi - r.lo;

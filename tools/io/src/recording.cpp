@@ -199,9 +199,26 @@ void RecordingReader::decide_period_and_time() {
     sample.push_back(read_pcd_cloud(paths.back()));
     stamps.push_back(frames_[i].stamp);
   }
-  time_ =
-      decide_time_decoding(sample, stamps, period_, options_.time_field,
-                           frame_path(dir_, frames_.empty() ? 0 : frames_.front().frame), paths);
+  // A non-finite time in a sample frame is an error naming that frame's own file (the decision
+  // below names the first frame's).
+  std::string field;
+  if (options_.time_field) {
+    if (options_.time_field->name != "none") field = options_.time_field->name;
+  } else if (!sample.empty()) {
+    for (const std::string& name : time_field_names())
+      if (sample.front().find(name)) {
+        field = name;
+        break;
+      }
+  }
+  for (std::size_t k = 0; k < sample.size() && !field.empty(); ++k)
+    if (const PcdField* f = sample[k].find(field))
+      for (std::size_t j = 0; j < f->values.size(); ++j)
+        if (!std::isfinite(f->values[j]))
+          throw std::runtime_error(paths[k] + ": time field '" + field + "': point " +
+                                   std::to_string(j) + " has a non-finite time");
+  time_ = decide_time_decoding(sample, stamps, period_, options_.time_field,
+                               frame_path(dir_, frames_.empty() ? 0 : frames_.front().frame));
   notes_.push_back(time_.summary);
 }
 

@@ -39,13 +39,11 @@ struct TimeDecoding {
 
 /// Decides how times are read from sample frames (clouds with their stamps) of a recording whose
 /// frames are `frame_period` s apart. Throws std::runtime_error naming `source` when the asked
-/// field is missing, or when no unit makes the field's span fit a frame, and naming the frame's
-/// own file (`frame_sources[k]`, else `source`) when frame k holds a non-finite time.
+/// field is missing, or when no unit makes the field's span fit a frame.
 TimeDecoding decide_time_decoding(const std::vector<PcdCloud>& frames,
                                   const std::vector<double>& stamps, double frame_period,
                                   const std::optional<TimeFieldSpec>& spec,
-                                  const std::string& source,
-                                  const std::vector<std::string>& frame_sources = {});
+                                  const std::string& source);
 
 /// Per-point times (s since `stamp`) of `cloud`. Throws std::runtime_error naming `source` for
 /// non-finite times and for times more than two frame periods away from the frame.
