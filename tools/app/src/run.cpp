@@ -78,6 +78,9 @@ class MethodRun {
     return std::move(result_);
   }
 
+  /// Reserves the timings of a whole run: no doubling in a long one.
+  void reserve(std::size_t frames) { timings_.reserve(frames); }
+
   const FrameResult& out() const { return out_; }
   const eval::MotAccumulator& mot() const { return mot_; }
   const std::string& method() const { return result_.method; }
@@ -93,6 +96,7 @@ class MethodRun {
     o.max_dist = scenario.scoring.max_dist;
     o.min_visible_points = scenario.scoring.min_visible_points;
     o.count_uncertain = options.count_uncertain;
+    o.keep_history = options.keep_history || !options.out_dir.empty();
     return o;
   }
 
@@ -104,10 +108,18 @@ class MethodRun {
   FrameResult out_;
 };
 
+/// Frames a run of the scenario makes (for reserving per-frame buffers).
+std::size_t expected_frames(const io::Scenario& scenario, const sim::Simulation& simulation) {
+  return static_cast<std::size_t>(
+      std::max(0.0, scenario.sim.duration / simulation.lidar_config().frame_period) + 1);
+}
+
 /// The simulation stepped to its end; `on_frame` gets every completed frame with the sensor
-/// poses so far, `on_step` every physics step. Returns the wall seconds spent simulating.
+/// poses so far, `on_step` every physics step. With `release`, poses already fed to the
+/// trajectory are forgotten by the simulation (nothing writes them at the end: flat memory in long
+/// runs). Returns the wall seconds spent simulating.
 template <typename OnFrame, typename OnStep>
-double simulate(sim::Simulation& simulation, OnFrame on_frame, OnStep on_step) {
+double simulate(sim::Simulation& simulation, bool release, OnFrame on_frame, OnStep on_step) {
   Trajectory trajectory;
   std::size_t poses_fed = 0;
   sim::SimFrame frame;
@@ -123,6 +135,10 @@ double simulate(sim::Simulation& simulation, OnFrame on_frame, OnStep on_step) {
       const auto& poses = simulation.sensor_poses();
       for (; poses_fed < poses.size(); ++poses_fed) trajectory.push(poses[poses_fed]);
       trajectory.trim_before(frame.scan.stamp - 2.0);
+      if (release) {
+        simulation.release_poses();
+        poses_fed = simulation.sensor_poses().size();
+      }
       on_frame(frame, trajectory);
     }
     on_step(have_frame ? &frame : nullptr, ready);
@@ -152,6 +168,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
   run_outputs(scenario, options).prepare(options.force);
   MethodRun run(scenario, options, options.method);
   sim::Simulation simulation(scenario.sim, options.threads);
+  run.reserve(expected_frames(scenario, simulation));
 
   std::unique_ptr<io::RecordingWriter> writer;
   std::vector<io::GtRow> all_gt;
@@ -168,7 +185,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
       scenario.name() + " [" + run.method() + ", seed " + std::to_string(scenario.sim.seed) + "]",
       scenario.sim.duration, options.progress);
   const double wall_sim = simulate(
-      simulation,
+      simulation, !writer,
       [&](const sim::SimFrame& frame, const Trajectory& trajectory) {
         run.perceive(frame, trajectory);
         if (writer) {
@@ -217,12 +234,13 @@ std::vector<RunResult> run_scenario_methods(const io::Scenario& scenario, const 
   std::vector<std::unique_ptr<MethodRun>> runs;
   for (const auto& m : methods) runs.push_back(std::make_unique<MethodRun>(scenario, options, m));
   sim::Simulation simulation(scenario.sim, options.threads);
+  for (auto& run : runs) run->reserve(expected_frames(scenario, simulation));
 
   Progress progress(scenario.name() + " [" + std::to_string(methods.size()) + " methods, seed " +
                         std::to_string(scenario.sim.seed) + "]",
                     scenario.sim.duration, options.progress);
   const double wall_sim = simulate(
-      simulation,
+      simulation, true,
       [&](const sim::SimFrame& frame, const Trajectory& trajectory) {
         for (auto& run : runs) run->perceive(frame, trajectory);
         update_progress(progress, frame, *runs.front());
