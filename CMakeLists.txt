@@ -14,6 +14,21 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(DYNOBS_WERROR)
   add_compile_options(-Werror)
 endif()
+# Sanitized builds (tools/sanitize, tools/fuzz; their own build directory, never build/).
+option(DYNOBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DYNOBS_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang; implies DYNOBS_SANITIZE)"
+       OFF)
+if(DYNOBS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DYNOBS_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  set(DYNOBS_SANITIZE ON)
+endif()
+if(DYNOBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Perception: Eigen only (no simulator, renderer or windowing headers).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -40,5 +55,14 @@ set(DYNOBS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(tools)
-add_subdirectory(python)
+if(NOT DYNOBS_SANITIZE)
+  add_subdirectory(python)  # an ASan module would need the runtime preloaded into python
+endif()
 add_subdirectory(tests)
+if(DYNOBS_FUZZ)
+  # libFuzzer's coverage instrumentation in the libraries the readers live in (the fuzz targets
+  # get it from -fsanitize=fuzzer); the test executables do without it.
+  foreach(lib dynobs_perception dynobs_sim dynobs_io)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()

@@ -1,0 +1,32 @@
+# Figure 5b: three cuboids of different sizes moving at different velocities.
+name: table2_cuboids3
+scene: ../scenes/cuboid_world.xml
+duration: 20.0
+timestep: 0.005
+seed: 1
+sensor:
+  preset: paper
+drone:
+  speed: 1.0
+  altitude: 2.0
+  path: [[-11, 0], [8, 0]]
+actors:
+  - id: 1
+    type: cuboid
+    size: [1.0, 0.8, 1.4]
+    motion: {type: waypoints, points: [[1, -4], [1, 4]], speed: 1.0, mode: back_and_forth}
+  - id: 2
+    type: cuboid
+    size: [0.6, 0.6, 1.8]
+    motion: {type: constant_velocity, start: [5, 2], velocity: [0.8, -1.1], region: [[3.5, -5], [9, 5]]}
+  - id: 3
+    type: cuboid
+    size: [1.5, 1.0, 0.9]
+    motion: {type: waypoints, points: [[-3, 5], [9, 5], [9, -5], [-3, -5]], speed: 1.5, mode: loop}
+scoring:
+  max_dist: 1.0
+  min_visible_points: 5
+# ctest regression (tests/regression): this seed and duration must stay at or above these
+# figures, set just below what the code reached when they were checked in.
+regression:
+  {duration: 10, seed: 1, mota_min: 0.63, min_matches: 125, dynobs: {mota_min: 0.80, min_matches: 145}}

@@ -1,0 +1,59 @@
+// The fuzzers' seed corpora (tests/fuzz/corpus/TARGET) are valid files of their formats: each is
+// read without an error, so fuzzing starts from inputs that reach the readers' whole depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dynobs/io/gt.hpp"
+#include "dynobs/io/params_file.hpp"
+#include "dynobs/io/pcd.hpp"
+#include "dynobs/io/recording.hpp"
+#include "dynobs/io/tracks_csv.hpp"
+#include "dynobs/io/tum.hpp"
+
+namespace {
+
+std::vector<std::string> seeds(const std::string& target) {
+  std::vector<std::string> out;
+  for (const auto& e :
+       std::filesystem::directory_iterator(DYNOBS_SOURCE_DIR "/tests/fuzz/corpus/" + target))
+    out.push_back(e.path().string());
+  return out;
+}
+
+TEST(IoFuzzCorpus, PcdSeedsAreReadWithTheirPoints) {
+  ASSERT_GE(seeds("pcd").size(), 3u);
+  for (const std::string& f : seeds("pcd")) {
+    SCOPED_TRACE(f);
+    EXPECT_NO_THROW(dynobs::io::read_pcd(f));
+  }
+  // The three encodings of one cloud: 4 points, one of them NaN (dropped).
+  const std::string dir = DYNOBS_SOURCE_DIR "/tests/fuzz/corpus/pcd/";
+  for (const char* name : {"ascii.pcd", "binary.pcd", "binary_compressed.pcd"}) {
+    SCOPED_TRACE(name);
+    const dynobs::Scan s = dynobs::io::read_pcd(dir + name);
+    ASSERT_EQ(s.points.size(), 3u);
+    EXPECT_FLOAT_EQ(s.points[1].x(), -3.25f);
+    EXPECT_EQ(s.line[1], 3);
+    ASSERT_EQ(s.label.size(), 3u);
+    EXPECT_EQ(s.label[1], -1);
+  }
+}
+
+TEST(IoFuzzCorpus, TextSeedsAreRead) {
+  for (const std::string& f : seeds("tum")) EXPECT_FALSE(dynobs::io::read_tum(f).empty()) << f;
+  for (const std::string& f : seeds("gt_csv")) EXPECT_FALSE(dynobs::io::read_gt(f).empty()) << f;
+  for (const std::string& f : seeds("tracks_csv"))
+    EXPECT_FALSE(dynobs::io::read_tracks(f).empty()) << f;
+  for (const std::string& f : seeds("frames_csv"))
+    EXPECT_FALSE(dynobs::io::read_frame_index(f).empty()) << f;
+  for (const std::string& f : seeds("params")) {
+    dynobs::PipelineConfig config;
+    EXPECT_NO_THROW(dynobs::io::apply_params_file(config, f)) << f;
+  }
+}
+
+}  // namespace
