@@ -1,5 +1,6 @@
 // libFuzzer target: the ground-truth reader (dynobs::io::parse_gt, the text behind read_gt, gt.csv)
 // on the fuzzer's bytes.
+#include <cmath>
 #include <exception>
 #include <set>
 #include <utility>
@@ -14,6 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Promised: an id appears at most once per frame.
     std::set<std::pair<int, int>> seen;
     for (const auto& r : rows) FUZZ_CHECK(seen.insert({r.frame, r.object.id}).second);
+    // Promised: a unit orientation and a finite box.
+    for (const auto& r : rows) {
+      FUZZ_CHECK(std::abs(r.object.q.norm() - 1.0) < 1e-9);
+      FUZZ_CHECK(r.object.center.allFinite() && r.object.size.allFinite());
+    }
   } catch (const std::exception&) {
   }
   return 0;

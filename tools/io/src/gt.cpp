@@ -6,6 +6,7 @@
 #include "dynobs/io/csv.hpp"
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
+#include "quaternion_util.hpp"
 #include "rows_util.hpp"
 
 namespace dynobs::io {
@@ -52,7 +53,7 @@ std::vector<GtRow> parse_gt(const std::string& text, const std::string& source) 
     if (c_q[0] >= 0) {
       double q[4];
       for (int k = 0; k < 4; ++k) q[k] = t.get_double(r, static_cast<std::size_t>(c_q[k]));
-      g.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      g.q = with_finite_norm(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
       if (!(g.q.norm() > 1e-9))
         t.fail(r, static_cast<std::size_t>(c_q[0]), "a non-zero quaternion (qw,qx,qy,qz)");
       g.q.normalize();

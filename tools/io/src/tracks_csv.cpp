@@ -6,6 +6,7 @@
 #include "dynobs/io/csv.hpp"
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
+#include "quaternion_util.hpp"
 #include "rows_util.hpp"
 
 namespace dynobs::io {
@@ -64,7 +65,7 @@ std::vector<TrackRow> parse_tracks(const std::string& text, const std::string& s
     if (c_q[0] >= 0) {
       double q[4];
       for (int k = 0; k < 4; ++k) q[k] = t.get_double(r, static_cast<std::size_t>(c_q[k]));
-      Eigen::Quaterniond qq(q[0], q[1], q[2], q[3]);
+      const Eigen::Quaterniond qq = with_finite_norm(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
       if (!(qq.norm() > 1e-9))
         t.fail(r, static_cast<std::size_t>(c_q[0]), "a non-zero quaternion (qw,qx,qy,qz)");
       row.track.box.axes = qq.normalized().toRotationMatrix();

@@ -9,6 +9,7 @@
 #include "dynobs/util/atomic_file.hpp"
 #include "dynobs/util/file.hpp"
 #include "dynobs/util/text.hpp"
+#include "quaternion_util.hpp"
 
 namespace dynobs::io {
 
@@ -39,7 +40,7 @@ std::vector<Pose> parse_tum(const std::string& data, const std::string& source) 
     Pose p;
     p.t = v[0];
     p.p = Eigen::Vector3d(v[1], v[2], v[3]);
-    p.q = Eigen::Quaterniond(v[7], v[4], v[5], v[6]);  // (w, x, y, z)
+    p.q = detail::with_finite_norm(Eigen::Quaterniond(v[7], v[4], v[5], v[6]));  // (w, x, y, z)
     const double norm = p.q.norm();
     if (!(norm > 1e-9))
       throw std::runtime_error(where + "field 'qw': quaternion (qx qy qz qw) has zero norm");
