@@ -35,13 +35,13 @@ TEST(IoQuaternion, GtHugeComponentsAreNormalisedNotZeroed) {
   EXPECT_NEAR(rows[0].object.q.w(), 0.70710678118654752, 1e-12);
 }
 
-TEST(IoQuaternion, TracksHugeComponentsGiveARotationNotZeroAxes) {
+TEST(IoQuaternion, TracksHugeComponentsGiveTheirRotation) {
+  // (qw,qx,qy,qz) = (0,0,0,-1e308): half a turn about z. A zero quaternion gave the identity.
   const auto rows =
       dynobs::io::parse_tracks("frame,id,x,y,z,qw,qx,qy,qz\n0,1,0,0,0,0,0,0,-1e308\n", "t");
   ASSERT_EQ(rows.size(), 1u);
-  const Eigen::Matrix3d& axes = rows[0].track.box.axes;
-  EXPECT_TRUE((axes.transpose() * axes).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
-  EXPECT_NEAR(axes.determinant(), 1.0, 1e-12);
+  const Eigen::Matrix3d expected = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  EXPECT_TRUE(rows[0].track.box.axes.isApprox(expected, 1e-12)) << rows[0].track.box.axes;
 }
 
 }  // namespace
