@@ -57,3 +57,18 @@ TEST(IoFuzzCorpus, TextSeedsAreRead) {
 }
 
 }  // namespace
+
+// Found by fuzz_pcd (1,000,000-execution run, 2026-12-15): a header line of one blank made PCL's
+// PCDReader dereference a null pointer. read_pcd now refuses it, naming the line.
+TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
+  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-blank-header-line.pcd";
+  std::string msg;
+  try {
+    dynobs::io::read_pcd(file);
+  } catch (const std::exception& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("pcd-blank-header-line.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
+}
