@@ -72,3 +72,17 @@ TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
   EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
 }
+
+// Found by fuzz_pcd after the fix above (37,430 executions): header lines of stray carriage
+// returns crashed PCL the same way.
+TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem) {
+  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-carriage-return-lines.pcd";
+  std::string msg;
+  try {
+    dynobs::io::read_pcd(file);
+  } catch (const std::exception& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("pcd-carriage-return-lines.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
+}

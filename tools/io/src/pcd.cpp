@@ -8,6 +8,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -120,9 +121,10 @@ PcdHeader check_header(const std::string& path, const std::string& data) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::vector<std::string> vals = text::split_words(line);
     const std::string where = "bad PCD header line " + std::to_string(line_no) + ": ";
-    // PCL's header parser dereferences a null pointer on a line of blanks or one that starts with a
-    // blank (found by fuzz_pcd): such a line is refused here, before PCL sees the file.
-    if (!line.empty() && (line[0] == ' ' || line[0] == '\t'))
+    // PCL's header parser dereferences a null pointer on a line of blanks (spaces, tabs, stray
+    // carriage returns) or one that starts with a blank (found by fuzz_pcd): such a line is
+    // refused here, before PCL sees the file.
+    if (!line.empty() && std::isspace(static_cast<unsigned char>(line[0])))
       bad(path, where + "starts with a blank (expected a keyword at the start of the line)");
     if (vals.empty() || vals[0][0] == '#') continue;
     const std::string key = vals[0];
