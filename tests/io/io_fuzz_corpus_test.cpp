@@ -13,6 +13,7 @@
 #include "dynobs/io/recording.hpp"
 #include "dynobs/io/tracks_csv.hpp"
 #include "dynobs/io/tum.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -85,4 +86,33 @@ TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem)
   }
   EXPECT_NE(msg.find("pcd-carriage-return-lines.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
+}
+
+// Found by fuzz_pcd after the fixes above (1,044,650 executions): a FIELDS line holding bytes PCL
+// splits at in one place and not in another (a vertical tab among 0xff bytes) made PCL's reader
+// use freed memory.
+TEST(IoFuzzCrashes, PcdHeaderLinesWithControlBytesAreRefusedBeforePclReadsThem) {
+  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-control-byte-field-name.pcd";
+  std::string msg;
+  try {
+    dynobs::io::read_pcd(file);
+  } catch (const std::exception& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("pcd-control-byte-field-name.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("holds byte 0x"), std::string::npos) << msg;
+}
+
+// A comment may hold UTF-8 text (a place name), so the rule above does not refuse real files.
+TEST(IoFuzzCrashes, PcdCommentsMayHoldUtf8) {
+  dynobs::test::TempDir d;
+  const std::string file = d.file("utf8.pcd");
+  dynobs::test::write_text(file,
+                           "# recorded in Z\xc3\xbcrich\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\n"
+                           "TYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+                           "POINTS 1\nDATA ascii\n1 2 3\n");
+  const auto cloud = dynobs::io::read_pcd(file);
+  ASSERT_EQ(cloud.points.size(), 1u);
+  EXPECT_FLOAT_EQ(cloud.points[0].y(), 2.0f);
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -126,6 +127,20 @@ PcdHeader check_header(const std::string& path, const std::string& data) {
     // refused here, before PCL sees the file.
     if (!line.empty() && std::isspace(static_cast<unsigned char>(line[0])))
       bad(path, where + "starts with a blank (expected a keyword at the start of the line)");
+    // PCL splits a header line at spaces, tabs and carriage returns in one place and at every
+    // blank (vertical tab and form feed too) in another; a field name holding such a byte made its
+    // reader use freed memory (found by fuzz_pcd after 1,044,650 executions). Header lines are
+    // printable ASCII and tabs; comments may hold other text (UTF-8), but no control characters.
+    const bool comment = !line.empty() && line[0] == '#';
+    for (const char ch : line) {
+      const auto u = static_cast<unsigned char>(ch);
+      if (u == '\t' || (u >= 0x20 && u < 0x7f) || (comment && u >= 0x80)) continue;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", u);
+      bad(path, where + "holds byte " + hex +
+                    (comment ? " (expected no control characters in a comment)"
+                             : " (expected printable ASCII and tabs)"));
+    }
     if (vals.empty() || vals[0][0] == '#') continue;
     const std::string key = vals[0];
     vals.erase(vals.begin());
