@@ -42,6 +42,8 @@ TimingSummary summarize_timings(const std::vector<StageTimings>& frames) {
         &StageTimings::total}) {
     s.median.*m = field(m, 0.5);
     s.p95.*m = field(m, 0.95);
+    s.p99.*m = field(m, 0.99);
+    s.max.*m = field(m, 1.0);
   }
   for (const auto& f : frames) s.mean_total += f.total / static_cast<double>(frames.size());
   return s;

@@ -276,7 +276,8 @@ std::string run_summary(const RunResult& r) {
      << eval::format_report(r.report)
      << "dynamic (track, frame) reports: " << r.dynamic_track_frames << "\n"
      << "perception latency per frame: median " << r.timings.median.total << " ms, p95 "
-     << r.timings.p95.total << " ms\n";
+     << r.timings.p95.total << " ms, p99 " << r.timings.p99.total << " ms, max "
+     << r.timings.max.total << " ms\n";
   return os.str();
 }
 
@@ -289,6 +290,8 @@ eval::Json timings_json(const RunResult& r) {
   t["wall_perception_s"] = eval::rounded(r.wall_perception, 3);
   t["median_total_ms"] = eval::rounded(r.timings.median.total, 3);
   t["p95_total_ms"] = eval::rounded(r.timings.p95.total, 3);
+  t["p99_total_ms"] = eval::rounded(r.timings.p99.total, 3);
+  t["max_total_ms"] = eval::rounded(r.timings.max.total, 3);
   t["median_accumulate_ms"] = eval::rounded(r.timings.median.accumulate, 3);
   t["median_voxel_ms"] = eval::rounded(r.timings.median.voxel, 3);
   t["median_ground_ms"] = eval::rounded(r.timings.median.ground, 3);
@@ -296,6 +299,7 @@ eval::Json timings_json(const RunResult& r) {
   t["median_motion_ms"] = eval::rounded(r.timings.median.motion, 3);
   t["median_obb_ms"] = eval::rounded(r.timings.median.obb, 3);
   t["median_track_ms"] = eval::rounded(r.timings.median.track, 3);
+  t["p99_motion_ms"] = eval::rounded(r.timings.p99.motion, 3);
   return t;
 }
 

@@ -9,9 +9,10 @@
 
 namespace dynobs::app {
 
-/// Median and 95th percentile of the per-frame stage timings (ms).
+/// Median, 95th and 99th percentile and maximum of the per-frame stage timings (ms): a drone's
+/// perception must answer every frame, so the tail is reported beside the median.
 struct TimingSummary {
-  StageTimings median, p95;
+  StageTimings median, p95, p99, max;
   double mean_total = 0;
 };
 
