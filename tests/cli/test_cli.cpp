@@ -27,25 +27,14 @@ Result sh(const std::string& args, const std::string& binary = DYNOBS_BIN,
 
 using dynobs::test::read_text;
 
-/// This test's directory (one TempDir per test process).
-const dynobs::test::TempDir& test_dir() {
-  static const dynobs::test::TempDir dir;
-  return dir;
-}
-
 /// DIR/name inside this test's directory, not yet created.
 fs::path tmp(const std::string& name) {
-  return test_dir().path() / name;
+  return dynobs::test::scratch("cli", name);
 }
 
 /// A 1.5 s recording of the Table 2 scenario, made once per test process.
 const fs::path& recording() {
-  static const fs::path dir = [] {
-    const fs::path d = tmp("rec");
-    const auto r = sh("sim table2_pedestrians --duration 1.5 --quiet --out " + d.string());
-    EXPECT_EQ(r.code, 0) << r.out;
-    return d;
-  }();
+  static const fs::path dir = dynobs::test::recorded(tmp("rec"), "table2_pedestrians", "1.5");
   return dir;
 }
 

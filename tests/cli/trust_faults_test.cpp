@@ -16,9 +16,8 @@ using dynobs::test::read_text;
 
 namespace {
 
-const dynobs::test::TempDir& test_dir() {
-  static const dynobs::test::TempDir dir;
-  return dir;
+fs::path tmp(const std::string& name) {
+  return dynobs::test::scratch("faults", name);
 }
 
 // A tiny study: 3 s, seed 1, dropped frames and blinded seconds at 0, 50 % and 100 %.
@@ -28,7 +27,7 @@ const std::string kStudy =
 
 const fs::path& study() {
   static const fs::path dir = [] {
-    const fs::path d = test_dir().path() / "study";
+    const fs::path d = tmp("study");
     const auto r = dynobs_cli(kStudy + d.string());
     EXPECT_EQ(r.code, 0) << r.out;
     return d;
@@ -60,7 +59,7 @@ TEST(TrustFaults, AStudyWritesItsTablesAndPictureAndTheSameBytesAgain) {
   // 2 methods x 2 faults x 3 rates, one CSV row each.
   const std::string csv = read_text(d / "faults.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 12) << csv;
-  const fs::path again = test_dir().path() / "again";
+  const fs::path again = tmp("again");
   const auto r = dynobs_cli(kStudy + again.string() + " --no-plot");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(read_text(again / "faults.csv"), csv);
@@ -74,7 +73,7 @@ TEST(TrustFaults, NoFaultIsThePlainRunToTheLastDigit) {
   const auto j = read_json(study() / "faults.json");
   for (const char* method : {"paper", "dynobs"}) {
     SCOPED_TRACE(method);
-    const fs::path plain = test_dir().path() / (std::string("run_") + method + ".json");
+    const fs::path plain = tmp(std::string("run_") + method + ".json");
     const auto r = dynobs_cli(std::string("run table2_pedestrians --seed 1 --duration 3 --quiet ") +
                               "--method " + method + " --json " + plain.string());
     ASSERT_EQ(r.code, 0) << r.out;
@@ -117,7 +116,7 @@ TEST(TrustFaults, EveryFrameDroppedOrBlindedIsScoredWithoutACrash) {
 }
 
 TEST(TrustFaults, BadFaultsAndRatesAreRefused) {
-  const fs::path d = test_dir().path() / "bad";
+  const fs::path d = tmp("bad");
   auto run = [&](const std::string& args) {
     return dynobs_cli("faults --duration 1 --seeds 1 --quiet --out " + d.string() + " " + args);
   };

@@ -16,23 +16,13 @@ using dynobs::test::read_text;
 
 namespace {
 
-const dynobs::test::TempDir& test_dir() {
-  static const dynobs::test::TempDir dir;
-  return dir;
-}
-
 fs::path tmp(const std::string& name) {
-  return test_dir().path() / name;
+  return dynobs::test::scratch("outputs", name);
 }
 
 /// A 1 s recording, made once per test process.
 const fs::path& recording() {
-  static const fs::path dir = [] {
-    const fs::path d = tmp("rec");
-    const auto r = dynobs_cli("sim table2_cuboid --duration 1 --quiet --out " + d.string());
-    EXPECT_EQ(r.code, 0) << r.out;
-    return d;
-  }();
+  static const fs::path dir = dynobs::test::recorded(tmp("rec"), "table2_cuboid", "1");
   return dir;
 }
 

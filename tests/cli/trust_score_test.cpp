@@ -16,14 +16,13 @@ using dynobs::test::write_text;
 
 namespace {
 
-const dynobs::test::TempDir& test_dir() {
-  static const dynobs::test::TempDir dir;
-  return dir;
+fs::path tmp(const std::string& name) {
+  return dynobs::test::scratch("score", name);
 }
 
 /// A 3 s run of table2_cuboid with seed `seed`, with gt.csv, tracks.csv and meta.yaml.
 fs::path run_dir(int seed) {
-  const fs::path d = test_dir().path() / ("run" + std::to_string(seed));
+  const fs::path d = tmp("run" + std::to_string(seed));
   if (!fs::exists(d)) {
     const auto r = dynobs_cli("run table2_cuboid --duration 3 --quiet --seed " +
                               std::to_string(seed) + " --out " + d.string());
@@ -65,7 +64,7 @@ std::string score(const fs::path& gt, const fs::path& tracks, const std::string&
 TEST(TrustScore, TracksThatShareNoFrameWithTheGroundTruthAreAnError) {
   const fs::path d = run_dir(1);
   ASSERT_TRUE(fs::exists(d / "tracks.csv"));
-  const fs::path shifted = test_dir().path() / "shifted.csv";
+  const fs::path shifted = tmp("shifted.csv");
   write_text(shifted.string(),
              edit_rows(read_text(d / "tracks.csv"), [](std::vector<std::string> cells, bool h) {
                if (!h) cells[0] = std::to_string(1000 + std::stoi(cells[0]));
@@ -83,7 +82,7 @@ TEST(TrustScore, TracksThatShareNoFrameWithTheGroundTruthAreAnError) {
 
 TEST(TrustScore, NoLabelColumnIsAWarningAndAnErrorWithStrict) {
   const fs::path d = run_dir(1);
-  const fs::path unlabelled = test_dir().path() / "unlabelled.csv";
+  const fs::path unlabelled = tmp("unlabelled.csv");
   write_text(unlabelled.string(),
              edit_rows(read_text(d / "tracks.csv"), [](std::vector<std::string> cells, bool) {
                cells.erase(cells.begin() + 3);  // frame,time,id,label,...
@@ -108,7 +107,7 @@ TEST(TrustScore, AnotherRunsTracksOrFramesMissingFromTheGroundTruthAreWarnings) 
       << r.out;
   EXPECT_EQ(dynobs_cli(score(a / "gt.csv", b / "tracks.csv", " --strict")).code, 1);
   // Half the frames cut from gt.csv: the tracks there cannot be matched.
-  const fs::path cut = test_dir().path() / "cut_gt.csv";
+  const fs::path cut = tmp("cut_gt.csv");
   write_text(cut.string(),
              edit_rows(read_text(a / "gt.csv"), [](std::vector<std::string> cells, bool h) {
                return h || std::stoi(cells[0]) < 20 ? join(cells) : std::string("");

@@ -57,18 +57,18 @@ TEST(IoFuzzCorpus, TextSeedsAreRead) {
   }
 }
 
+/// What read_pcd says about the fuzzer's crash input tests/fuzz/crashes/NAME ("" if it accepts it).
+std::string crash_error(const std::string& name) {
+  return dynobs::test::error_of(
+      [&] { dynobs::io::read_pcd(DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/" + name); });
+}
+
 }  // namespace
 
 // Found by fuzz_pcd (1,000,000-execution run, 2026-12-15): a header line of one blank made PCL's
 // PCDReader dereference a null pointer. read_pcd now refuses it, naming the line.
 TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
-  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-blank-header-line.pcd";
-  std::string msg;
-  try {
-    dynobs::io::read_pcd(file);
-  } catch (const std::exception& e) {
-    msg = e.what();
-  }
+  const std::string msg = crash_error("pcd-blank-header-line.pcd");
   EXPECT_NE(msg.find("pcd-blank-header-line.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
@@ -77,13 +77,7 @@ TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
 // Found by fuzz_pcd after the fix above (37,430 executions): header lines of stray carriage
 // returns crashed PCL the same way.
 TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem) {
-  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-carriage-return-lines.pcd";
-  std::string msg;
-  try {
-    dynobs::io::read_pcd(file);
-  } catch (const std::exception& e) {
-    msg = e.what();
-  }
+  const std::string msg = crash_error("pcd-carriage-return-lines.pcd");
   EXPECT_NE(msg.find("pcd-carriage-return-lines.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
 }
@@ -92,13 +86,7 @@ TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem)
 // splits at in one place and not in another (a vertical tab among 0xff bytes) made PCL's reader
 // use freed memory.
 TEST(IoFuzzCrashes, PcdHeaderLinesWithControlBytesAreRefusedBeforePclReadsThem) {
-  const std::string file = DYNOBS_SOURCE_DIR "/tests/fuzz/crashes/pcd-control-byte-field-name.pcd";
-  std::string msg;
-  try {
-    dynobs::io::read_pcd(file);
-  } catch (const std::exception& e) {
-    msg = e.what();
-  }
+  const std::string msg = crash_error("pcd-control-byte-field-name.pcd");
   EXPECT_NE(msg.find("pcd-control-byte-field-name.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("holds byte 0x"), std::string::npos) << msg;
