@@ -10,17 +10,8 @@ import math
 import os
 import sys
 
-import matplotlib
+from plot_common import LABELS, finite, plt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-LABELS = {
-    "paper": "paper's method",
-    "baseline-nn": "baseline (a) nearest-point",
-    "baseline-centroid-kf": "baseline (b) centroid KF",
-    "dynobs": "dynobs method",
-}
 TITLES = {
     "drop": "dropped frames",
     "pose_position": "pose position noise (σ per frame)",
@@ -31,10 +22,6 @@ TITLES = {
     "frame_time_jitter": "frame stamp jitter (σ)",
     "point_time_jitter": "point time jitter (σ)",
 }
-
-
-def finite(x):
-    return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
 
 
 def main():

@@ -10,21 +10,7 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-LABELS = {
-    "paper": "paper's method",
-    "baseline-nn": "baseline (a) nearest-point",
-    "baseline-centroid-kf": "baseline (b) centroid KF",
-    "dynobs": "dynobs method",
-}
-
-
-def finite(x):
-    return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
+from plot_common import LABELS, finite, plt
 
 
 def main():

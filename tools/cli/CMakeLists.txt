@@ -30,7 +30,7 @@ set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 include(GNUInstallDirs)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/dynobs)
 foreach(item scenarios scenes tools/plot_speed.py tools/plot_mota.py tools/plot_sweep.py
-             tools/plot_faults.py)
+             tools/plot_faults.py tools/plot_common.py)
   get_filename_component(name ${item} NAME)
   file(CREATE_LINK ${DYNOBS_SOURCE_DIR}/${item} ${CMAKE_BINARY_DIR}/share/dynobs/${name} SYMBOLIC)
 endforeach()
@@ -42,3 +42,4 @@ install(DIRECTORY ${DYNOBS_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADI
 install(PROGRAMS ${DYNOBS_SOURCE_DIR}/tools/plot_speed.py ${DYNOBS_SOURCE_DIR}/tools/plot_mota.py
                  ${DYNOBS_SOURCE_DIR}/tools/plot_sweep.py ${DYNOBS_SOURCE_DIR}/tools/plot_faults.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
+install(FILES ${DYNOBS_SOURCE_DIR}/tools/plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynobs)
