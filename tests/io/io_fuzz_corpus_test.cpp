@@ -104,3 +104,11 @@ TEST(IoFuzzCrashes, PcdCommentsMayHoldUtf8) {
   ASSERT_EQ(cloud.points.size(), 1u);
   EXPECT_FLOAT_EQ(cloud.points[0].y(), 2.0f);
 }
+
+// Found by fuzz_pcd after the fixes above (706,909 executions): an F8 coordinate beyond the float
+// range became an infinite point. It is refused, naming the point and field, never narrowed.
+TEST(IoFuzzCrashes, APcdCoordinateBeyondTheFloatRangeIsRefused) {
+  const std::string msg = crash_error("pcd-double-beyond-float.pcd");
+  EXPECT_NE(msg.find("pcd-double-beyond-float.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("32-bit float range"), std::string::npos) << msg;
+}

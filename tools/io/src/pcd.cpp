@@ -375,7 +375,13 @@ Scan read_pcd(const std::string& path) {
   s.time.assign(n, 0.0f);
   s.line.assign(n, 0);
   if (const PcdField* f = c.find("t"))
-    for (std::size_t j = 0; j < n; ++j) s.time[j] = static_cast<float>(f->values[j]);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = f->values[j];
+      if (std::abs(v) > std::numeric_limits<float>::max() && std::isfinite(v))
+        bad(path, "field 't': point " + std::to_string(j) + " has " + text::shortest(v) +
+                      " (expected seconds within the 32-bit float range)");
+      s.time[j] = static_cast<float>(v);
+    }
   if (const PcdField* f = c.find("line")) {
     for (std::size_t j = 0; j < n; ++j) {
       const double v = f->values[j];

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+
+#include "dynobs/util/text.hpp"
 
 namespace dynobs::io {
 
@@ -155,6 +158,15 @@ PcdCloud from_pcl(const pcl::PCLPointCloud2& c, const std::string& source) {
                  y = value_at(p + xyz[1]->offset, xyz[1]->datatype),
                  z = value_at(p + xyz[2]->offset, xyz[2]->datatype);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
+    // An F8 coordinate beyond the float range would become infinite: refused, never narrowed
+    // (found by fuzz_pcd).
+    for (int a = 0; a < 3; ++a) {
+      const double v = a == 0 ? x : a == 1 ? y : z;
+      if (std::abs(v) > std::numeric_limits<float>::max())
+        throw std::runtime_error(source + ": point " + std::to_string(i) + ": field '" +
+                                 xyz[a]->name + "' is " + text::shortest(v) +
+                                 " (expected a coordinate within the 32-bit float range)");
+    }
     keep.push_back(i);
     out.points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
   }

@@ -111,6 +111,14 @@ std::optional<Int> to_whole(double v) {
   return static_cast<Int>(v);
 }
 
+/// v in the shortest text that reads back as v (std::to_chars: locale-free), e.g. "1e+300", for
+/// messages: std::to_string prints 1e300 as 301 digits and 1e-9 as "0.000000".
+inline std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 /// "SOURCE:LINE" (LINE > 0) or "SOURCE", the start of every located message.
 inline std::string location(std::string_view source, int line) {
   std::string out(source);
