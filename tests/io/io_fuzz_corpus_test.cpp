@@ -112,3 +112,12 @@ TEST(IoFuzzCrashes, APcdCoordinateBeyondTheFloatRangeIsRefused) {
   EXPECT_NE(msg.find("pcd-double-beyond-float.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("32-bit float range"), std::string::npos) << msg;
 }
+
+// Found by fuzz_pcd after the fixes above (35,466 executions): PCL's header parser reads on past
+// the DATA line while lines look like header lines, so a FIELDS line inside binary data replaced
+// the fields. Such data is refused, naming its line.
+TEST(IoFuzzCrashes, HeaderLinesInsideTheDataAreRefusedBeforePclReadsThem) {
+  const std::string msg = crash_error("pcd-header-inside-data.pcd");
+  EXPECT_NE(msg.find("pcd-header-inside-data.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("after the DATA line, starts with FIELDS"), std::string::npos) << msg;
+}

@@ -103,6 +103,35 @@ struct PcdHeader {
   int data_line = 0;                // line number of the DATA line
 };
 
+// PCL's header parser does not stop at the DATA line: it goes on reading lines, skipping empty
+// ones and comments, until one does not start with a header keyword, and takes any keyword line it
+// meets there as part of the header (a FIELDS line inside binary data replaced the fields and made
+// PCL read freed memory: found by fuzz_pcd). Data whose first lines PCL would read so is refused.
+void check_after_data(const std::string& path, const std::string& data, const PcdHeader& h) {
+  static const char* const kKeywords[] = {"FIELDS", "COLUMNS", "SIZE",      "TYPE",   "COUNT",
+                                          "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS", "DATA"};
+  std::size_t pos = h.data_pos;
+  for (int line_no = h.data_line + 1; pos < data.size(); ++line_no) {
+    std::size_t nl = data.find('\n', pos);
+    if (nl == std::string::npos) nl = data.size();
+    const std::string_view line = std::string_view(data).substr(pos, nl - pos);
+    pos = nl + 1;
+    if (line.empty()) continue;
+    std::size_t a = 0;
+    while (a < line.size() && std::isspace(static_cast<unsigned char>(line[a]))) ++a;
+    std::size_t b = a;
+    while (b < line.size() && !std::isspace(static_cast<unsigned char>(line[b]))) ++b;
+    const std::string_view first = line.substr(a, b - a);
+    if (!first.empty() && first[0] == '#') continue;
+    if (first.substr(0, 7) == "VERSION") continue;
+    for (const char* k : kKeywords)
+      if (first.substr(0, std::strlen(k)) == k)
+        bad(path, "line " + std::to_string(line_no) + ", after the DATA line, starts with " + k +
+                      " (PCL would read it as part of the header; expected point data)");
+    return;
+  }
+}
+
 // Parses and checks the header in `data`, and that the data section can hold what it announces.
 PcdHeader check_header(const std::string& path, const std::string& data) {
   PcdHeader h;
@@ -169,6 +198,7 @@ PcdHeader check_header(const std::string& path, const std::string& data) {
     }
   }
   h.data_pos = std::min(pos, data.size());
+  check_after_data(path, data, h);
   if (h.encoding != "binary" && h.encoding != "ascii" && h.encoding != "binary_compressed")
     bad(path,
         "bad PCD header: DATA '" + h.encoding + "' (expected ascii, binary or binary_compressed)");
