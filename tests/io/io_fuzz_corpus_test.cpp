@@ -79,7 +79,7 @@ TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
 TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem) {
   const std::string msg = crash_error("pcd-carriage-return-lines.pcd");
   EXPECT_NE(msg.find("pcd-carriage-return-lines.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("is a lone carriage return"), std::string::npos) << msg;
 }
 
 // Found by fuzz_pcd after the fixes above (1,044,650 executions): a FIELDS line holding bytes PCL
@@ -120,4 +120,12 @@ TEST(IoFuzzCrashes, HeaderLinesInsideTheDataAreRefusedBeforePclReadsThem) {
   const std::string msg = crash_error("pcd-header-inside-data.pcd");
   EXPECT_NE(msg.find("pcd-header-inside-data.pcd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("after the DATA line, starts with FIELDS"), std::string::npos) << msg;
+}
+
+// Found by fuzz_pcd after the fixes above (700,078 executions): PCL skips an empty header line but
+// stops at a line of one carriage return, and then dereferences fields it never read.
+TEST(IoFuzzCrashes, ALoneCarriageReturnLineIsRefusedBeforePclReadsIt) {
+  const std::string msg = crash_error("pcd-lone-carriage-return.pcd");
+  EXPECT_NE(msg.find("pcd-lone-carriage-return.pcd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 1: is a lone carriage return"), std::string::npos) << msg;
 }

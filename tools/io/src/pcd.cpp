@@ -148,9 +148,13 @@ PcdHeader check_header(const std::string& path, const std::string& data) {
     std::string line = data.substr(pos, nl - pos);
     pos = nl + 1;
     ++line_no;
+    const std::string where = "bad PCD header line " + std::to_string(line_no) + ": ";
+    // PCL skips an empty line but stops reading the header at a line of one carriage return, and
+    // then dereferences the fields it never read (found by fuzz_pcd).
+    if (line == "\r")
+      bad(path, where + "is a lone carriage return (expected a header line or an empty line)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::vector<std::string> vals = text::split_words(line);
-    const std::string where = "bad PCD header line " + std::to_string(line_no) + ": ";
     // PCL's header parser dereferences a null pointer on a line of blanks (spaces, tabs, stray
     // carriage returns) or one that starts with a blank (found by fuzz_pcd): such a line is
     // refused here, before PCL sees the file.
