@@ -12,3 +12,11 @@ foreach(src ${DYNOBS_BENCHES})
   endforeach()
   target_compile_definitions(${name} PRIVATE DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}")
 endforeach()
+
+# bench_vs_pcl: the perception stages against PCL's filters, segmentation, features and kd-tree,
+# and nanoflann (header only), on the same clouds. Only this benchmark links them.
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters kdtree search sample_consensus segmentation
+                                          features)
+find_package(nanoflann REQUIRED)
+target_include_directories(bench_vs_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(bench_vs_pcl PRIVATE ${PCL_LIBRARIES} nanoflann::nanoflann)
