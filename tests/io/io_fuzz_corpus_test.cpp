@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,34 +66,50 @@ std::string crash_error(const std::string& name) {
 
 }  // namespace
 
-// Found by fuzz_pcd (1,000,000-execution run, 2026-12-15): a header line of one blank made PCL's
-// PCDReader dereference a null pointer. read_pcd now refuses it, naming the line.
-TEST(IoFuzzCrashes, APcdHeaderLineOfBlanksIsRefusedBeforePclReadsIt) {
-  const std::string msg = crash_error("pcd-blank-header-line.pcd");
-  EXPECT_NE(msg.find("pcd-blank-header-line.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("starts with a blank"), std::string::npos) << msg;
+// The inputs with which fuzz_pcd crashed PCL's PCDReader or broke read_pcd's promise of finite
+// points, in the order found (2026-12-15), each with what read_pcd now says, before PCL reads it.
+namespace {
+
+struct Crash {
+  const char* file;      // in tests/fuzz/crashes/
+  const char* expected;  // part of the error
+};
+const Crash kPcdCrashes[] = {
+    // a header line of one blank: PCL dereferenced a null pointer (655,929 executions)
+    {"pcd-blank-header-line.pcd", "line 3: starts with a blank"},
+    // header lines of stray carriage returns, the same crash (37,430)
+    {"pcd-carriage-return-lines.pcd", "is a lone carriage return"},
+    // a FIELDS line with bytes PCL splits at in one place and not another: freed memory (1,044,650)
+    {"pcd-control-byte-field-name.pcd", "line 2: holds byte 0x"},
+    // an F8 coordinate beyond the float range became an infinite point (706,909)
+    {"pcd-double-beyond-float.pcd", "32-bit float range"},
+    // PCL's parser reads on past DATA: a FIELDS line inside binary data replaced the fields
+    // (35,466)
+    {"pcd-header-inside-data.pcd", "after the DATA line, starts with FIELDS"},
+    // PCL stops its header at a line of one carriage return, then uses fields it never read
+    // (700,078)
+    {"pcd-lone-carriage-return.pcd", "line 1: is a lone carriage return"},
+};
+
+}  // namespace
+
+TEST(IoFuzzCrashes, EveryPcdCrashInputIsRefusedNamingTheFileAndTheCause) {
+  std::set<std::string> listed;
+  for (const Crash& c : kPcdCrashes) {
+    listed.insert(c.file);
+    const std::string msg = crash_error(c.file);
+    EXPECT_NE(msg.find(c.file), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << c.file << ": " << msg;
+  }
+  // A crash input checked in without an entry above is a regression nobody tests.
+  for (const auto& e :
+       std::filesystem::directory_iterator(DYNOBS_SOURCE_DIR "/tests/fuzz/crashes")) {
+    if (e.path().extension() != ".pcd") continue;
+    EXPECT_TRUE(listed.count(e.path().filename().string())) << e.path() << " is not listed";
+  }
 }
 
-// Found by fuzz_pcd after the fix above (37,430 executions): header lines of stray carriage
-// returns crashed PCL the same way.
-TEST(IoFuzzCrashes, PcdHeaderLinesOfCarriageReturnsAreRefusedBeforePclReadsThem) {
-  const std::string msg = crash_error("pcd-carriage-return-lines.pcd");
-  EXPECT_NE(msg.find("pcd-carriage-return-lines.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("is a lone carriage return"), std::string::npos) << msg;
-}
-
-// Found by fuzz_pcd after the fixes above (1,044,650 executions): a FIELDS line holding bytes PCL
-// splits at in one place and not in another (a vertical tab among 0xff bytes) made PCL's reader
-// use freed memory.
-TEST(IoFuzzCrashes, PcdHeaderLinesWithControlBytesAreRefusedBeforePclReadsThem) {
-  const std::string msg = crash_error("pcd-control-byte-field-name.pcd");
-  EXPECT_NE(msg.find("pcd-control-byte-field-name.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("holds byte 0x"), std::string::npos) << msg;
-}
-
-// A comment may hold UTF-8 text (a place name), so the rule above does not refuse real files.
+// A comment may hold UTF-8 text (a place name): the control-byte rule does not refuse real files.
 TEST(IoFuzzCrashes, PcdCommentsMayHoldUtf8) {
   dynobs::test::TempDir d;
   const std::string file = d.file("utf8.pcd");
@@ -103,29 +120,4 @@ TEST(IoFuzzCrashes, PcdCommentsMayHoldUtf8) {
   const auto cloud = dynobs::io::read_pcd(file);
   ASSERT_EQ(cloud.points.size(), 1u);
   EXPECT_FLOAT_EQ(cloud.points[0].y(), 2.0f);
-}
-
-// Found by fuzz_pcd after the fixes above (706,909 executions): an F8 coordinate beyond the float
-// range became an infinite point. It is refused, naming the point and field, never narrowed.
-TEST(IoFuzzCrashes, APcdCoordinateBeyondTheFloatRangeIsRefused) {
-  const std::string msg = crash_error("pcd-double-beyond-float.pcd");
-  EXPECT_NE(msg.find("pcd-double-beyond-float.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("32-bit float range"), std::string::npos) << msg;
-}
-
-// Found by fuzz_pcd after the fixes above (35,466 executions): PCL's header parser reads on past
-// the DATA line while lines look like header lines, so a FIELDS line inside binary data replaced
-// the fields. Such data is refused, naming its line.
-TEST(IoFuzzCrashes, HeaderLinesInsideTheDataAreRefusedBeforePclReadsThem) {
-  const std::string msg = crash_error("pcd-header-inside-data.pcd");
-  EXPECT_NE(msg.find("pcd-header-inside-data.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("after the DATA line, starts with FIELDS"), std::string::npos) << msg;
-}
-
-// Found by fuzz_pcd after the fixes above (700,078 executions): PCL skips an empty header line but
-// stops at a line of one carriage return, and then dereferences fields it never read.
-TEST(IoFuzzCrashes, ALoneCarriageReturnLineIsRefusedBeforePclReadsIt) {
-  const std::string msg = crash_error("pcd-lone-carriage-return.pcd");
-  EXPECT_NE(msg.find("pcd-lone-carriage-return.pcd"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("line 1: is a lone carriage return"), std::string::npos) << msg;
 }
