@@ -89,6 +89,9 @@ const Crash kPcdCrashes[] = {
     // PCL stops its header at a line of one carriage return, then uses fields it never read
     // (700,078)
     {"pcd-lone-carriage-return.pcd", "line 1: is a lone carriage return"},
+    // a second, empty FIELDS line: PCL replaced the fields by none and read past its buffer
+    // (2,166,336 executions after the fix above)
+    {"pcd-second-empty-fields.pcd", "repeats FIELDS (first on line 14"},
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -135,6 +136,7 @@ void check_after_data(const std::string& path, const std::string& data, const Pc
 // Parses and checks the header in `data`, and that the data section can hold what it announces.
 PcdHeader check_header(const std::string& path, const std::string& data) {
   PcdHeader h;
+  std::map<std::string, int> first_line;  // header keyword -> line it was given on
   std::vector<std::string> sizes, types, counts;
   long width = -1, height = -1, points = -1;
   std::size_t pos = 0;
@@ -177,6 +179,13 @@ PcdHeader check_header(const std::string& path, const std::string& data) {
     if (vals.empty() || vals[0][0] == '#') continue;
     const std::string key = vals[0];
     vals.erase(vals.begin());
+    // PCL replaces what an earlier line of the same keyword said (a second, empty FIELDS line left
+    // it no fields and it read past its buffer: found by fuzz_pcd); a repeated keyword is refused.
+    const std::string canonical = key == "COLUMNS" ? "FIELDS" : key;
+    if (const auto [it, fresh] = first_line.emplace(canonical, line_no); !fresh)
+      bad(path, where + "repeats " + key + " (first on line " + std::to_string(it->second) +
+                    "; expected each header keyword once)");
+    if (vals.empty() && key != "VERSION") bad(path, where + key + " has no values");
     if (key == "VERSION") {
       continue;
     } else if (key == "FIELDS" || key == "COLUMNS") {
