@@ -383,3 +383,18 @@ TEST(IoPcd, AFieldNamedTwiceIsAnError) {
             }).find("h.pcd: bad PCD header: field 'x' is named twice in FIELDS"),
             std::string::npos);
 }
+
+// A frame without a single return (a blinded sensor, a lost second, the sky) is a frame: it is
+// written and read back empty in every encoding, through the same header checks as any other.
+TEST(IoPcd, AFrameWithoutPointsRoundTripsInEveryEncoding) {
+  TempDir d;
+  for (PcdEncoding e : {PcdEncoding::Binary, PcdEncoding::Ascii, PcdEncoding::BinaryCompressed}) {
+    const std::string f = d.file("empty" + std::to_string(static_cast<int>(e)) + ".pcd");
+    Scan s;
+    s.label.clear();
+    dynobs::io::write_pcd(f, s, e);
+    const Scan back = dynobs::io::read_pcd(f);
+    EXPECT_TRUE(back.points.empty()) << f;
+    EXPECT_TRUE(back.time.empty()) << f;
+  }
+}
