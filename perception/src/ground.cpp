@@ -70,12 +70,16 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
   int best_count = 0;
   Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
   double best_d = 0.0;
+  // The candidates once, contiguous and in double (the same values as casting each time).
+  std::vector<Eigen::Vector3d> cand(static_cast<std::size_t>(m));
+  for (int k = 0; k < m; ++k)
+    cand[static_cast<std::size_t>(k)] = points[candidates[k]].cast<double>();
   for (int it = 0; it < config.max_iterations; ++it) {
     const int a = pick(rng), b = pick(rng), c = pick(rng);
     if (a == b || b == c || a == c) continue;
-    const Eigen::Vector3d pa = points[candidates[a]].cast<double>();
-    const Eigen::Vector3d pb = points[candidates[b]].cast<double>();
-    const Eigen::Vector3d pc = points[candidates[c]].cast<double>();
+    const Eigen::Vector3d& pa = cand[static_cast<std::size_t>(a)];
+    const Eigen::Vector3d& pb = cand[static_cast<std::size_t>(b)];
+    const Eigen::Vector3d& pc = cand[static_cast<std::size_t>(c)];
     Eigen::Vector3d n = (pb - pa).cross(pc - pa);
     const double len = n.norm();
     if (!(len > 1e-9)) continue;  // collinear sample
@@ -83,9 +87,18 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
     if (n.z() < 0) n = -n;
     if (n.z() < min_nz) continue;  // too far from vertical
     const double d = -n.dot(pa);
-    int count = 0;
-    for (int i : candidates) {
-      if (std::abs(n.dot(points[i].cast<double>()) + d) < thr) ++count;
+    // Counting stops once the hypothesis has missed m - best_count points: it can then no longer
+    // beat the best one (which needs best_count + 1 inliers), so the winner and every result are
+    // the same as counting to the end. With the ground filling most of the band, a poor
+    // hypothesis is dropped after a few percent of the points.
+    int count = 0, misses = 0;
+    const int max_misses = m - best_count;
+    for (const Eigen::Vector3d& q : cand) {
+      if (std::abs(n.dot(q) + d) < thr) {
+        ++count;
+      } else if (++misses >= max_misses) {
+        break;
+      }
     }
     if (count > best_count) {
       best_count = count;
