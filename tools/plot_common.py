@@ -1,9 +1,11 @@
-"""What the plot scripts share: a headless matplotlib, the methods' legend names, number checks.
+"""What the plot scripts share: a headless matplotlib, the methods' legend names, number checks,
+and writing a picture whole.
 
-Imported by plot_mota.py and plot_faults.py, which lie in the same folder (in the source tree, in
+Imported by every plot_*.py script, which lie in the same folder (in the source tree, in
 build/share/dynobs as links, and installed under PREFIX/share/dynobs).
 """
 import math
+import os
 
 import matplotlib
 
@@ -21,3 +23,10 @@ LABELS = {
 def finite(x):
     """True for an int or float that is neither NaN nor infinite (JSON null is None)."""
     return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def save_png(fig, out, dpi):
+    """Writes `fig` to OUT.tmp.png and renames it to `out`: never a half-written picture."""
+    tmp = out + ".tmp.png"
+    fig.savefig(tmp, dpi=dpi)
+    os.replace(tmp, out)

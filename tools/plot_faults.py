@@ -7,10 +7,9 @@ the mean over the seeds with the sample std as an error bar.
 """
 import json
 import math
-import os
 import sys
 
-from plot_common import LABELS, finite, plt
+from plot_common import LABELS, finite, plt, save_png
 
 TITLES = {
     "drop": "dropped frames",
@@ -69,10 +68,7 @@ def main():
     fig.suptitle(f"dynobs faults: MOTA vs fault rate, {scen}, mean and sample std over seeds "
                  f"{seeds[0]}..{seeds[-1]}" if seeds else "dynobs faults", fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.92))
-    out = sys.argv[2]
-    tmp = out + ".tmp.png"  # written whole, then renamed: never a half-written picture
-    fig.savefig(tmp, dpi=100)
-    os.replace(tmp, out)
+    save_png(fig, sys.argv[2], dpi=100)
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ import math
 import os
 import sys
 
-from plot_common import LABELS, finite, plt
+from plot_common import LABELS, finite, plt, save_png
 
 
 def main():
@@ -72,10 +72,7 @@ def main():
     fig.suptitle(f"dynobs table2: mean and sample std over seeds {seeds[0]}..{seeds[-1]}"
                  if seeds else "dynobs table2")
     fig.tight_layout(rect=(0, 0, 1, 0.86))
-    out = sys.argv[2]
-    tmp = out + ".tmp.png"  # written whole, then renamed: never a half-written picture
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    save_png(fig, sys.argv[2], dpi=110)
 
 
 if __name__ == "__main__":

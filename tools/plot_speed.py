@@ -11,10 +11,7 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import plt, save_png
 
 LABELS = {
     "paper": "paper's method (OBB rigid-body KF + centre correction)",
@@ -67,9 +64,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    save_png(fig, out, dpi=110)
     print(f"plot: {out}")
 
 

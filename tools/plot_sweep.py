@@ -8,13 +8,9 @@ one line per combination of the other swept keys (e.g. per method).
 """
 import csv
 import math
-import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import plt, save_png
 
 
 def number(text):
@@ -64,9 +60,7 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    save_png(fig, out, dpi=110)
 
 
 if __name__ == "__main__":
