@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/io/scenario.hpp"
 
@@ -35,11 +36,7 @@ double status_mb(const char* field) {
   return 0.0;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
+using dynobs::bench::quantile;
 
 void BM_Soak(benchmark::State& state) {
   auto s = dynobs::io::load_scenario(std::string(DYNOBS_SOURCE_DIR) +

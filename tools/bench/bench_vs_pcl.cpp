@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/sensor_poses.hpp"
 #include "dynobs/io/recording.hpp"
@@ -58,9 +59,7 @@ struct Frame {
 const Frame& frame() {
   static const Frame f = [] {
     Frame out;
-    char tmpl[] = "/tmp/dynobs-vs-pcl-XXXXXX";
-    if (!mkdtemp(tmpl)) throw std::runtime_error("bench_vs_pcl: mkdtemp failed");
-    const fs::path tmp = tmpl;
+    const dynobs::bench::ScratchDir tmp("dynobs-vs-pcl");
     auto s = dynobs::io::load_scenario(std::string(DYNOBS_SOURCE_DIR) +
                                        "/scenarios/table2_pedestrians.yaml");
     dynobs::io::set_scenario_value(s, "sensor.preset", "avia");
@@ -68,7 +67,7 @@ const Frame& frame() {
     dynobs::app::RunOptions o;
     o.method = "dynobs";
     o.progress = false;
-    o.out_dir = (tmp / "rec").string();
+    o.out_dir = (tmp.path() / "rec").string();
     dynobs::app::run_scenario(s, o);
     const dynobs::io::RecordingReader rec(o.out_dir);
     const dynobs::Trajectory poses = dynobs::app::sensor_trajectory(
@@ -92,8 +91,6 @@ const Frame& frame() {
       }
       for (const auto& c : r.clusters) out.clusters.push_back(c.indices);
     }
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
     if (out.filtered.empty() || out.reference.empty())
       throw std::runtime_error("bench_vs_pcl: the recording gave no frame 20");
     return out;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "dynobs/app/run.hpp"
 #include "dynobs/app/sensor_poses.hpp"
 #include "dynobs/io/recording.hpp"
@@ -42,11 +43,7 @@ double thread_cpu_ms() {
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
+using dynobs::bench::quantile;
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -59,20 +56,6 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-/// A temporary directory removed when the benchmark ends.
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    char tmpl[] = "/tmp/dynobs-worst-XXXXXX";
-    if (!mkdtemp(tmpl)) throw std::runtime_error("bench_worst_frames: mkdtemp failed");
-    path = tmpl;
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 void BM_WorstFrames(benchmark::State& state, const std::string& scenario_file,
                     const std::string& method) {
   auto s = dynobs::io::load_scenario(scenario_file);
@@ -80,11 +63,11 @@ void BM_WorstFrames(benchmark::State& state, const std::string& scenario_file,
   if (s.sim.duration > g_seconds)
     dynobs::io::set_scenario_value(s, "duration", std::to_string(g_seconds));
   for (auto _ : state) {
-    Scratch tmp;
+    const dynobs::bench::ScratchDir tmp("dynobs-worst");
     dynobs::app::RunOptions o;
     o.method = method;
     o.progress = false;
-    o.out_dir = (tmp.path / "rec").string();
+    o.out_dir = (tmp.path() / "rec").string();
     dynobs::app::run_scenario(s, o);  // the recording the replays read
     const dynobs::io::RecordingReader rec(o.out_dir);
     const dynobs::Trajectory poses = dynobs::app::sensor_trajectory(
