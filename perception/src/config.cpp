@@ -50,6 +50,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "ground.height_band", c.ground.height_band, 1e-3, 100.0);
   real(t, "ground.inlier_threshold", c.ground.inlier_threshold, 1e-4, 10.0);
   integer(t, "ground.max_iterations", c.ground.max_iterations, 1, 100000);
+  real(t, "ground.confidence", c.ground.confidence, 0.0, 0.999999);
   real(t, "ground.max_tilt_deg", c.ground.max_tilt_deg, 0.0, 90.0);
   integer(t, "ground.min_inliers", c.ground.min_inliers, 3, 1e9);
   integer(t, "ground.normal_samples", c.ground.normal_samples, 0, 10000);

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace dynobs {
@@ -39,13 +40,20 @@ bool local_normals_vertical(const std::vector<Eigen::Vector3f>& points,
   if (config.normal_samples <= 0 || inliers.empty()) return true;
   std::uniform_int_distribution<std::size_t> pick(0, inliers.size() - 1);
   const float r2 = static_cast<float>(config.normal_radius * config.normal_radius);
+  // The candidates once, contiguous (the scan below is most of the check's time).
+  std::vector<Eigen::Vector3f> cand(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k) cand[k] = points[candidates[k]];
   int evaluated = 0, vertical = 0;
   std::vector<int> nb;
   for (int s = 0; s < config.normal_samples; ++s) {
+    // Stop once the remaining samples cannot change the vote (nothing draws from rng after it).
+    const int remaining = config.normal_samples - s;
+    if (2 * vertical >= evaluated + remaining) return true;
+    if (evaluated >= 3 && 2 * vertical + remaining < evaluated) return false;
     const Eigen::Vector3f p = points[inliers[pick(rng)]];
     nb.clear();
-    for (int i : candidates) {
-      if ((points[i] - p).squaredNorm() <= r2) nb.push_back(i);
+    for (std::size_t k = 0; k < cand.size(); ++k) {
+      if ((cand[k] - p).squaredNorm() <= r2) nb.push_back(candidates[k]);
     }
     Eigen::Vector3d n;
     double d = 0.0;
@@ -57,6 +65,19 @@ bool local_normals_vertical(const std::vector<Eigen::Vector3f>& points,
 }
 
 }  // namespace
+
+int needed_iterations(int inliers, int candidates, double confidence) {
+  if (!(confidence > 0.0) || candidates <= 0) return std::numeric_limits<int>::max();
+  const double w = static_cast<double>(inliers) / static_cast<double>(candidates);
+  const double all_inliers = w * w * w;  // chance that one sample of 3 holds inliers only
+  if (!(all_inliers < 1.0)) return 1;
+  if (!(all_inliers > 0.0)) return std::numeric_limits<int>::max();
+  // log1p: for tiny w^3, log(1 - w^3) rounds to 0 and the quotient to -inf.
+  const double k = std::log1p(-std::min(confidence, 1.0 - 1e-12)) / std::log1p(-all_inliers);
+  return !(k < static_cast<double>(std::numeric_limits<int>::max()))
+             ? std::numeric_limits<int>::max()
+             : std::max(1, static_cast<int>(std::ceil(k)));
+}
 
 GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
                              const std::vector<int>& candidates, const GroundConfig& config) {
@@ -74,7 +95,9 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
   std::vector<Eigen::Vector3d> cand(static_cast<std::size_t>(m));
   for (int k = 0; k < m; ++k)
     cand[static_cast<std::size_t>(k)] = points[candidates[k]].cast<double>();
-  for (int it = 0; it < config.max_iterations; ++it) {
+  // Adaptive stopping lowers the limit each time a better plane is found.
+  int limit = config.max_iterations;
+  for (int it = 0; it < limit; ++it) {
     const int a = pick(rng), b = pick(rng), c = pick(rng);
     if (a == b || b == c || a == c) continue;
     const Eigen::Vector3d& pa = cand[static_cast<std::size_t>(a)];
@@ -104,6 +127,9 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
       best_count = count;
       best_n = n;
       best_d = d;
+      if (config.confidence > 0.0)
+        limit =
+            std::min(config.max_iterations, needed_iterations(best_count, m, config.confidence));
     }
   }
   if (best_count < config.min_inliers) return best;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -116,6 +117,42 @@ TEST(PerceptionGround, FindsGroundFromAltitudeAndRejectsSteepPlanes) {
   const GroundPlane r = fresh.segment(ramp, is_ground);
   EXPECT_FALSE(r.found);
   for (auto f : is_ground) EXPECT_EQ(f, 0);
+}
+
+TEST(PerceptionGround, NeededIterationsIsTheStandardRansacBound) {
+  // ceil(log(1 - p) / log(1 - w^3)), worked by hand: w = 0.5, p = 0.99 -> log(0.01) / log(0.875)
+  // = 34.49 -> 35; w = 0.9, p = 0.99 -> log(0.01) / log(0.271) = 3.53 -> 4.
+  EXPECT_EQ(needed_iterations(50, 100, 0.99), 35);
+  EXPECT_EQ(needed_iterations(90, 100, 0.99), 4);
+  EXPECT_EQ(needed_iterations(100, 100, 0.99), 1);  // all inliers: one sample suffices
+  EXPECT_EQ(needed_iterations(0, 100, 0.99), std::numeric_limits<int>::max());
+  EXPECT_EQ(needed_iterations(50, 100, 0.0), std::numeric_limits<int>::max());  // off
+  EXPECT_EQ(needed_iterations(50, 0, 0.99), std::numeric_limits<int>::max());
+  // Tiny inlier fractions do not overflow into a negative count.
+  EXPECT_EQ(needed_iterations(1, 1000000, 0.99), std::numeric_limits<int>::max());
+  EXPECT_GT(needed_iterations(50, 100, 0.999), needed_iterations(50, 100, 0.99));
+}
+
+TEST(PerceptionGround, AdaptiveStoppingFindsTheSamePlane) {
+  // With a plane holding 70 % of the band, 0.99 confidence needs about a dozen hypotheses instead
+  // of the 60 run without it; the plane found must be the true one either way.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.05, 0.1, 1.0).normalized();
+  auto pts = tilted_plane_with_outliers(n, 1.2, 2100, 900);
+  std::vector<int> all(pts.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  GroundConfig fixed;
+  GroundConfig adaptive;
+  adaptive.confidence = 0.99;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    fixed.seed = adaptive.seed = seed;
+    const GroundPlane a = fit_ground_plane(pts, all, fixed);
+    const GroundPlane b = fit_ground_plane(pts, all, adaptive);
+    ASSERT_TRUE(a.found);
+    ASSERT_TRUE(b.found) << "seed " << seed;
+    EXPECT_GT(b.normal.dot(n), std::cos(1.0 * M_PI / 180.0)) << "seed " << seed;
+    EXPECT_NEAR(b.d, 1.2, 0.02) << "seed " << seed;
+    EXPECT_NEAR(b.inliers, a.inliers, 20) << "seed " << seed;
+  }
 }
 
 TEST(PerceptionGround, NoGroundInViewRemovesNothing) {

@@ -174,13 +174,15 @@ void BM_Voxel(benchmark::State& state) {
   state.counters["uniformsampling_out"] = static_cast<double>(uniform_n);
 }
 
-// Ground plane: dynobs runs max_iterations RANSAC hypotheses within max_tilt_deg of vertical, a
-// least-squares refit and a local-normal check; SACSegmentation (perpendicular plane, the same
-// threshold, tilt and iteration limit) stops early once 99 % sure, and refits its coefficients.
+// Ground plane: dynobs runs RANSAC hypotheses within max_tilt_deg of vertical, a least-squares
+// refit and a local-normal check; SACSegmentation (perpendicular plane, the same threshold, tilt
+// and iteration limit) stops early once 99 % sure, and refits its coefficients. The argument is
+// dynobs' ground.confidence in percent: 0 runs all max_iterations hypotheses, 99 stops as PCL does.
 void BM_Ground(benchmark::State& state) {
   const Frame& f = frame();
   const auto cloud = to_pcl(f.filtered, &f.ground_candidates);
-  const dynobs::GroundConfig& g = f.config.ground;
+  dynobs::GroundConfig g = f.config.ground;
+  g.confidence = static_cast<double>(state.range(0)) / 100.0;
   int ours_inliers = 0, pcl_inliers = 0;
   compare(
       state, {"pcl_sacsegmentation"},
@@ -335,7 +337,7 @@ void BM_Obb(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Voxel)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Ground)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ground)->ArgName("confidence_pct")->Arg(0)->Arg(99)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cluster)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Nearest)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Obb)->Unit(benchmark::kMillisecond);

@@ -43,8 +43,16 @@ struct GroundConfig {
   double height_band = 0.3;  ///< points below this height above the ground estimate (paper: 0.3 m)
   double inlier_threshold = 0.08;  ///< point-plane distance (m) of an inlier
   int max_iterations = 60;         ///< RANSAC iteration limit
-  double max_tilt_deg = 15.0;      ///< reject hypotheses whose normal is further from vertical
-  int min_inliers = 30;            ///< fewer inliers: no ground in view, nothing removed
+  /// Adaptive stopping within max_iterations (the paper only says "a limited number of
+  /// iterations"): stop once the best plane so far would have been drawn from an all-inlier sample
+  /// with this probability (needed_iterations), as PCL's SACSegmentation does at 0.99. With the
+  /// ground filling most of the band that is 2-5 hypotheses instead of 60: the ground stage 0.31 ->
+  /// 0.13 ms (bench_vs_pcl), and paper-method MOTA on seeds 1-5 of the 10 scenarios moved by at
+  /// most 0.25 points either way (crossing +0.07, cuboids3 -0.22, terrain +0.23, the rest equal).
+  /// 0 always runs max_iterations.
+  double confidence = 0.99;
+  double max_tilt_deg = 15.0;  ///< reject hypotheses whose normal is further from vertical
+  int min_inliers = 30;        ///< fewer inliers: no ground in view, nothing removed
   /// Local-normal check of the winning plane: of `normal_samples` inliers, at least half must have
   /// a local surface (candidates within normal_radius) within max_tilt_deg of vertical. This
   /// rejects "planes" through the bottom strips of walls when no ground is in view.

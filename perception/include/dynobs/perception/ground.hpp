@@ -19,6 +19,11 @@ struct GroundPlane {
   double height(const Eigen::Vector3f& p) const { return normal.dot(p.cast<double>()) + d; }
 };
 
+/// RANSAC iterations after which a plane holding `inliers` of `candidates` has been drawn with
+/// probability `confidence` from an all-inlier sample of 3: ceil(log(1 - p) / log(1 - w^3)),
+/// w = inliers / candidates (at least 1; INT_MAX when confidence <= 0 or w = 0).
+int needed_iterations(int inliers, int candidates, double confidence);
+
 /// One RANSAC run on `points` restricted to `candidates`: best plane (most candidate inliers) among
 /// hypotheses whose normal is within max_tilt_deg of vertical, refined by least squares on its
 /// inliers; `found` is false if it has fewer than min_inliers inliers.
