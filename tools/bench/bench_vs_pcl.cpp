@@ -177,7 +177,9 @@ void BM_Voxel(benchmark::State& state) {
 // Ground plane: dynobs runs RANSAC hypotheses within max_tilt_deg of vertical, a least-squares
 // refit and a local-normal check; SACSegmentation (perpendicular plane, the same threshold, tilt
 // and iteration limit) stops early once 99 % sure, and refits its coefficients. The argument is
-// dynobs' ground.confidence in percent: 0 runs all max_iterations hypotheses, 99 stops as PCL does.
+// the stopping confidence of both, in percent: 99 is PCL's default and dynobs'
+// ground.confidence = 0.99; 0 runs all max_iterations hypotheses in both (dynobs' default,
+// PCL's probability 1), so the two do the same work.
 void BM_Ground(benchmark::State& state) {
   const Frame& f = frame();
   const auto cloud = to_pcl(f.filtered, &f.ground_candidates);
@@ -196,6 +198,7 @@ void BM_Ground(benchmark::State& state) {
         seg.setMethodType(pcl::SAC_RANSAC);
         seg.setDistanceThreshold(g.inlier_threshold);
         seg.setMaxIterations(g.max_iterations);
+        seg.setProbability(g.confidence > 0.0 ? g.confidence : 1.0);
         seg.setInputCloud(cloud);
         pcl::PointIndices inliers;
         pcl::ModelCoefficients coefficients;

@@ -46,11 +46,13 @@ struct GroundConfig {
   /// Adaptive stopping within max_iterations (the paper only says "a limited number of
   /// iterations"): stop once the best plane so far would have been drawn from an all-inlier sample
   /// with this probability (needed_iterations), as PCL's SACSegmentation does at 0.99. With the
-  /// ground filling most of the band that is 2-5 hypotheses instead of 60: the ground stage 0.31 ->
-  /// 0.13 ms (bench_vs_pcl), and paper-method MOTA on seeds 1-5 of the 10 scenarios moved by at
-  /// most 0.25 points either way (crossing +0.07, cuboids3 -0.22, terrain +0.23, the rest equal).
-  /// 0 always runs max_iterations.
-  double confidence = 0.99;
+  /// ground filling most of the band that is 2-5 hypotheses instead of 60 (ground stage 0.31 ->
+  /// 0.13 ms in bench_vs_pcl). Off (0: always max_iterations) by default: at 0.99 the paper
+  /// method's MOTA on seeds 1-5 of the 10 scenarios moved by at most 0.25 points, but on the
+  /// terrain scene's seeds 6-10 it fell 74.1 -> 70.9 % (false positives 140 -> 165; 0.999 gave
+  /// 70.5 %): on stepped ground the first plausible plane wins instead of the one with the most
+  /// inliers. The dynobs method uses the local ground model and does not run this fit.
+  double confidence = 0.0;
   double max_tilt_deg = 15.0;  ///< reject hypotheses whose normal is further from vertical
   int min_inliers = 30;        ///< fewer inliers: no ground in view, nothing removed
   /// Local-normal check of the winning plane: of `normal_samples` inliers, at least half must have
