@@ -360,6 +360,7 @@ std::vector<Track> Tracker::tracks(double t) const {
     tr.box = box_of(k);
     tr.box.center += k.v * config_.report_lead;
     tr.velocity = k.v;
+    if (decide_ && decision_.horizontal_velocity) tr.velocity.z() = 0.0;  // ground-bound output
     tr.angular_velocity = k.w;
     tr.age = t - k.t_birth;
     tr.lost = k.lost;

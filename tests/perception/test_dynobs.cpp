@@ -238,6 +238,41 @@ TEST(Dynobs, HungarianBeatsGreedyOnACrossing) {
   EXPECT_GT(identity_switches(false), 0);
 }
 
+/// A walker at 1.5 m/s along x whose box centre rises 0.5 m/s as more of it comes into view
+/// (legs, then torso): the reported velocity after 1 s, with decision.horizontal_velocity on/off.
+Eigen::Vector3d reported_velocity(bool horizontal) {
+  DecisionConfig dc;
+  dc.horizontal_velocity = horizontal;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  Eigen::Vector3d v = Eigen::Vector3d::Constant(std::nan(""));
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.1 * k;
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(1.5 * t, 3.0, 0.4 + 0.5 * t);
+    m[0].box.size = Eigen::Vector3d(0.5, 0.4, 0.8 + 1.0 * t);
+    m[0].centroid = m[0].box.center;
+    m[0].evidence = Evidence::Moving;
+    m[0].score = 2.0;
+    m[0].points = 80;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0, -5, 1.5));
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) v = tr.velocity;
+  }
+  return v;
+}
+
+TEST(Dynobs, GroundBoundTracksReportHorizontalVelocity) {
+  const Eigen::Vector3d on = reported_velocity(true), off = reported_velocity(false);
+  ASSERT_TRUE(on.allFinite());
+  ASSERT_TRUE(off.allFinite());
+  EXPECT_EQ(on.z(), 0.0);
+  EXPECT_GT(off.z(), 0.1);  // the filter's own v_z follows the rising centre (clamped at 0.3)
+  EXPECT_NEAR(on.x(), 1.5, 0.3);
+  EXPECT_EQ(on.x(), off.x());  // only the output changes
+  EXPECT_EQ(on.y(), off.y());
+}
+
 /// Fraction of the true ground points labelled ground, and the obstacle points more than 0.15 m
 /// above the true ground that were labelled ground (the bottom strip within the inlier threshold
 /// of any ground model is not counted).

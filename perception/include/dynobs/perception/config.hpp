@@ -258,6 +258,15 @@ struct DecisionConfig {
   /// s: a track matched only to clusters without motion evidence for this long is deleted (longer
   /// than t_d, so an obstacle that stops and walks on keeps its identity).
   double static_lifetime = 3.0;
+  /// Ground-bound output: tracks are reported with v_z = 0. The obstacles stand on the ground (the
+  /// boxes are upright and ground-bound, obb.upright), so a vertical velocity is the box centre's
+  /// height following the visible part (legs, then torso) and was near tracker.max_vertical_speed
+  /// in many frames. Only the reported velocity changes; the filter keeps its clamped v_z, so
+  /// detection and association are untouched (Table 2 identical: the filter's clamp at 0.1 or 0
+  /// instead cost table2_cuboid 4 MOTA points, seeds 1-5). table3_wall_walker velocity error,
+  /// seeds 1-5: 0.185 -> 0.160 m/s; Table 2 velocity error lower on every scenario (pedestrians
+  /// 0.489 -> 0.469, crowd 0.216 -> 0.191).
+  bool horizontal_velocity = true;
   /// Point labels follow the object decisions: every point of a cluster whose track is reported
   /// dynamic is dynamic, every other cluster point static (false: each cluster's own frame score).
   bool labels_from_objects = true;
