@@ -18,9 +18,11 @@ struct VideoConfig {
   bool quiet = true;                ///< set libav's (process-wide) log level to errors only
   /// Encode on a thread of the writer's own while the caller renders the next frame: write()
   /// copies the frame and returns, at most `queue` frames wait. The file is the same either way.
-  /// Off by default: libx264 already encodes on frame threads of its own, and on 2 cores the
-  /// extra thread measured slower (bench_render BM_RenderAndEncode: 12 vs 19 frames/s, under load).
-  bool background = false;
+  /// On by default: on an idle 2-core machine it measured faster (bench_render
+  /// BM_RenderAndEncode: 27.3 vs 23.3 frames/s; `dynobs render` of 5 s at avia 6.1 vs 6.6 s wall).
+  /// Under load from other work it was slower (12 vs 19 frames/s): libx264 runs frame threads of
+  /// its own, and a third thread then competes with llvmpipe's.
+  bool background = true;
   int queue = 2;
 };
 
