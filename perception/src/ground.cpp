@@ -97,7 +97,8 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
     cand[static_cast<std::size_t>(k)] = points[candidates[k]].cast<double>();
   // Adaptive stopping lowers the limit each time a better plane is found.
   int limit = config.max_iterations;
-  for (int it = 0; it < limit; ++it) {
+  int it = 0;
+  for (; it < limit; ++it) {
     const int a = pick(rng), b = pick(rng), c = pick(rng);
     if (a == b || b == c || a == c) continue;
     const Eigen::Vector3d& pa = cand[static_cast<std::size_t>(a)];
@@ -132,6 +133,7 @@ GroundPlane fit_ground_plane(const std::vector<Eigen::Vector3f>& points,
             std::min(config.max_iterations, needed_iterations(best_count, m, config.confidence));
     }
   }
+  best.hypotheses = it;
   if (best_count < config.min_inliers) return best;
   // Least-squares refinement on the hypothesis' inliers, kept only if it is still near vertical.
   std::vector<int> inl;

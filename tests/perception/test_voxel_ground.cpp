@@ -152,6 +152,8 @@ TEST(PerceptionGround, AdaptiveStoppingFindsTheSamePlane) {
     EXPECT_GT(b.normal.dot(n), std::cos(1.0 * M_PI / 180.0)) << "seed " << seed;
     EXPECT_NEAR(b.d, 1.2, 0.02) << "seed " << seed;
     EXPECT_NEAR(b.inliers, a.inliers, 20) << "seed " << seed;
+    EXPECT_EQ(a.hypotheses, 60);
+    EXPECT_LE(b.hypotheses, 25) << "seed " << seed;  // 11 for w = 0.7 exactly
   }
 }
 

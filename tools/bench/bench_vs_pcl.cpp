@@ -185,10 +185,15 @@ void BM_Ground(benchmark::State& state) {
   const auto cloud = to_pcl(f.filtered, &f.ground_candidates);
   dynobs::GroundConfig g = f.config.ground;
   g.confidence = static_cast<double>(state.range(0)) / 100.0;
-  int ours_inliers = 0, pcl_inliers = 0;
+  int ours_inliers = 0, ours_hypotheses = 0, pcl_inliers = 0;
   compare(
       state, {"pcl_sacsegmentation"},
-      [&] { ours_inliers = dynobs::fit_ground_plane(f.filtered, f.ground_candidates, g).inliers; },
+      [&] {
+        const dynobs::GroundPlane plane =
+            dynobs::fit_ground_plane(f.filtered, f.ground_candidates, g);
+        ours_inliers = plane.inliers;
+        ours_hypotheses = plane.hypotheses;
+      },
       [&] {
         pcl::SACSegmentation<pcl::PointXYZ> seg;
         seg.setOptimizeCoefficients(true);
@@ -207,6 +212,7 @@ void BM_Ground(benchmark::State& state) {
       });
   state.counters["candidates"] = static_cast<double>(f.ground_candidates.size());
   state.counters["dynobs_inliers"] = ours_inliers;
+  state.counters["dynobs_hypotheses"] = ours_hypotheses;
   state.counters["pcl_inliers"] = pcl_inliers;
 }
 

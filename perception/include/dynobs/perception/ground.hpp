@@ -15,6 +15,8 @@ struct GroundPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double d = 0.0;
   int inliers = 0;  ///< inliers among all points
+  int hypotheses =
+      0;  ///< RANSAC samples drawn (max_iterations unless ground.confidence stopped it)
   /// Signed height of p above the plane.
   double height(const Eigen::Vector3f& p) const { return normal.dot(p.cast<double>()) + d; }
 };
