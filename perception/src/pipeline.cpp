@@ -10,8 +10,8 @@
 #include "dynobs/perception/association.hpp"
 #include "dynobs/perception/dbscan.hpp"
 #include "dynobs/perception/decision.hpp"
-#include "dynobs/perception/obb.hpp"
 #include "dynobs/perception/head_split.hpp"
+#include "dynobs/perception/obb.hpp"
 #include "dynobs/perception/split.hpp"
 #include "dynobs/perception/voxel_filter.hpp"
 
@@ -404,6 +404,15 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
     meas[c].points = static_cast<int>(out.clusters[c].indices.size());
+    const double limit = config_.motion.max_range - config_.decision.free_only_band;
+    for (int i : out.clusters[c].indices) {
+      if (limit <= 0.0 ||
+          (out.cloud[static_cast<std::size_t>(i)].cast<double>() - sensor.p).squaredNorm() >=
+              limit * limit) {
+        meas[c].range_limit = true;
+        break;
+      }
+    }
     meas[c].judged = out.clusters[c].indices.empty()
                          ? 0.0
                          : static_cast<double>(out.clusters[c].total) /

@@ -399,5 +399,45 @@ TEST(Dynobs, TiltedStaticSensorOverSlopedGroundReportsNothing) {
   EXPECT_LT(n.dynamic_points, n.points / 50);  // < 2 % of the points
 }
 
+/// A box at the range limit that barely seems to move (its visible part grows as it slides), seen
+/// by the free-space test alone (no point judged by Algorithm 2, score -1.5) in `silent` frames
+/// starting at frame `first`, then judged moving by Algorithm 2 (+1 a frame). Returns the first
+/// frame its track is reported dynamic, or -1 within 1.5 s.
+int first_dynamic_frame(bool range_limit, int first, int silent, double free_only_clamp = 0.0) {
+  DecisionConfig dc;
+  dc.free_only_clamp = free_only_clamp;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(11.0, 0.01 * k, 0.7);
+    m[0].box.size = Eigen::Vector3d(0.8, 1.0, 1.4);
+    m[0].centroid = m[0].box.center;
+    const bool free_only = k >= first && k < first + silent;
+    m[0].evidence = free_only ? Evidence::Static : k < first ? Evidence::Unknown : Evidence::Moving;
+    m[0].score = free_only ? -1.5 : k < first ? 0.0 : 1.0;
+    m[0].judged = free_only ? 0.0 : 1.0;
+    m[0].points = 50;
+    m[0].range_limit = range_limit;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0, 0, 2));
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, FreeSpaceSilenceAtTheRangeLimitDoesNotHoldBackAYoungTrack) {
+  // An object coming into range, whose background lies beyond it, shows no free space whether it
+  // moves or not: while its track is young that silence does not count against it ...
+  EXPECT_EQ(first_dynamic_frame(true, 0, 3), 4);
+  EXPECT_EQ(first_dynamic_frame(true, 0, 3, /*free_only_clamp=*/2.0), -1);  // the old behaviour
+  // ... elsewhere in range it does (the same frames then need a third Algorithm 2 pass and more),
+  EXPECT_EQ(first_dynamic_frame(false, 0, 3), -1);
+  // ... and so it does on an older track (past decision.free_only_age).
+  EXPECT_EQ(first_dynamic_frame(true, 6, 3), -1);
+  EXPECT_EQ(first_dynamic_frame(false, 6, 3), -1);
+}
+
 }  // namespace
 }  // namespace dynobs

@@ -211,6 +211,22 @@ struct DecisionConfig {
   /// object coming out of occlusion, which no past ray saw, is judged by Algorithm 2 alone at once.
   double plane_only_clamp = 1.0;
   double plane_only_tested = 0.5;
+  /// A frame lowers a track younger than free_only_age (s) by at most free_only_clamp when
+  /// Algorithm 2 could judge none of the cluster's points (out of range or view at t - δ) and the
+  /// cluster reaches within free_only_band (m) of motion.max_range. There an object's background
+  /// lies beyond range, so the free-space test alone finds no free space on it whether it moves or
+  /// not: a box sliding into range at 12 m scored -0.2 to -1.5 a frame and sat at the evidence
+  /// floor when Algorithm 2 could first judge it (0.7 s of misses). Older tracks keep the full
+  /// negative score (a terrace edge at the range limit, judged by the free-space test alone for
+  /// 2 s, flickered dynamic without it), and so does the rest of the range (without the band, a
+  /// pole entering the field of view sideways in fast_low_static was reported one frame longer).
+  /// Set on seeds 1-5 (free_only_clamp 0 against frame_clamp, the old behaviour): MOTA
+  /// table2_cuboid 86.3 -> 87.7 %, table2_cuboids3 82.2 -> 84.6 %, crowd 88.8 -> 89.0 %,
+  /// pedestrians 91.3 -> 91.5 %, the other scenarios and the static scenes' reports unchanged.
+  /// free_only_age 0.5-0.7 s and free_only_band 1-1.5 m gave the same figures.
+  double free_only_clamp = 0.0;
+  double free_only_age = 0.5;
+  double free_only_band = 1.0;
   double evidence_on = 1.5;
   double evidence_off = 0.5;
   double evidence_min = -2.0;

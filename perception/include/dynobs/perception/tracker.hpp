@@ -33,6 +33,8 @@ struct TrackMeasurement {
   /// drone.
   double judged = 1.0;
   int points = 0;  ///< object-decision mode: the cluster's point count
+  /// Object-decision mode: the cluster reaches within decision.free_only_band of the maximum range.
+  bool range_limit = false;
 };
 
 /// Internal state of one filter. The orientation error is a world-frame rotation vector δθ with
