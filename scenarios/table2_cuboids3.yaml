@@ -29,4 +29,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
 regression:
-  {duration: 10, seed: 1, mota_min: 0.63, min_matches: 125, dynobs: {mota_min: 0.80, min_matches: 145}}
+  {duration: 10, seed: 1, mota_min: 0.63, min_matches: 125, dynobs: {mota_min: 0.82, min_matches: 155}}
