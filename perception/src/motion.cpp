@@ -80,7 +80,15 @@ float plane_distance_of(const ReferenceCloud& ref, const Eigen::Vector3f& p,
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   es.computeDirect(cov);
   const Eigen::Vector3d lambda = es.eigenvalues();  // ascending
-  if (!(lambda(2) > 1e-12) || lambda(1) < config.degenerate_ratio * lambda(2)) return d_nn;
+  if (!(lambda(2) > 1e-12)) return d_nn;
+  if (lambda(1) < config.degenerate_ratio * lambda(2)) {
+    if (!config.line_distance) return d_nn;
+    // Collinear neighbours (a thin pole, a terrace edge): the distance to their line.
+    const Eigen::Vector3d u = es.eigenvectors().col(2);
+    const Eigen::Vector3d r = p.cast<double>() - mean;
+    const double d = (r - u.dot(r) * u).norm();
+    return std::isfinite(d) ? static_cast<float>(std::min<double>(d, d_nn)) : d_nn;
+  }
   const Eigen::Vector3d n = es.eigenvectors().col(0);
   const double d = std::abs(n.dot(p.cast<double>() - mean));
   return std::isfinite(d) ? static_cast<float>(d) : d_nn;

@@ -318,6 +318,7 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
   if (dynobs()) {
     motion.max_range =
         std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
+    motion.line_distance = config_.decision.line_distance;
   }
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     Cluster& cl = out.clusters[c];

@@ -55,6 +55,21 @@ TEST(PerceptionMotion, PlaneDistanceMatchesAnalyticTiltedPlane) {
               std::hypot(0.003, 0.1), 1e-5);
 }
 
+TEST(PerceptionMotion, LineDistanceKeepsASparselySampledPoleStillAndSeesItMove) {
+  // A vertical pole sampled every 15 cm (a 0.1 s rosette at 10 m); a new return half-way between
+  // two old ones is 7.5 cm from the nearest, above the 6 cm threshold l_NN δ.
+  std::vector<Eigen::Vector3f> pole;
+  for (int i = 0; i <= 20; ++i) pole.emplace_back(10.0f, 0.0f, 0.15f * static_cast<float>(i));
+  MotionConfig cfg;
+  const ReferenceCloud ref(0.0, origin_pose(0.0), pole, cfg);
+  const Eigen::Vector3f still(10.0f, 0.0f, 1.575f);
+  const Eigen::Vector3f moved(10.0f, 0.15f, 1.575f);          // the pole 0.15 m to the side
+  EXPECT_NEAR(plane_distance(ref, still, cfg), 0.075, 1e-4);  // the paper's fallback: moved
+  cfg.line_distance = true;
+  EXPECT_NEAR(plane_distance(ref, still, cfg), 0.0, 1e-4);
+  EXPECT_NEAR(plane_distance(ref, moved, cfg), 0.15, 1e-4);
+}
+
 TEST(PerceptionMotion, StaticWallResampledIsStaticButNearestPointBaselineFlagsIt) {
   // The same wall (x = 5 m, 3 x 2 m) seen twice with different random sample patterns, ~0.1 m
   // apart on average, 1 cm range noise: point-to-point distances exceed l_NN δ = 0.1 m often,

@@ -146,7 +146,9 @@ struct MotionConfig {
   /// max(l_NN δ', occlusion_margin / 2) behind the point.
   double search_radius = 0.3;
   double degenerate_ratio =
-      0.05;                 ///< middle/largest eigenvalue below this: collinear, use point distance
+      0.05;  ///< middle/largest eigenvalue below this: collinear, use point distance
+  bool line_distance =
+      false;                ///< ... or the distance to their line (set by decision.line_distance)
   bool check_fov = true;    ///< validity check 1: inside the FOV at t - δ
   double fov_h_deg = 70.4;  ///< horizontal FOV (AVIA), ellipse half-angle fov_h/2
   double fov_v_deg = 77.2;  ///< vertical FOV (AVIA), ellipse half-angle fov_v/2
@@ -283,6 +285,22 @@ struct DecisionConfig {
   /// seeds 1-5: 0.185 -> 0.160 m/s; Table 2 velocity error lower on every scenario (pedestrians
   /// 0.489 -> 0.469, crowd 0.216 -> 0.191).
   bool horizontal_velocity = true;
+  /// Algorithm 2 on collinear neighbours (middle/largest eigenvalue below motion.degenerate_ratio:
+  /// a thin pole, a terrace edge, one stroke of the rosette) measures the distance to their line,
+  /// not to the nearest of them (the paper's fallback). A pole at 10 m is sampled every 5-10 cm,
+  /// so its points lie that far from the nearest old ones though it has not moved: a 3 m pole
+  /// passed Algorithm 2 in two frames of most runs at 2 m/s. Measured on seeds 1-5: static_only
+  /// 2 -> 0 false report frames, fast_low_static 8 -> 5, terrain 87.1 -> 88.9 % (false positives
+  /// 27 -> 14), pedestrians 91.5 -> 91.6 %, crossing_stop_go 86.8 -> 86.9 %; with the avia preset
+  /// nothing worse; but table2_cuboid 87.7 -> 86.3 %, all of it seed 1, whose 10 s regression run
+  /// falls from 86.4 to 77.8 %: the static box beside the cuboid, split in two clusters with
+  /// Algorithm 2 false passes on its revealed side, is tracked differently, and the cuboid's
+  /// track then takes one of its clusters for six frames (a tracker weakness of its own: a moving
+  /// track may jump onto a still cluster). Only-vertical lines gave the same cuboid cost without
+  /// the terrain gain. Off until that weakness is fixed. (Seeds 6-10, measured after that choice:
+  /// static_only 2 -> 0, terrain 87.2 -> 88.2 %, pedestrians 89.8 -> 90.0 %, but cuboids3 82.8 ->
+  /// 81.4 %, false positives 41 -> 59.)
+  bool line_distance = false;
   /// Point labels follow the object decisions: every point of a cluster whose track is reported
   /// dynamic is dynamic, every other cluster point static (false: each cluster's own frame score).
   bool labels_from_objects = true;

@@ -86,7 +86,8 @@ bool is_occluded(const ReferenceCloud& ref, const Eigen::Vector3f& p_world, cons
 /// search_radius). min ||X~^T n||^2 over homogeneous neighbours X~ with ||(A,B,C)|| = 1 is solved
 /// by D = -(A,B,C)·centroid and (A,B,C) = eigenvector of the smallest eigenvalue of the centred
 /// neighbours' scatter matrix, so d = |n·(p - centroid)|. Falls back to the nearest-point distance
-/// with fewer than 3 neighbours or collinear ones, and returns +inf with no neighbour at all.
+/// with fewer than 3 neighbours or collinear ones (config.line_distance: the distance to their
+/// line, at most the nearest-point distance), and returns +inf with no neighbour at all.
 /// If the nearest point is within `static_shortcut` (= l_NN δ) that distance is returned directly:
 /// a reference point that close already bounds p's motion below the threshold.
 float plane_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p_world,
