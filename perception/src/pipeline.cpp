@@ -395,6 +395,18 @@ void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& o
   }
 }
 
+bool Pipeline::reaches_range_limit(const std::vector<Eigen::Vector3f>& cloud,
+                                   const std::vector<int>& indices,
+                                   const Eigen::Vector3d& sensor) const {
+  const double limit = config_.motion.max_range - config_.decision.free_only_band;
+  if (limit <= 0.0) return !indices.empty();
+  for (int i : indices) {
+    if ((cloud[static_cast<std::size_t>(i)].cast<double>() - sensor).squaredNorm() >= limit * limit)
+      return true;
+  }
+  return false;
+}
+
 void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track_of,
                      FrameResult& out) {
   std::vector<TrackMeasurement> meas(out.clusters.size());
@@ -405,15 +417,8 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
     meas[c].points = static_cast<int>(out.clusters[c].indices.size());
-    const double limit = config_.motion.max_range - config_.decision.free_only_band;
-    for (int i : out.clusters[c].indices) {
-      if (limit <= 0.0 ||
-          (out.cloud[static_cast<std::size_t>(i)].cast<double>() - sensor.p).squaredNorm() >=
-              limit * limit) {
-        meas[c].range_limit = true;
-        break;
-      }
-    }
+    if (dynobs())
+      meas[c].range_limit = reaches_range_limit(out.cloud, out.clusters[c].indices, sensor.p);
     meas[c].judged = out.clusters[c].indices.empty()
                          ? 0.0
                          : static_cast<double>(out.clusters[c].total) /

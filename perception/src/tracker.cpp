@@ -125,6 +125,14 @@ void Tracker::predict(double t) {
   }
 }
 
+double Tracker::free_only_floor(const TrackMeasurement& m, double age, double score) const {
+  // A young track at the range limit judged by the free-space test alone: its silence is weak
+  // evidence of rest (decision.free_only_clamp).
+  if (m.judged <= 0.0 && m.range_limit && age <= decision_.free_only_age + 1e-6)
+    return std::max(score, -decision_.free_only_clamp);
+  return score;
+}
+
 KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
   KalmanTrack k;
   k.id = next_id_++;
@@ -136,9 +144,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
-    double score = std::max(m.score, -decision_.negative_clamp);
-    // Age 0: a free-space test alone cannot lower it by more than free_only_clamp.
-    if (m.judged <= 0.0 && m.range_limit) score = std::max(score, -decision_.free_only_clamp);
+    const double score = free_only_floor(m, 0.0, std::max(m.score, -decision_.negative_clamp));
     k.evidence = std::clamp(score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
@@ -234,9 +240,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const bool stationary =
         span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
-    // Young track, judged by the free-space test alone: its silence is weak evidence of rest.
-    if (m.judged <= 0.0 && m.range_limit && t - k.t_birth <= decision_.free_only_age + 1e-6)
-      score = std::max(score, -decision_.free_only_clamp);
+    score = free_only_floor(m, t - k.t_birth, score);
     if (decision_.kin_score > 0.0 && window && m.judged >= decision_.kin_judged &&
         m.points >= decision_.kin_min_points &&
         rigid_translation(k.observed.front().second, m.box, decision_))

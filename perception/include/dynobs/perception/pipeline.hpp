@@ -94,6 +94,9 @@ class Pipeline {
   void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
   void decide(double t, const std::vector<int>& track_of, FrameResult& out);
   void track(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
+  /// dynobs: whether a cluster point lies within decision.free_only_band of motion.max_range.
+  bool reaches_range_limit(const std::vector<Eigen::Vector3f>& cloud,
+                           const std::vector<int>& indices, const Eigen::Vector3d& sensor) const;
   void label_points(FrameResult& out);
   void remember(double t, const Pose& sensor, const Trajectory& poses, const FrameResult& out);
   bool dynobs() const { return config_.method == Method::Dynobs; }
