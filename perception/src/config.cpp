@@ -171,6 +171,7 @@ ParamTable table(PipelineConfig& c) {
   t.boolean("decision.labels_from_objects", c.decision.labels_from_objects);
   t.boolean("decision.horizontal_velocity", c.decision.horizontal_velocity);
   t.boolean("decision.line_distance", c.decision.line_distance);
+  t.boolean("decision.center_correction", c.decision.center_correction);
   return t;
 }
 

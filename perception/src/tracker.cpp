@@ -182,9 +182,9 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     k.w.setZero();
   } else {
     const Obb box = align_box(m.box, k.R);
-    const Eigen::Vector3d c = config_.center_correction
-                                  ? corrected_center(box, k.size, sensor, config_.size_tolerance)
-                                  : box.center;
+    const bool correct_center = decide_ ? decision_.center_correction : config_.center_correction;
+    const Eigen::Vector3d c =
+        correct_center ? corrected_center(box, k.size, sensor, config_.size_tolerance) : box.center;
     measured = c;
     const Eigen::Vector3d r_rot = so3_log(box.axes * k.R.transpose());
     const bool use_rot = r_rot.norm() <= config_.max_rotation_innovation;

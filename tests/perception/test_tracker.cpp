@@ -61,9 +61,9 @@ TEST(PerceptionTracker, CrossingObjectsKeepTheirIdentities) {
 }
 
 TEST(PerceptionTracker, SurvivesHalfSecondOcclusionAndIsDeletedAfterTd) {
-  TrackerConfig cfg;  // t_d = 1 s
-  cfg.report_lost = 1e3;   // report lost tracks until they are deleted (default stops at 0.3 s)
-  cfg.report_lead = 0.0;   // these synthetic boxes describe time t, not t - Δt/2
+  TrackerConfig cfg;      // t_d = 1 s
+  cfg.report_lost = 1e3;  // report lost tracks until they are deleted (default stops at 0.3 s)
+  cfg.report_lead = 0.0;  // these synthetic boxes describe time t, not t - Δt/2
   Tracker tr(cfg);
   const Eigen::Vector3d sensor(0, 0, 1);
   int id = -1;
@@ -133,10 +133,10 @@ TEST(PerceptionTracker, CentreCorrectionMovesHalfVisibleBoxAwayFromSensor) {
       4.75, 1e-9);
 }
 
-double half_visible_centre_error(bool correction) {
+double half_visible_centre_error(bool correction, const DecisionConfig* decisions = nullptr) {
   TrackerConfig cfg;
   cfg.center_correction = correction;
-  Tracker tr(cfg);
+  Tracker tr(cfg, Tracker::Model::RigidBody, decisions);
   const Eigen::Vector3d sensor(0, 0, 1);
   double err = 0.0;
   int count = 0;
@@ -154,6 +154,8 @@ double half_visible_centre_error(bool correction) {
       m.box.center.x() -= 0.25;
     }
     m.centroid = m.box.center;
+    m.evidence = Evidence::Moving;  // object-decision mode: a moving object, reported
+    m.score = 2.0;
     tr.predict(t);
     tr.update(t, {m}, sensor);
     if (t > 1.05) {
@@ -169,6 +171,22 @@ TEST(PerceptionTracker, CentreCorrectionReducesCentreErrorOfHalfVisibleBox) {
   const double without = half_visible_centre_error(false);
   EXPECT_LT(with, 0.6 * without) << with << " vs " << without;
   EXPECT_GT(without, 0.15);
+}
+
+TEST(PerceptionTracker, ObjectDecisionModeUsesItsOwnCentreCorrectionSwitch) {
+  // The dynobs method (object decisions) reads decision.center_correction, not
+  // tracker.center_correction: off by default, so the observed upright box's centre is used.
+  DecisionConfig off;
+  ASSERT_FALSE(off.center_correction);
+  DecisionConfig on;
+  on.center_correction = true;
+  const double paper_on = half_visible_centre_error(true);
+  const double dynobs_off = half_visible_centre_error(true, &off);
+  const double dynobs_on = half_visible_centre_error(false, &on);
+  EXPECT_GT(dynobs_off, 0.15) << "the correction must not run when decision.center_correction "
+                                 "is off, whatever tracker.center_correction says";
+  EXPECT_LT(dynobs_on, 0.6 * dynobs_off) << dynobs_on << " vs " << dynobs_off;
+  EXPECT_NEAR(dynobs_on, paper_on, 0.05);
 }
 
 TEST(PerceptionTracker, CentroidBaselineEstimatesVelocityWithoutRotation) {

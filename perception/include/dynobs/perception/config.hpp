@@ -301,6 +301,22 @@ struct DecisionConfig {
   /// static_only 2 -> 0, terrain 87.2 -> 88.2 %, pedestrians 89.8 -> 90.0 %, but cuboids3 82.8 ->
   /// 81.4 %, false positives 41 -> 59.)
   bool line_distance = false;
+  /// The tracker's centre correction (tracker.center_correction, the paper's c~ = c - (s_k - s_c)/2
+  /// read away from the sensor) for the dynobs method. Off: its boxes are upright and stand on the
+  /// local ground (obb.upright), so a short box is already extended down to the ground, and the
+  /// correction's sign is a guess for an axis across the line of sight (a walker cut by an
+  /// occluder or the edge of the view grows at one end, not "away from the sensor"), which biased
+  /// the centre by up to half the size deficit. Measured on seeds 1-5 (on against off): MOTA
+  /// table2_pedestrians 91.5 -> 92.1 %, table2_cuboids3 84.6 -> 86.1 %, cuboids_fast_slow 95.4 ->
+  /// 96.6 %, terrain 87.1 -> 88.2 %, crossing_stop_go 86.8 -> 87.4 %, table2_cuboid 87.7 -> 87.5 %,
+  /// crowd 89.0 -> 88.9 %; fast_low_static 8 -> 3 false report frames; table3_wall_walker position
+  /// error 0.114 -> 0.100 m, velocity error 0.160 -> 0.139 m/s. Keeping it for axes within 25 deg
+  /// of the line of sight only, or dropping it only for the vertical axis, cost table2_cuboid 2.6-3
+  /// points (more false positives). Seeds 6-10: cuboid 81.8 -> 86.3 %, five more scenarios up by
+  /// 0.4-1.1, fast_low_static 4 -> 0, Table 3 0.114 -> 0.098 m; pedestrians 89.8 -> 89.5 %. At
+  /// 2 m/s (seeds 1-5) every scenario gains (static_only 25 -> 10 false frames); with the avia
+  /// preset cuboid 85.0 -> 83.8 % and static_only 9 -> 15 false frames (README, Results).
+  bool center_correction = false;
   /// Point labels follow the object decisions: every point of a cluster whose track is reported
   /// dynamic is dynamic, every other cluster point static (false: each cluster's own frame score).
   bool labels_from_objects = true;
