@@ -20,8 +20,9 @@ actors:
 scoring:
   max_dist: 1.0
   min_visible_points: 5
-# ctest regression (tests/regression): at this seed and duration. dynobs makes one false
-# dynamic report here (a 3 m pole 8 m ahead passes Algorithm 2 in two frames while its track is
-# 0.2 s old; README, Limitations); the limit holds it to that one.
+# ctest regression (tests/regression): at this seed and duration. dynobs made one false dynamic
+# report here (a 3 m pole 8 m ahead passed Algorithm 2 in two frames while its track was 0.2 s
+# old) until the dynobs tracker stopped applying the paper's centre correction
+# (decision.center_correction); the limit now holds it to none.
 regression:
-  {duration: 10, seed: 1, dynamic_reports_max: 0, dynobs: {dynamic_reports_max: 1}}
+  {duration: 10, seed: 1, dynamic_reports_max: 0, dynobs: {dynamic_reports_max: 0}}

@@ -289,18 +289,18 @@ struct DecisionConfig {
   /// a thin pole, a terrace edge, one stroke of the rosette) measures the distance to their line,
   /// not to the nearest of them (the paper's fallback). A pole at 10 m is sampled every 5-10 cm,
   /// so its points lie that far from the nearest old ones though it has not moved: a 3 m pole
-  /// passed Algorithm 2 in two frames of most runs at 2 m/s. Measured on seeds 1-5: static_only
-  /// 2 -> 0 false report frames, fast_low_static 8 -> 5, terrain 87.1 -> 88.9 % (false positives
-  /// 27 -> 14), pedestrians 91.5 -> 91.6 %, crossing_stop_go 86.8 -> 86.9 %; with the avia preset
-  /// nothing worse; but table2_cuboid 87.7 -> 86.3 %, all of it seed 1, whose 10 s regression run
-  /// falls from 86.4 to 77.8 %: the static box beside the cuboid, split in two clusters with
-  /// Algorithm 2 false passes on its revealed side, is tracked differently, and the cuboid's
-  /// track then takes one of its clusters for six frames (a tracker weakness of its own: a moving
-  /// track may jump onto a still cluster). Only-vertical lines gave the same cuboid cost without
-  /// the terrain gain. Off until that weakness is fixed. (Seeds 6-10, measured after that choice:
-  /// static_only 2 -> 0, terrain 87.2 -> 88.2 %, pedestrians 89.8 -> 90.0 %, but cuboids3 82.8 ->
-  /// 81.4 %, false positives 41 -> 59.)
-  bool line_distance = false;
+  /// passed Algorithm 2 in two frames of most runs at 2 m/s. First measured with the centre
+  /// correction on (seeds 1-5): static_only 2 -> 0 false report frames, fast_low_static 8 -> 5,
+  /// terrain 87.1 -> 88.9 %, but table2_cuboid 87.7 -> 86.3 % (seed 1: the cuboid's track took the
+  /// cluster of the static box it slides along for six frames), so it stayed off. With the centre
+  /// correction off (decision.center_correction) that cost is gone. Seeds 1-5: static_only 2 -> 0,
+  /// fast_low_static 3 -> 0, terrain 88.2 -> 90.2 %, table2_cuboid 87.5 -> 87.7 %, pedestrians
+  /// 92.1 -> 92.3 %, crossing_stop_go 87.4 -> 87.5 %, the rest unchanged. Seeds 6-10: static_only
+  /// 2 -> 0, terrain 87.8 -> 89.1 %, pedestrians 89.5 -> 89.7 %, nothing lower. avia preset (seeds
+  /// 1-5): fast_low_static 5 -> 1, cuboid +0.8, nothing lower; 2 m/s: fast_low_static 6 -> 0,
+  /// static_only 10 -> 9, but cuboids3 76.8 -> 75.9 %. Only-vertical lines gave the same cuboid
+  /// cost as all lines without the terrain gain (first measurement).
+  bool line_distance = true;
   /// The tracker's centre correction (tracker.center_correction, the paper's c~ = c - (s_k - s_c)/2
   /// read away from the sensor) for the dynobs method. Off: its boxes are upright and stand on the
   /// local ground (obb.upright), so a short box is already extended down to the ground, and the
