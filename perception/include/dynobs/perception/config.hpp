@@ -245,15 +245,8 @@ struct DecisionConfig {
   /// at least half of that, and its length and height changed by at most kin_size_tolerance (m) —
   /// a static object's box only drifts when its visible part grows or shrinks — the frame scores
   /// kin_score instead of a negative test score. kin_score = 0 disables it.
-  /// 0.4 s and 0.2 m (from 0.5 s and 0.3 m) once the centre correction was off (a box centre no
-  /// longer jumps by half a size deficit, so a shorter window is not fooled): seeds 1-5 terrain
-  /// 90.2 -> 91.3 %, crossing_stop_go 87.5 -> 87.6 %, the rest unchanged; seeds 6-10 cuboid +0.2,
-  /// cuboids3 +0.4, crossing +0.2, terrain +0.5, nothing lower; avia preset terrain +1.6, crossing
-  /// +0.7, static_only 15 -> 11 false frames; 2 m/s cuboid +1.7, cuboids3 +1.5, pedestrians -0.1.
-  /// (With the correction on, 0.3-0.4 s windows had cost table2_cuboid 1.2-1.6 points.) 0.35 s
-  /// lowered cuboid 0.4; 0.45 s and 0.15 m gave the figures of 0.4 s and 0.2 m within 0.1.
-  double kin_window = 0.4;
-  double kin_displacement = 0.2;
+  double kin_window = 0.5;
+  double kin_displacement = 0.3;
   double kin_size_tolerance = 0.4;
   double kin_score = 0.5;
   /// ... only when Algorithm 2 could judge at least this fraction of the cluster's points: a box
