@@ -245,6 +245,10 @@ struct DecisionConfig {
   /// at least half of that, and its length and height changed by at most kin_size_tolerance (m) —
   /// a static object's box only drifts when its visible part grows or shrinks — the frame scores
   /// kin_score instead of a negative test score. kin_score = 0 disables it.
+  /// 0.4 s and 0.2 m were tried with the centre correction off: up or equal on every scenario over
+  /// seeds 1-5 and 6-10 (terrain +1.1 / +0.5), but flown at 3 m instead of 2 m (untuned) they gave
+  /// fast_low_static 24 -> 52 false report frames and crossing_stop_go -2.2, terrain -2.4,
+  /// table2_cuboid -1.7, so they were not kept.
   double kin_window = 0.5;
   double kin_displacement = 0.3;
   double kin_size_tolerance = 0.4;
@@ -315,7 +319,9 @@ struct DecisionConfig {
   /// points (more false positives). Seeds 6-10: cuboid 81.8 -> 86.3 %, five more scenarios up by
   /// 0.4-1.1, fast_low_static 4 -> 0, Table 3 0.114 -> 0.098 m; pedestrians 89.8 -> 89.5 %. At
   /// 2 m/s (seeds 1-5) every scenario gains (static_only 25 -> 10 false frames); with the avia
-  /// preset cuboid 85.0 -> 83.8 % and static_only 9 -> 15 false frames (README, Results).
+  /// preset cuboid 85.0 -> 83.8 % and static_only 9 -> 15 false frames; flown at 3 m (untuned)
+  /// terrain 84.8 -> 80.1 % and cuboid 84.8 -> 83.1 %, fast_low_static 49 -> 24 false frames
+  /// (README, Results and Limitations).
   bool center_correction = false;
   /// Point labels follow the object decisions: every point of a cluster whose track is reported
   /// dynamic is dynamic, every other cluster point static (false: each cluster's own frame score).
