@@ -1,25 +1,61 @@
 #include "dynobs/perception/grid_index.hpp"
 
+#include <algorithm>
+
 namespace dynobs {
+
+bool GridIndex::use_dense(std::size_t n) {
+  if (n == 0) return false;
+  Eigen::Vector3i lo = coord_[0], hi = coord_[0];
+  for (const Eigen::Vector3i& c : coord_) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  // The hash key keeps 21 bits per axis (coordinates that far apart share a key): such extents
+  // stay with the hash table, so both tables give the same cells.
+  const Eigen::Array3d extent = (hi - lo).cast<double>().array() + 1.0;
+  if ((extent > double(1 << 20)).any()) return false;
+  const double budget = static_cast<double>(std::max(kDenseMinCells, kDenseCellsPerPoint * n));
+  if (extent.prod() > budget) return false;
+  lo_ = lo;
+  dims_ = extent.cast<int>().matrix();
+  table_.assign(static_cast<std::size_t>(dims_.prod()), -1);
+  return true;
+}
 
 void GridIndex::build(const std::vector<Eigen::Vector3f>& points, float cell) {
   points_ = &points;
   inv_ = 1.0f / cell;
   cell_ = cell;
   const std::size_t n = points.size();
-  map_.reset(n);
+  coord_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) coord_[i] = voxel_coord(points[i], inv_);
+  dense_ = use_dense(n);
+  if (!dense_) map_.reset(n);
   cell_coord_.clear();
   point_cell_.resize(n);
   std::vector<int> count;
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3i c = voxel_coord(points[i], inv_);
-    bool inserted = false;
-    const int id = map_.insert(voxel_key(c), static_cast<int>(cell_coord_.size()), inserted);
-    if (inserted) {
-      cell_coord_.push_back(c);
-      count.push_back(0);
+    const Eigen::Vector3i& c = coord_[i];
+    int id = -1;
+    if (dense_) {
+      const Eigen::Vector3i r = c - lo_;
+      int& slot = table_[static_cast<std::size_t>((r.z() * dims_.y() + r.y()) * dims_.x() + r.x())];
+      if (slot < 0) {
+        slot = static_cast<int>(cell_coord_.size());
+        cell_coord_.push_back(c);
+        count.push_back(0);
+      }
+      id = slot;
+    } else {
+      bool inserted = false;
+      id = map_.insert(voxel_key(c), static_cast<int>(cell_coord_.size()), inserted);
+      if (inserted) {
+        cell_coord_.push_back(c);
+        count.push_back(0);
+      }
     }
-    ++count[id];
+    ++count[static_cast<std::size_t>(id)];
     point_cell_[i] = id;
   }
   // Counting sort of the point indices by cell.
@@ -36,10 +72,29 @@ void GridIndex::build(const std::vector<Eigen::Vector3f>& points, float cell) {
 void GridIndex::neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& out,
                                     int dz_max) const {
   out.clear();
+  if (dense_) {
+    const Eigen::Vector3i r = c - lo_;
+    const bool inside = (r.array() >= 1).all() && r.x() + 1 < dims_.x() && r.y() + 1 < dims_.y() &&
+                        r.z() + dz_max < dims_.z() && r.z() >= dz_max;
+    if (inside) {
+      // Same visiting order as below (dx, then dy, then dz), without bounds checks.
+      const int sx = 1, sy = dims_.x(), sz = dims_.x() * dims_.y();
+      const int* base = table_.data() + (r.z() * dims_.y() + r.y()) * dims_.x() + r.x();
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -dz_max; dz <= dz_max; ++dz) {
+            const int id = base[dx * sx + dy * sy + dz * sz];
+            if (id >= 0) out.push_back(id);
+          }
+        }
+      }
+      return;
+    }
+  }
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dz = -dz_max; dz <= dz_max; ++dz) {
-        const int id = map_.find(voxel_key(c + Eigen::Vector3i(dx, dy, dz)));
+        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
         if (id >= 0) out.push_back(id);
       }
     }

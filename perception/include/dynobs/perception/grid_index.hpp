@@ -1,5 +1,7 @@
-// Neighbour search behind a small interface: a hashed uniform grid whose cell edge is the search
-// radius, so every point within the radius of q lies in the 3x3x3 cells around q's cell.
+// Neighbour search behind a small interface: a uniform grid whose cell edge is the search radius,
+// so every point within the radius of q lies in the 3x3x3 cells around q's cell. Cells are found
+// through a dense table over the points' bounding box when that box is small (the usual case: a
+// LiDAR frame spans a few hundred thousand cells at most), else through a hash table.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,7 +12,7 @@
 
 namespace dynobs {
 
-/// Uniform hashed grid over a point set; O(n) build, O(1) cell look-up.
+/// Uniform grid over a point set; O(n) build, O(1) cell look-up.
 class GridIndex {
  public:
   /// Indexes `points` (kept by reference: they must outlive the index) with cells of edge `cell`.
@@ -20,9 +22,7 @@ class GridIndex {
   /// Cell of indexed point i.
   int cell_of(std::size_t i) const { return point_cell_[i]; }
   /// Cell containing an arbitrary position, or -1 when that cell is empty.
-  int find_cell(const Eigen::Vector3f& p) const {
-    return map_.find(voxel_key(voxel_coord(p, inv_)));
-  }
+  int find_cell(const Eigen::Vector3f& p) const { return find(voxel_coord(p, inv_)); }
   /// Occupied cells among the 27 around (and including) `cell`, written to `out`.
   void neighbour_cells(int cell, std::vector<int>& out) const;
   /// Occupied cells among the 27 around the cell containing p (p need not be indexed); with
@@ -46,13 +46,31 @@ class GridIndex {
   float cell_size() const { return 1.0f / inv_; }
   /// The indexed points.
   const std::vector<Eigen::Vector3f>& points() const { return *points_; }
+  /// True when cells are looked up in the dense table (false: the hash table).
+  bool dense() const { return dense_; }
+  /// Dense-table budget: at most max(kDenseMinCells, kDenseCellsPerPoint * n) table entries.
+  static constexpr std::size_t kDenseCellsPerPoint = 64;
+  static constexpr std::size_t kDenseMinCells = 1 << 16;
 
  private:
   void neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& out, int dz_max) const;
+  /// Id of the occupied cell at integer coordinates c, or -1.
+  int find(const Eigen::Vector3i& c) const {
+    if (!dense_) return map_.find(voxel_key(c));
+    const Eigen::Vector3i r = c - lo_;
+    if ((r.array() < 0).any() || (r.array() >= dims_.array()).any()) return -1;
+    return table_[static_cast<std::size_t>((r.z() * dims_.y() + r.y()) * dims_.x() + r.x())];
+  }
+  bool use_dense(std::size_t n);
   const std::vector<Eigen::Vector3f>* points_ = nullptr;
   float inv_ = 1.0f;
   float cell_ = 1.0f;
   VoxelKeyMap map_;
+  bool dense_ = false;
+  Eigen::Vector3i lo_ = Eigen::Vector3i::Zero();    ///< dense table: coordinates of entry 0
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();  ///< dense table: entries per axis
+  std::vector<int> table_;                          ///< dense table: cell id or -1
+  std::vector<Eigen::Vector3i> coord_;              ///< build scratch: each point's cell
   std::vector<Eigen::Vector3i> cell_coord_;
   std::vector<int> cell_begin_{0};
   std::vector<int> order_;

@@ -1,0 +1,92 @@
+// GridIndex against brute force, with its dense cell table and with its hash table: every point
+// within one cell edge of a query lies in the returned neighbour cells, both tables give the same
+// cells in the same order, and a far outlier (which makes the bounding box too large for the
+// dense table) changes nothing for the other points.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "dynobs/perception/grid_index.hpp"
+
+namespace dynobs {
+namespace {
+
+std::vector<Eigen::Vector3f> cloud(std::uint32_t seed, int n) {
+  std::mt19937 rng(seed);
+  // Different extents per axis, so a mixed-up stride of the dense table shows.
+  std::uniform_real_distribution<float> x(-6.0f, 6.0f), y(-3.0f, 2.0f), z(-0.5f, 2.5f);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(x(rng), y(rng), z(rng));
+  return pts;
+}
+
+/// Indices of the indexed points in the cells around q.
+std::set<int> candidates(const GridIndex& g, const Eigen::Vector3f& q, bool planar = false) {
+  std::vector<int> cells;
+  g.neighbour_cells(q, cells, planar);
+  std::set<int> out;
+  for (int c : cells)
+    for (int j = g.cell_begin(c); j < g.cell_begin(c + 1); ++j) out.insert(g.order()[j]);
+  return out;
+}
+
+TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
+  const float cell = 0.3f;
+  std::vector<Eigen::Vector3f> pts = cloud(7, 3000);
+  GridIndex dense;
+  dense.build(pts, cell);
+  ASSERT_TRUE(dense.dense());
+  std::vector<Eigen::Vector3f> with_outlier = pts;
+  with_outlier.emplace_back(9.0e4f, -9.0e4f, 3.0e4f);  // 0.3 m cells over 90 km: too many
+  GridIndex hashed;
+  hashed.build(with_outlier, cell);
+  ASSERT_FALSE(hashed.dense());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> xy(-7.0f, 7.0f), z(-1.0f, 3.0f);
+  for (int k = 0; k < 500; ++k) {
+    const Eigen::Vector3f q(xy(rng), xy(rng), z(rng));  // inside, on the rim and outside the box
+    const std::set<int> a = candidates(dense, q), b = candidates(hashed, q);
+    EXPECT_EQ(a, b) << "query " << q.transpose();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if ((pts[i] - q).norm() <= cell) {
+        EXPECT_TRUE(a.count(static_cast<int>(i)))
+            << "point " << i << " missed near " << q.transpose();
+      }
+    }
+    EXPECT_EQ(dense.find_cell(q) >= 0, hashed.find_cell(q) >= 0);
+  }
+  // Same cells, numbered alike, in the same visiting order.
+  for (int c = 0; c < dense.cell_count(); ++c) {
+    std::vector<int> ca, cb;
+    dense.neighbour_cells(c, ca);
+    hashed.neighbour_cells(c, cb);
+    EXPECT_EQ(ca, cb) << "cell " << c;
+  }
+}
+
+TEST(PerceptionGridIndex, PlanarQueriesAndDegenerateInputs) {
+  // 2-D data stored with z = 0, queried in its plane only.
+  std::vector<Eigen::Vector3f> uv;
+  for (int i = 0; i < 50; ++i) uv.emplace_back(0.01f * static_cast<float>(i), 0.0f, 0.0f);
+  GridIndex g;
+  g.build(uv, 0.02f);
+  EXPECT_TRUE(g.dense());
+  const std::set<int> c = candidates(g, Eigen::Vector3f(0.1f, 0.0f, 0.0f), true);
+  for (int i = 8; i <= 12; ++i) EXPECT_TRUE(c.count(i)) << i;
+  // Empty and single-point sets; non-finite coordinates are clamped, not undefined.
+  GridIndex e;
+  e.build({}, 0.3f);
+  EXPECT_EQ(e.cell_count(), 0);
+  EXPECT_TRUE(candidates(e, Eigen::Vector3f::Zero()).empty());
+  const std::vector<Eigen::Vector3f> odd = {Eigen::Vector3f(1.0f, 2.0f, 3.0f),
+                                            Eigen::Vector3f::Constant(std::nanf("")),
+                                            Eigen::Vector3f::Constant(1e30f)};
+  GridIndex o;
+  o.build(odd, 0.3f);
+  EXPECT_FALSE(o.dense());
+  EXPECT_EQ(candidates(o, Eigen::Vector3f(1.0f, 2.0f, 3.0f)).count(0), 1u);
+}
+
+}  // namespace
+}  // namespace dynobs
