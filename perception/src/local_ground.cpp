@@ -6,6 +6,8 @@
 #include <deque>
 #include <utility>
 
+#include "dynobs/perception/voxel_key.hpp"
+
 namespace dynobs {
 namespace {
 
@@ -26,6 +28,52 @@ struct Cell {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double d = 0.0;
 };
+
+/// The finite points' (cell key, index) pairs in ascending order, as std::sort would give them:
+/// a counting sort over the cells, whose few hundred keys alone are sorted (perf: sorting all the
+/// pairs was 3.4 % of bench_perception's samples).
+const std::vector<std::pair<std::int64_t, int>>& sort_by_cell(
+    const std::vector<Eigen::Vector3f>& points, double inv) {
+  thread_local std::vector<std::pair<std::int64_t, int>> pairs, order;
+  thread_local std::vector<int> cell_of, count;
+  thread_local std::vector<std::pair<std::int64_t, int>> keys;
+  thread_local VoxelKeyMap map;
+  pairs.clear();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
+    if (!p.allFinite()) continue;
+    const double fx = std::floor(p.x() * inv), fy = std::floor(p.y() * inv);
+    if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) continue;
+    pairs.emplace_back(cell_key(static_cast<int>(fx), static_cast<int>(fy)), static_cast<int>(i));
+  }
+  // Cell ids in first-seen order. The map's empty marker is ~0, the key of cell (-1, -1); with the
+  // top bit flipped it would be cx = 2^31 - 1, which |fx| < 1e9 excludes.
+  constexpr std::uint64_t kFlip = 1ull << 63;
+  map.reset(pairs.size());
+  cell_of.resize(pairs.size());
+  keys.clear();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    bool inserted = false;
+    const std::uint64_t key = static_cast<std::uint64_t>(pairs[k].first) ^ kFlip;
+    const int id = map.insert(key, static_cast<int>(keys.size()), inserted);
+    if (inserted) keys.emplace_back(pairs[k].first, id);
+    cell_of[k] = id;
+  }
+  std::sort(keys.begin(), keys.end());
+  // Start of each cell's run in key order; within a run the indices keep their ascending order.
+  count.assign(keys.size() + 1, 0);
+  for (int id : cell_of) ++count[static_cast<std::size_t>(id) + 1];
+  std::vector<int> start(keys.size(), 0);
+  int at = 0;
+  for (const auto& [key, id] : keys) {
+    start[static_cast<std::size_t>(id)] = at;
+    at += count[static_cast<std::size_t>(id) + 1];
+  }
+  order.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    order[static_cast<std::size_t>(start[static_cast<std::size_t>(cell_of[k])]++)] = pairs[k];
+  return order;
+}
 
 }  // namespace
 
@@ -68,16 +116,7 @@ LocalGroundResult LocalGround::segment(const std::vector<Eigen::Vector3f>& point
   const double g = config.local_cell;
   const double inv = 1.0 / g;
   // Points sorted by cell (key, then index: deterministic).
-  std::vector<std::pair<std::int64_t, int>> order;
-  order.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!p.allFinite()) continue;
-    const double fx = std::floor(p.x() * inv), fy = std::floor(p.y() * inv);
-    if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) continue;
-    order.emplace_back(cell_key(static_cast<int>(fx), static_cast<int>(fy)), static_cast<int>(i));
-  }
-  std::sort(order.begin(), order.end());
+  const std::vector<std::pair<std::int64_t, int>>& order = sort_by_cell(points, inv);
   std::vector<Cell> cells;
   std::vector<std::int64_t> keys;
   for (std::size_t k = 0; k < order.size();) {
