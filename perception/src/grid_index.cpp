@@ -101,6 +101,43 @@ void GridIndex::neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& 
   }
 }
 
+std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2) const {
+  std::pair<float, int> best(r2, -1);
+  auto scan = [&](int cell) {
+    for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
+      const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
+      if (e.first < best.first || (e.first == best.first && (best.second < 0 || e < best)))
+        best = e;
+    }
+  };
+  const Eigen::Vector3i c = voxel_coord(p, inv_);
+  const int own = find(c);
+  if (own >= 0) scan(own);
+  // Squared gap from p to the slab below / above its cell, per axis: a lower bound on the distance
+  // to any point of a neighbour cell. Shrunk by a relative 1e-5 so that rounding (a point on a
+  // cell face may be filed in either cell) can only make the bound smaller, never prune wrongly.
+  float gap[3][3];
+  for (int a = 0; a < 3; ++a) {
+    const float lo = static_cast<float>(c(a)) * cell_;
+    const float below = std::max(0.0f, p(a) - lo - 1e-5f * cell_);
+    const float above = std::max(0.0f, lo + cell_ - p(a) - 1e-5f * cell_);
+    gap[a][0] = below * below;
+    gap[a][1] = 0.0f;
+    gap[a][2] = above * above;
+  }
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > best.first) continue;
+        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
+        if (id >= 0) scan(id);
+      }
+    }
+  }
+  return best;
+}
+
 void GridIndex::neighbour_cells(int cell, std::vector<int>& out) const {
   neighbours_of_coord(cell_coord_[cell], out, 1);
 }

@@ -209,9 +209,9 @@ bool is_occluded(const ReferenceCloud& ref, const Eigen::Vector3f& p_world, cons
 
 float nearest_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p,
                        const MotionConfig& config) {
-  thread_local std::vector<std::pair<float, int>> nn;
-  knn(ref, p, static_cast<float>(config.search_radius), 1, nn);
-  return nn.empty() ? kInf : std::sqrt(nn.front().first);
+  const float r = static_cast<float>(config.search_radius);
+  const std::pair<float, int> nn = ref.grid().nearest(p, r * r);
+  return nn.second < 0 ? kInf : std::sqrt(nn.first);
 }
 
 float plane_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p,
@@ -280,8 +280,8 @@ ClusterMotion classify_cluster(const ReferenceCloud& ref, double t,
     } else if (any_within(ref, cells, own_cell, p, threshold)) {
       d = 0.0f;
     } else {
-      knn_in(ref, cells, p, radius, 1, nn);
-      d = nn.empty() ? kInf : std::sqrt(nn.front().first);
+      const std::pair<float, int> nearest = ref.grid().nearest(p, radius * radius);
+      d = nearest.second < 0 ? kInf : std::sqrt(nearest.first);
     }
     ++out.total;
     if (d > threshold) {

@@ -55,6 +55,16 @@ TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
       }
     }
     EXPECT_EQ(dense.find_cell(q) >= 0, hashed.find_cell(q) >= 0);
+    // Nearest point within the cell edge: the least (squared distance, index) of brute force.
+    std::pair<float, int> want(cell * cell, -1);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::pair<float, int> e((pts[i] - q).squaredNorm(), static_cast<int>(i));
+      if (e.first <= cell * cell && (want.second < 0 || e < want)) want = e;
+    }
+    EXPECT_EQ(dense.nearest(q, cell * cell), want) << "query " << q.transpose();
+    EXPECT_EQ(hashed.nearest(q, cell * cell), want) << "query " << q.transpose();
+    const std::pair<float, int> near = dense.nearest(q, 0.01f);
+    EXPECT_EQ(near.second >= 0, want.second >= 0 && want.first <= 0.01f);
   }
   // Same cells, numbered alike, in the same visiting order.
   for (int c = 0; c < dense.cell_count(); ++c) {
@@ -86,6 +96,15 @@ TEST(PerceptionGridIndex, PlanarQueriesAndDegenerateInputs) {
   o.build(odd, 0.3f);
   EXPECT_FALSE(o.dense());
   EXPECT_EQ(candidates(o, Eigen::Vector3f(1.0f, 2.0f, 3.0f)).count(0), 1u);
+  EXPECT_EQ(o.nearest(Eigen::Vector3f(1.1f, 2.0f, 3.0f), 0.09f).second, 0);
+  EXPECT_EQ(e.nearest(Eigen::Vector3f::Zero(), 0.09f).second, -1);
+  // Ties go to the lower index, as a sort of (distance, index) pairs would have it.
+  const std::vector<Eigen::Vector3f> twins = {Eigen::Vector3f(0.5f, 0.0f, 0.0f),
+                                              Eigen::Vector3f(0.1f, 0.0f, 0.0f),
+                                              Eigen::Vector3f(-0.1f, 0.0f, 0.0f)};
+  GridIndex t;
+  t.build(twins, 0.3f);
+  EXPECT_EQ(t.nearest(Eigen::Vector3f::Zero(), 0.09f).second, 1);
 }
 
 }  // namespace
