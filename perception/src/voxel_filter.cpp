@@ -8,7 +8,9 @@ std::vector<std::size_t> voxel_center_filter(const std::vector<Eigen::Vector3f>&
                                              const VoxelFilterConfig& config) {
   const float size = static_cast<float>(config.voxel_size);
   const float inv = 1.0f / size;
-  VoxelKeyMap map;
+  // Reused across calls: a fresh table of 2n slots was mapped and faulted in every frame (perf:
+  // the voxel stage took 0.82 ms at 24k points with it, 0.58 ms with glibc never trimming).
+  thread_local VoxelKeyMap map;
   map.reset(points.size());
   std::vector<std::size_t> best;
   std::vector<float> best_d2;
