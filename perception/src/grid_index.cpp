@@ -101,7 +101,7 @@ void GridIndex::neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& 
   }
 }
 
-std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2) const {
+std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, bool planar) const {
   std::pair<float, int> best(r2, -1);
   auto scan = [&](int cell) {
     for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
@@ -127,7 +127,7 @@ std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2) con
   }
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
-      for (int dz = -1; dz <= 1; ++dz) {
+      for (int dz = planar ? 0 : -1; dz <= (planar ? 0 : 1); ++dz) {
         if (dx == 0 && dy == 0 && dz == 0) continue;
         if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > best.first) continue;
         const int id = find(c + Eigen::Vector3i(dx, dy, dz));

@@ -132,23 +132,8 @@ Eigen::Vector3f ReferenceCloud::to_sensor(const Eigen::Vector3f& p_world) const 
 }
 
 int ReferenceCloud::nearest_projected(float u, float v, float& depth) const {
-  thread_local std::vector<int> cells;
-  const Eigen::Vector3f q(u, v, 0.0f);
-  uv_grid_.neighbour_cells(q, cells, true);
-  int best = -1;
-  float best_d2 = uv_radius2_;
-  const std::vector<int>& order = uv_grid_.order();
-  for (int c : cells) {
-    for (int j = uv_grid_.cell_begin(c); j < uv_grid_.cell_begin(c + 1); ++j) {
-      const int k = order[j];
-      const float d2 = (uv_[k] - q).squaredNorm();
-      if (d2 <= best_d2) {
-        if (d2 == best_d2 && best >= 0 && k > best) continue;  // deterministic tie break
-        best_d2 = d2;
-        best = k;
-      }
-    }
-  }
+  // The least (squared distance, index) within the radius: ties go to the lower index.
+  const int best = uv_grid_.nearest(Eigen::Vector3f(u, v, 0.0f), uv_radius2_, true).second;
   if (best < 0) return -1;
   depth = depth_[best];
   return uv_index_[best];

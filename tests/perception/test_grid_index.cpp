@@ -84,6 +84,16 @@ TEST(PerceptionGridIndex, PlanarQueriesAndDegenerateInputs) {
   EXPECT_TRUE(g.dense());
   const std::set<int> c = candidates(g, Eigen::Vector3f(0.1f, 0.0f, 0.0f), true);
   for (int i = 8; i <= 12; ++i) EXPECT_TRUE(c.count(i)) << i;
+  // Planar nearest: the least (squared distance, index) within the radius, as brute force finds.
+  for (float u = -0.05f; u < 0.56f; u += 0.0037f) {
+    const Eigen::Vector3f q(u, 0.004f, 0.0f);
+    std::pair<float, int> want(0.0004f, -1);
+    for (std::size_t i = 0; i < uv.size(); ++i) {
+      const std::pair<float, int> e((uv[i] - q).squaredNorm(), static_cast<int>(i));
+      if (e.first <= 0.0004f && (want.second < 0 || e < want)) want = e;
+    }
+    EXPECT_EQ(g.nearest(q, 0.0004f, true), want) << u;
+  }
   // Empty and single-point sets; non-finite coordinates are clamped, not undefined.
   GridIndex e;
   e.build({}, 0.3f);

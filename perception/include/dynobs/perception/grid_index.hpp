@@ -32,8 +32,9 @@ class GridIndex {
   /// The indexed point nearest to p within sqrt(r2): (squared distance, index), the least such
   /// pair (ties go to the lower index); index -1 when none is that close. p's own cell is scanned
   /// first, and a neighbour cell only if its bound can still beat the best so far. Searches the 27
-  /// cells around p, so it is exact for r2 <= cell_size()^2.
-  std::pair<float, int> nearest(const Eigen::Vector3f& p, float r2) const;
+  /// cells around p, so it is exact for r2 <= cell_size()^2; with `planar` only the 9 cells of p's
+  /// z layer (for 2-D data stored with z = 0).
+  std::pair<float, int> nearest(const Eigen::Vector3f& p, float r2, bool planar = false) const;
   /// Packed key of the cell containing p (equal keys: same neighbour cells).
   std::uint64_t key_of(const Eigen::Vector3f& p) const { return voxel_key(voxel_coord(p, inv_)); }
   /// Point indices of cell c are order()[cell_begin(c)] .. order()[cell_begin(c + 1) - 1].
