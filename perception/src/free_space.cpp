@@ -15,7 +15,7 @@ constexpr double kAgeSlack = 0.02;
 
 /// atan(z) for |z| <= 1 (odd minimax polynomial, |error| < 1e-5 rad). Deterministic and cheap; the
 /// same mapping builds and queries an image, so its small warp cancels out.
-float atan_unit(float z) {
+[[gnu::always_inline]] inline float atan_unit(float z) {
   const float z2 = z * z;
   return z *
          (0.99997726f +
@@ -23,7 +23,7 @@ float atan_unit(float z) {
                 z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f - z2 * 0.01172120f)))));
 }
 
-float fast_atan2(float y, float x) {
+[[gnu::always_inline]] inline float fast_atan2(float y, float x) {
   const float ax = std::abs(x), ay = std::abs(y);
   if (!(ax > 0.0f) && !(ay > 0.0f)) return 0.0f;
   float a = ax >= ay ? atan_unit(ay / ax) : 0.5f * kPi - atan_unit(ax / ay);
@@ -32,6 +32,21 @@ float fast_atan2(float y, float x) {
 }
 
 }  // namespace
+
+// Inlined into the image build and the test (perf: a call per point and image was 2.2 % of
+// bench_perception's samples); the arithmetic is the same.
+[[gnu::always_inline]] inline int DepthImage::cell_of(const Eigen::Vector3f& s,
+                                                      float& range) const {
+  range = s.norm();
+  if (!(range > 1e-3f)) return -1;
+  const float az = fast_atan2(s.y(), s.x());
+  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y()));
+  const float fx = (az - az0_) * inv_cell_, fy = (el - el0_) * inv_cell_;
+  if (!(fx >= 0.0f && fy >= 0.0f)) return -1;
+  const int x = static_cast<int>(fx), y = static_cast<int>(fy);
+  if (x >= width_ || y >= height_) return -1;
+  return y * width_ + x;
+}
 
 DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
                        double fov_h_deg, double fov_v_deg, double parallax,
@@ -100,18 +115,6 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
     }
     prev = &block;
   }
-}
-
-int DepthImage::cell_of(const Eigen::Vector3f& s, float& range) const {
-  range = s.norm();
-  if (!(range > 1e-3f)) return -1;
-  const float az = fast_atan2(s.y(), s.x());
-  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y()));
-  const float fx = (az - az0_) * inv_cell_, fy = (el - el0_) * inv_cell_;
-  if (!(fx >= 0.0f && fy >= 0.0f)) return -1;
-  const int x = static_cast<int>(fx), y = static_cast<int>(fy);
-  if (x >= width_ || y >= height_) return -1;
-  return y * width_ + x;
 }
 
 RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
