@@ -1,6 +1,7 @@
 #include "dynobs/perception/grid_index.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dynobs {
 
@@ -101,6 +102,26 @@ void GridIndex::neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& 
   }
 }
 
+namespace {
+
+/// Squared gap from p to the slab below / above its cell c, per axis (index 0 / 2; 1 is p's own
+/// slab): a lower bound on the squared distance to any point of a neighbour cell. Shrunk by a
+/// relative 1e-5 of the cell and about six float ulps of |p|, so that rounding (a point on a cell
+/// face may be filed in either cell) can only make the bound smaller, never prune wrongly.
+void slab_gaps(const Eigen::Vector3f& p, const Eigen::Vector3i& c, float cell, float gap[3][3]) {
+  for (int a = 0; a < 3; ++a) {
+    const float lo = static_cast<float>(c(a)) * cell;
+    const float slack = 1e-5f * cell + 4e-7f * std::abs(p(a));
+    const float below = std::max(0.0f, p(a) - lo - slack);
+    const float above = std::max(0.0f, lo + cell - p(a) - slack);
+    gap[a][0] = below * below;
+    gap[a][1] = 0.0f;
+    gap[a][2] = above * above;
+  }
+}
+
+}  // namespace
+
 std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, bool planar) const {
   std::pair<float, int> best(r2, -1);
   auto scan = [&](int cell) {
@@ -113,18 +134,8 @@ std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, boo
   const Eigen::Vector3i c = voxel_coord(p, inv_);
   const int own = find(c);
   if (own >= 0) scan(own);
-  // Squared gap from p to the slab below / above its cell, per axis: a lower bound on the distance
-  // to any point of a neighbour cell. Shrunk by a relative 1e-5 so that rounding (a point on a
-  // cell face may be filed in either cell) can only make the bound smaller, never prune wrongly.
   float gap[3][3];
-  for (int a = 0; a < 3; ++a) {
-    const float lo = static_cast<float>(c(a)) * cell_;
-    const float below = std::max(0.0f, p(a) - lo - 1e-5f * cell_);
-    const float above = std::max(0.0f, lo + cell_ - p(a) - 1e-5f * cell_);
-    gap[a][0] = below * below;
-    gap[a][1] = 0.0f;
-    gap[a][2] = above * above;
-  }
+  slab_gaps(p, c, cell_, gap);
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dz = planar ? 0 : -1; dz <= (planar ? 0 : 1); ++dz) {
@@ -136,6 +147,42 @@ std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, boo
     }
   }
   return best;
+}
+
+void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
+                         std::vector<std::pair<float, int>>& out) const {
+  out.clear();
+  if (k <= 0) return;
+  const std::size_t kk = static_cast<std::size_t>(k);
+  // Pruning bound: r2 until k points are held, then the k-th best distance.
+  float bound = r2;
+  auto scan = [&](int cell) {
+    for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
+      const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
+      if (e.first > bound) continue;
+      if (out.size() == kk) {
+        if (!(e < out.back())) continue;
+        out.pop_back();
+      }
+      out.insert(std::upper_bound(out.begin(), out.end(), e), e);
+      if (out.size() == kk) bound = out.back().first;
+    }
+  };
+  const Eigen::Vector3i c = voxel_coord(p, inv_);
+  const int own = find(c);
+  if (own >= 0) scan(own);
+  float gap[3][3];
+  slab_gaps(p, c, cell_, gap);
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > bound) continue;
+        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
+        if (id >= 0) scan(id);
+      }
+    }
+  }
 }
 
 void GridIndex::neighbour_cells(int cell, std::vector<int>& out) const {

@@ -13,29 +13,6 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-/// Up to k nearest reference points within the search radius among the points of `cells` (the
-/// occupied cells around p): (squared distance, index), sorted.
-void knn_in(const ReferenceCloud& ref, const std::vector<int>& cells, const Eigen::Vector3f& p,
-            float radius, int k, std::vector<std::pair<float, int>>& out) {
-  out.clear();
-  const GridIndex& g = ref.grid();
-  const float r2 = radius * radius;
-  const std::vector<int>& order = g.order();
-  const std::vector<Eigen::Vector3f>& pts = g.sorted_points();
-  for (int c : cells) {
-    if (g.cell_distance2(c, p) > r2) continue;
-    for (int j = g.cell_begin(c); j < g.cell_begin(c + 1); ++j) {
-      const float d2 = (pts[j] - p).squaredNorm();
-      if (d2 <= r2) out.emplace_back(d2, order[j]);
-    }
-  }
-  if (static_cast<int>(out.size()) > k) {
-    std::nth_element(out.begin(), out.begin() + k, out.end());
-    out.resize(k);
-  }
-  std::sort(out.begin(), out.end());
-}
-
 /// True if some reference point lies within `radius` of p; p's own cell is scanned first.
 bool any_within(const ReferenceCloud& ref, const std::vector<int>& cells, int own_cell,
                 const Eigen::Vector3f& p, float radius) {
@@ -53,13 +30,6 @@ bool any_within(const ReferenceCloud& ref, const std::vector<int>& cells, int ow
     if (c != own_cell && g.cell_distance2(c, p) <= r2 && scan(c)) return true;
   }
   return false;
-}
-
-void knn(const ReferenceCloud& ref, const Eigen::Vector3f& p, float radius, int k,
-         std::vector<std::pair<float, int>>& out) {
-  thread_local std::vector<int> cells;
-  ref.grid().neighbour_cells(p, cells);
-  knn_in(ref, cells, p, radius, k, out);
 }
 
 /// Local-plane distance given the sorted neighbours (see plane_distance).
@@ -202,7 +172,8 @@ float nearest_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p,
 float plane_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p,
                      const MotionConfig& config, float static_shortcut) {
   thread_local std::vector<std::pair<float, int>> nn;
-  knn(ref, p, static_cast<float>(config.search_radius), config.k_neighbors, nn);
+  const float r = static_cast<float>(config.search_radius);
+  ref.grid().knearest(p, r * r, config.k_neighbors, nn);
   return plane_distance_of(ref, p, nn, config, static_shortcut);
 }
 
@@ -254,7 +225,7 @@ ClusterMotion classify_cluster(const ReferenceCloud& ref, double t,
       if (any_within(ref, cells, own_cell, p, threshold)) {
         d = 0.0f;  // a reference point within l_NN δ' bounds p's motion below the threshold
       } else {
-        knn_in(ref, cells, p, radius, config.k_neighbors, nn);
+        ref.grid().knearest(p, radius * radius, config.k_neighbors, nn);
         d = plane_distance_of(ref, p, nn, config, threshold);
       }
       // No reference point near p: moved only if the reference saw free space at p (its ray in

@@ -4,6 +4,7 @@
 // dense table) changes nothing for the other points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -63,6 +64,22 @@ TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
     }
     EXPECT_EQ(dense.nearest(q, cell * cell), want) << "query " << q.transpose();
     EXPECT_EQ(hashed.nearest(q, cell * cell), want) << "query " << q.transpose();
+    // k nearest: the k least (squared distance, index) pairs within the radius, sorted.
+    std::vector<std::pair<float, int>> all;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const float d2 = (pts[i] - q).squaredNorm();
+      if (d2 <= cell * cell) all.emplace_back(d2, static_cast<int>(i));
+    }
+    std::sort(all.begin(), all.end());
+    for (int k : {1, 3, 8}) {
+      std::vector<std::pair<float, int>> want_k(all.begin(),
+                                                all.begin() + std::min<std::size_t>(k, all.size()));
+      std::vector<std::pair<float, int>> got;
+      dense.knearest(q, cell * cell, k, got);
+      EXPECT_EQ(got, want_k) << "k " << k << " query " << q.transpose();
+      hashed.knearest(q, cell * cell, k, got);
+      EXPECT_EQ(got, want_k) << "k " << k << " query " << q.transpose();
+    }
     const std::pair<float, int> near = dense.nearest(q, 0.01f);
     EXPECT_EQ(near.second >= 0, want.second >= 0 && want.first <= 0.01f);
   }
@@ -72,6 +89,35 @@ TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
     dense.neighbour_cells(c, ca);
     hashed.neighbour_cells(c, cb);
     EXPECT_EQ(ca, cb) << "cell " << c;
+  }
+}
+
+TEST(PerceptionGridIndex, FarFromTheOriginTheSearchStaysExact) {
+  // 5 km out, a float's ulp is 0.5 mm: the pruning bounds (gaps to the neighbour slabs, computed
+  // from p's offset in its cell) must still never skip a cell that holds one of the k nearest.
+  const float cell = 0.3f;
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 4; ++k)
+        pts.emplace_back(5000.0f + 0.1f * i, -3000.0f + 0.1f * j, 10.0f + 0.1f * k);
+  GridIndex g;
+  g.build(pts, cell);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.2f, 2.2f);
+  for (int n = 0; n < 300; ++n) {
+    const Eigen::Vector3f q(5000.0f + u(rng), -3000.0f + u(rng), 10.0f + 0.2f * u(rng));
+    std::vector<std::pair<float, int>> all;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const float d2 = (pts[i] - q).squaredNorm();
+      if (d2 <= cell * cell) all.emplace_back(d2, static_cast<int>(i));
+    }
+    std::sort(all.begin(), all.end());
+    std::vector<std::pair<float, int>> got;
+    g.knearest(q, cell * cell, 8, got);
+    all.resize(std::min<std::size_t>(8, all.size()));
+    EXPECT_EQ(got, all) << q.transpose();
+    EXPECT_EQ(g.nearest(q, cell * cell).second, all.empty() ? -1 : all.front().second);
   }
 }
 

@@ -35,6 +35,10 @@ class GridIndex {
   /// cells around p, so it is exact for r2 <= cell_size()^2; with `planar` only the 9 cells of p's
   /// z layer (for 2-D data stored with z = 0).
   std::pair<float, int> nearest(const Eigen::Vector3f& p, float r2, bool planar = false) const;
+  /// The k indexed points nearest to p within sqrt(r2), sorted by (squared distance, index): the k
+  /// least pairs, as sorting every pair within the radius would give them. Same search as nearest.
+  void knearest(const Eigen::Vector3f& p, float r2, int k,
+                std::vector<std::pair<float, int>>& out) const;
   /// Packed key of the cell containing p (equal keys: same neighbour cells).
   std::uint64_t key_of(const Eigen::Vector3f& p) const { return voxel_key(voxel_coord(p, inv_)); }
   /// Point indices of cell c are order()[cell_begin(c)] .. order()[cell_begin(c + 1) - 1].
