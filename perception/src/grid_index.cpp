@@ -149,6 +149,31 @@ std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, boo
   return best;
 }
 
+bool GridIndex::any_within(const Eigen::Vector3f& p, float r2) const {
+  auto scan = [&](int cell) {
+    for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
+      if ((sorted_[j] - p).squaredNorm() <= r2) return true;
+    }
+    return false;
+  };
+  const Eigen::Vector3i c = voxel_coord(p, inv_);
+  const int own = find(c);
+  if (own >= 0 && scan(own)) return true;
+  float gap[3][3];
+  slab_gaps(p, c, cell_, gap);
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > r2) continue;
+        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
+        if (id >= 0 && scan(id)) return true;
+      }
+    }
+  }
+  return false;
+}
+
 void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
                          std::vector<std::pair<float, int>>& out) const {
   out.clear();

@@ -13,25 +13,6 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-/// True if some reference point lies within `radius` of p; p's own cell is scanned first.
-bool any_within(const ReferenceCloud& ref, const std::vector<int>& cells, int own_cell,
-                const Eigen::Vector3f& p, float radius) {
-  const GridIndex& g = ref.grid();
-  const std::vector<Eigen::Vector3f>& pts = g.sorted_points();
-  const float r2 = radius * radius;
-  auto scan = [&](int c) {
-    for (int j = g.cell_begin(c); j < g.cell_begin(c + 1); ++j) {
-      if ((pts[j] - p).squaredNorm() <= r2) return true;
-    }
-    return false;
-  };
-  if (own_cell >= 0 && scan(own_cell)) return true;
-  for (int c : cells) {
-    if (c != own_cell && g.cell_distance2(c, p) <= r2 && scan(c)) return true;
-  }
-  return false;
-}
-
 /// Local-plane distance given the sorted neighbours (see plane_distance).
 float plane_distance_of(const ReferenceCloud& ref, const Eigen::Vector3f& p,
                         const std::vector<std::pair<float, int>>& nn, const MotionConfig& config,
@@ -192,23 +173,11 @@ ClusterMotion classify_cluster(const ReferenceCloud& ref, double t,
   if (!(delta > 0.0)) return out;
   const float threshold = static_cast<float>(config.l_nn * delta);  // d > l_NN δ'
   const bool checks = method != Method::BaselineNearestPoint;
-  // Visit the points grouped by reference-grid cell so that consecutive queries share the 27-cell
-  // neighbourhood look-up.
-  thread_local std::vector<std::pair<std::uint64_t, int>> order;
-  thread_local std::vector<int> cells;
   thread_local std::vector<std::pair<float, int>> nn;
-  order.clear();
-  for (int i : idx) order.emplace_back(ref.grid().key_of(points[i]), i);
-  std::sort(order.begin(), order.end());
+  const GridIndex& grid = ref.grid();
   const float radius = static_cast<float>(config.search_radius);
-  std::uint64_t cells_key = ~0ull;
-  int own_cell = -1;
-  for (const auto& [key, i] : order) {
-    if (key != cells_key) {
-      ref.grid().neighbour_cells(points[i], cells);
-      own_cell = ref.grid().find_cell(points[i]);
-      cells_key = key;
-    }
+  const float threshold2 = threshold * threshold;
+  for (int i : idx) {
     const Eigen::Vector3f& p = points[i];
     state[i] = PointMotion::Invalid;
     float d = 0.0f;
@@ -222,10 +191,10 @@ ClusterMotion classify_cluster(const ReferenceCloud& ref, double t,
             contains(*own_box, ref.points()[q].cast<double>(), config.track_box_margin))) {
         continue;  // validity check 2: occluded at t - δ
       }
-      if (any_within(ref, cells, own_cell, p, threshold)) {
+      if (grid.any_within(p, threshold2)) {
         d = 0.0f;  // a reference point within l_NN δ' bounds p's motion below the threshold
       } else {
-        ref.grid().knearest(p, radius * radius, config.k_neighbors, nn);
+        grid.knearest(p, radius * radius, config.k_neighbors, nn);
         d = plane_distance_of(ref, p, nn, config, threshold);
       }
       // No reference point near p: moved only if the reference saw free space at p (its ray in
@@ -233,10 +202,10 @@ ClusterMotion classify_cluster(const ReferenceCloud& ref, double t,
       if (std::isinf(d) && !(q >= 0 && depth_q > depth_p + std::max(threshold, 0.5f * margin))) {
         continue;
       }
-    } else if (any_within(ref, cells, own_cell, p, threshold)) {
+    } else if (grid.any_within(p, threshold2)) {
       d = 0.0f;
     } else {
-      const std::pair<float, int> nearest = ref.grid().nearest(p, radius * radius);
+      const std::pair<float, int> nearest = grid.nearest(p, radius * radius);
       d = nearest.second < 0 ? kInf : std::sqrt(nearest.first);
     }
     ++out.total;

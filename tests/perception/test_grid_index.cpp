@@ -80,6 +80,11 @@ TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
       hashed.knearest(q, cell * cell, k, got);
       EXPECT_EQ(got, want_k) << "k " << k << " query " << q.transpose();
     }
+    for (float r2 : {0.0025f, 0.01f, cell * cell}) {
+      const bool want_any = !all.empty() && all.front().first <= r2;
+      EXPECT_EQ(dense.any_within(q, r2), want_any) << r2 << " query " << q.transpose();
+      EXPECT_EQ(hashed.any_within(q, r2), want_any) << r2 << " query " << q.transpose();
+    }
     const std::pair<float, int> near = dense.nearest(q, 0.01f);
     EXPECT_EQ(near.second >= 0, want.second >= 0 && want.first <= 0.01f);
   }
@@ -118,6 +123,7 @@ TEST(PerceptionGridIndex, FarFromTheOriginTheSearchStaysExact) {
     all.resize(std::min<std::size_t>(8, all.size()));
     EXPECT_EQ(got, all) << q.transpose();
     EXPECT_EQ(g.nearest(q, cell * cell).second, all.empty() ? -1 : all.front().second);
+    EXPECT_EQ(g.any_within(q, 0.0025f), !all.empty() && all.front().first <= 0.0025f);
   }
 }
 

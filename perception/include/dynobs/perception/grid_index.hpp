@@ -39,8 +39,8 @@ class GridIndex {
   /// least pairs, as sorting every pair within the radius would give them. Same search as nearest.
   void knearest(const Eigen::Vector3f& p, float r2, int k,
                 std::vector<std::pair<float, int>>& out) const;
-  /// Packed key of the cell containing p (equal keys: same neighbour cells).
-  std::uint64_t key_of(const Eigen::Vector3f& p) const { return voxel_key(voxel_coord(p, inv_)); }
+  /// True if some indexed point lies within sqrt(r2) of p (exact for r2 <= cell_size()^2).
+  bool any_within(const Eigen::Vector3f& p, float r2) const;
   /// Point indices of cell c are order()[cell_begin(c)] .. order()[cell_begin(c + 1) - 1].
   int cell_begin(int c) const { return cell_begin_[c]; }
   /// Indices of the points, grouped by cell.
