@@ -165,7 +165,9 @@ Lidar::Lidar(const LidarConfig& config, std::uint64_t seed, ScanPattern pattern)
     : config_((validate(config), config)),
       pattern_(std::move(pattern)),
       seed_(seed),
-      parallel_(config.threads > 1 ? std::make_shared<Parallel>(config.threads) : nullptr) {}
+      parallel_(config.resolved_threads() > 1
+                    ? std::make_shared<Parallel>(config.resolved_threads())
+                    : nullptr) {}
 
 void Lidar::scan(double t0, double t1, const Pose& sensor_at_t0, const Pose& sensor_at_t1,
                  const RayCaster& caster, const std::vector<std::int32_t>& geom_label,

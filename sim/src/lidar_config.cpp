@@ -1,6 +1,8 @@
 #include "dynobs/sim/lidar_config.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "dynobs/util/text.hpp"
 
@@ -87,8 +89,14 @@ params::ParamTable lidar_params(LidarConfig& c) {
   t.real("line_time_offset", c.line_time_offset, Range{-100.0, 100.0}, "a time in [-100, 100] s");
   t.real("omega1_rpm", c.omega1_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
   t.real("omega2_rpm", c.omega2_rpm, Range{-1e6, 1e6}, "a speed in [-1e6, 1e6] rpm");
-  t.integer("threads", c.threads, Range{1, 256}, "an integer in [1, 256]");
+  t.integer("threads", c.threads, Range{0, 256},
+            "an integer in [0, 256] (0: every hardware thread)");
   return t;
+}
+
+int LidarConfig::resolved_threads() const {
+  if (threads > 0) return threads;
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
 }
 
 std::vector<std::string> lidar_param_keys() {
@@ -119,7 +127,7 @@ void validate(const LidarConfig& c) {
   if (c.lines < 1 || c.lines > 255) bad("lines", "1 to 255 lines");
   if (!(c.line_spacing_deg >= 0.0) || (c.lines - 1) * c.line_spacing_deg >= c.fov_v_deg)
     bad("line_spacing_deg", "a spacing whose line stack fits in fov_v_deg");
-  if (c.threads < 1) bad("threads", "at least 1 thread");
+  if (c.threads < 0) bad("threads", "0 (every hardware thread) or a thread count");
 }
 
 }  // namespace dynobs::sim

@@ -81,7 +81,15 @@ TEST(LidarConfig, BadOverridesNameKeyAndExpectation) {
   EXPECT_NE(e.find("min_range"), std::string::npos) << e;
   EXPECT_NE(error_of(c, "points_per_frame", "0").find("points_per_frame"), std::string::npos);
   EXPECT_NE(error_of(c, "points_per_frame", "2.5").find("integer"), std::string::npos);
-  EXPECT_NE(error_of(c, "threads", "0").find("threads"), std::string::npos);
+  EXPECT_NE(error_of(c, "threads", "-1").find("threads"), std::string::npos);
+  {
+    LidarConfig d;  // 0, the default: every hardware thread
+    EXPECT_EQ(d.threads, 0);
+    EXPECT_GE(d.resolved_threads(), 1);
+    d.threads = 3;
+    EXPECT_EQ(d.resolved_threads(), 3);
+  }
+  EXPECT_NE(error_of(c, "threads", "257").find("threads"), std::string::npos);
   EXPECT_NE(error_of(c, "frame_period", "0").find("frame_period"), std::string::npos);
   EXPECT_NE(error_of(c, "lines", "0").find("lines"), std::string::npos);
   EXPECT_NE(error_of(c, "range_noise_sigma", "nan").find("range_noise_sigma"), std::string::npos);

@@ -46,7 +46,8 @@ Action setup(CLI::App& app) {
                "score uncertain tracks as hypotheses too");
   app.add_option("--json", f->run.json, "write the run's metrics as JSON")->type_name("F");
   app.add_flag("--force", f->run.force, "replace the contents of a non-empty --out DIR");
-  app.add_option("--threads", f->run.threads, "ray-casting threads")
+  app.add_option("--threads", f->run.threads,
+                 "ray-casting threads (default: the sensor's threads, 0 = every hardware thread)")
       ->type_name("N")
       ->check(unnamed(CLI::Range(0, 256)));
   app.add_flag("--quiet", f->quiet, "no progress line");

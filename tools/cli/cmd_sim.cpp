@@ -31,8 +31,10 @@ Action setup(CLI::App& app) {
       ->type_name("DIR")
       ->required();
   app.add_flag("--force", f->record.force, "replace the contents of a non-empty --out DIR");
-  app.add_option("--threads", f->record.threads,
-                 "ray-casting threads (output is identical for any N)")
+  app.add_option(
+         "--threads", f->record.threads,
+         "ray-casting threads (default: the sensor's threads, 0 = every hardware thread; the "
+         "output is identical for any N)")
       ->type_name("N")
       ->check(unnamed(CLI::Range(0, 256)));
   app.add_flag("--quiet", f->quiet, "no progress line");

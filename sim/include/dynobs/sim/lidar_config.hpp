@@ -28,8 +28,11 @@ struct LidarConfig {
   double line_time_offset = 0.005;       ///< s, line l evaluates the rosette at t + l·this
   double omega1_rpm = 7294.0;            ///< ω1, first prism speed (rpm)
   double omega2_rpm = -4664.0;           ///< ω2, second prism speed (rpm, opposite sense)
-  int threads = 1;                       ///< ray-casting threads (TBB), 1 or 2 on this machine
+  /// Ray-casting threads (TBB); 0: every hardware thread. The output is the same for any value.
+  int threads = 0;
 
+  /// threads with 0 resolved to the machine's hardware threads (at least 1).
+  int resolved_threads() const;
   /// Samples per second (points_per_frame / frame_period).
   double rate() const { return points_per_frame / frame_period; }
 };
