@@ -184,7 +184,7 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
   auto scan = [&](int cell) {
     for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
       const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
-      if (e.first > bound) continue;
+      if (!(e.first <= bound)) continue;  // also drops NaN distances
       if (out.size() == kk) {
         if (!(e < out.back())) continue;
         out.pop_back();

@@ -160,6 +160,20 @@ TEST(PerceptionGridIndex, PlanarQueriesAndDegenerateInputs) {
   EXPECT_EQ(candidates(o, Eigen::Vector3f(1.0f, 2.0f, 3.0f)).count(0), 1u);
   EXPECT_EQ(o.nearest(Eigen::Vector3f(1.1f, 2.0f, 3.0f), 0.09f).second, 0);
   EXPECT_EQ(e.nearest(Eigen::Vector3f::Zero(), 0.09f).second, -1);
+  // A non-finite point (filed in cell 0) or query is never anyone's neighbour.
+  const std::vector<Eigen::Vector3f> with_nan = {Eigen::Vector3f(0.05f, 0.0f, 0.0f),
+                                                 Eigen::Vector3f::Constant(std::nanf(""))};
+  GridIndex n;
+  n.build(with_nan, 0.3f);
+  std::vector<std::pair<float, int>> nn;
+  n.knearest(Eigen::Vector3f::Zero(), 0.09f, 8, nn);
+  ASSERT_EQ(nn.size(), 1u);
+  EXPECT_EQ(nn.front().second, 0);
+  const Eigen::Vector3f bad = Eigen::Vector3f::Constant(std::nanf(""));
+  n.knearest(bad, 0.09f, 8, nn);
+  EXPECT_TRUE(nn.empty());
+  EXPECT_EQ(n.nearest(bad, 0.09f).second, -1);
+  EXPECT_FALSE(n.any_within(bad, 0.09f));
   // Ties go to the lower index, as a sort of (distance, index) pairs would have it.
   const std::vector<Eigen::Vector3f> twins = {Eigen::Vector3f(0.5f, 0.0f, 0.0f),
                                               Eigen::Vector3f(0.1f, 0.0f, 0.0f),
