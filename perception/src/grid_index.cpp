@@ -16,7 +16,8 @@ bool GridIndex::use_dense(std::size_t n) {
   // stay with the hash table, so both tables give the same cells.
   const Eigen::Array3d extent = (hi - lo).cast<double>().array() + 1.0;
   if ((extent > double(1 << 20)).any()) return false;
-  const double budget = static_cast<double>(std::max(kDenseMinCells, kDenseCellsPerPoint * n));
+  const double budget = static_cast<double>(
+      std::min(kDenseMaxCells, std::max(kDenseMinCells, kDenseCellsPerPoint * n)));
   if (extent.prod() > budget) return false;
   lo_ = lo;
   dims_ = extent.cast<int>().matrix();
@@ -74,10 +75,12 @@ void GridIndex::neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& 
                                     int dz_max) const {
   out.clear();
   if (dense_) {
-    const Eigen::Vector3i r = c - lo_;
-    const bool inside = (r.array() >= 1).all() && r.x() + 1 < dims_.x() && r.y() + 1 < dims_.y() &&
-                        r.z() + dz_max < dims_.z() && r.z() >= dz_max;
+    const Eigen::Array3<std::int64_t> d =
+        c.cast<std::int64_t>().array() - lo_.cast<std::int64_t>().array();
+    const bool inside = d.x() >= 1 && d.y() >= 1 && d.z() >= dz_max && d.x() + 1 < dims_.x() &&
+                        d.y() + 1 < dims_.y() && d.z() + dz_max < dims_.z();
     if (inside) {
+      const Eigen::Vector3i r = d.cast<int>().matrix();  // inside the table: fits
       // Same visiting order as below (dx, then dy, then dz), without bounds checks.
       const int sx = 1, sy = dims_.x(), sz = dims_.x() * dims_.y();
       const int* base = table_.data() + (r.z() * dims_.y() + r.y()) * dims_.x() + r.x();

@@ -174,6 +174,18 @@ TEST(PerceptionGridIndex, PlanarQueriesAndDegenerateInputs) {
   EXPECT_TRUE(nn.empty());
   EXPECT_EQ(n.nearest(bad, 0.09f).second, -1);
   EXPECT_FALSE(n.any_within(bad, 0.09f));
+  // A dense table at the clamped end of the coordinate range, queried from the other end: the
+  // cell offset (2^31) does not fit an int (UBSan in tools/sanitize would report it).
+  const std::vector<Eigen::Vector3f> far = {Eigen::Vector3f(-1e12f, 0.0f, 0.0f),
+                                            Eigen::Vector3f(-1e12f, 0.1f, 0.0f)};
+  GridIndex f;
+  f.build(far, 0.3f);
+  EXPECT_TRUE(f.dense());
+  const Eigen::Vector3f other_end(1e12f, 0.0f, 0.0f);
+  EXPECT_EQ(f.find_cell(other_end), -1);
+  EXPECT_EQ(f.nearest(other_end, 0.09f).second, -1);
+  EXPECT_TRUE(candidates(f, other_end).empty());
+  EXPECT_EQ(candidates(f, Eigen::Vector3f(-1e12f, 0.0f, 0.0f)).size(), 2u);
   // Ties go to the lower index, as a sort of (distance, index) pairs would have it.
   const std::vector<Eigen::Vector3f> twins = {Eigen::Vector3f(0.5f, 0.0f, 0.0f),
                                               Eigen::Vector3f(0.1f, 0.0f, 0.0f),

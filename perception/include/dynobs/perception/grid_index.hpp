@@ -59,17 +59,21 @@ class GridIndex {
   const std::vector<Eigen::Vector3f>& points() const { return *points_; }
   /// True when cells are looked up in the dense table (false: the hash table).
   bool dense() const { return dense_; }
-  /// Dense-table budget: at most max(kDenseMinCells, kDenseCellsPerPoint * n) table entries.
+  /// Dense-table budget: at most max(kDenseMinCells, kDenseCellsPerPoint * n) table entries, and
+  /// never more than kDenseMaxCells (256 MiB of ids).
   static constexpr std::size_t kDenseCellsPerPoint = 64;
   static constexpr std::size_t kDenseMinCells = 1 << 16;
+  static constexpr std::size_t kDenseMaxCells = 1 << 26;
 
  private:
   void neighbours_of_coord(const Eigen::Vector3i& c, std::vector<int>& out, int dz_max) const;
   /// Id of the occupied cell at integer coordinates c, or -1.
   int find(const Eigen::Vector3i& c) const {
     if (!dense_) return map_.find(voxel_key(c));
-    const Eigen::Vector3i r = c - lo_;
-    if ((r.array() < 0).any() || (r.array() >= dims_.array()).any()) return -1;
+    // 64-bit offsets: a query cell may lie up to 2^31 cells from the table's corner.
+    const Eigen::Array3<std::int64_t> r =
+        c.cast<std::int64_t>().array() - lo_.cast<std::int64_t>().array();
+    if ((r < 0).any() || (r >= dims_.cast<std::int64_t>().array()).any()) return -1;
     return table_[static_cast<std::size_t>((r.z() * dims_.y() + r.y()) * dims_.x() + r.x())];
   }
   bool use_dense(std::size_t n);
