@@ -125,56 +125,50 @@ void slab_gaps(const Eigen::Vector3f& p, const Eigen::Vector3i& c, float cell, f
 
 }  // namespace
 
-std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, bool planar) const {
-  std::pair<float, int> best(r2, -1);
-  auto scan = [&](int cell) {
-    for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
-      const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
-      if (e.first < best.first || (e.first == best.first && (best.second < 0 || e < best)))
-        best = e;
-    }
-  };
+// Forced inline: as a call the motion stage of bench_perception (dynobs, 24k) took 1.5 % longer
+// than with the three hand-written loops this replaced; inlined it measured the same.
+template <typename Scan>
+[[gnu::always_inline]] inline void GridIndex::search(const Eigen::Vector3f& p, const float& bound,
+                                                     bool planar, Scan&& scan) const {
   const Eigen::Vector3i c = voxel_coord(p, inv_);
   const int own = find(c);
-  if (own >= 0) scan(own);
+  if (own >= 0 && scan(own)) return;
   float gap[3][3];
   slab_gaps(p, c, cell_, gap);
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dz = planar ? 0 : -1; dz <= (planar ? 0 : 1); ++dz) {
         if (dx == 0 && dy == 0 && dz == 0) continue;
-        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > best.first) continue;
+        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > bound) continue;
         const int id = find(c + Eigen::Vector3i(dx, dy, dz));
-        if (id >= 0) scan(id);
+        if (id >= 0 && scan(id)) return;
       }
     }
   }
+}
+
+std::pair<float, int> GridIndex::nearest(const Eigen::Vector3f& p, float r2, bool planar) const {
+  std::pair<float, int> best(r2, -1);
+  search(p, best.first, planar, [&](int cell) {
+    for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
+      const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
+      if (e.first < best.first || (e.first == best.first && (best.second < 0 || e < best)))
+        best = e;
+    }
+    return false;
+  });
   return best;
 }
 
 bool GridIndex::any_within(const Eigen::Vector3f& p, float r2) const {
-  auto scan = [&](int cell) {
+  bool found = false;
+  search(p, r2, false, [&](int cell) {
     for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
-      if ((sorted_[j] - p).squaredNorm() <= r2) return true;
+      if ((sorted_[j] - p).squaredNorm() <= r2) return found = true;
     }
     return false;
-  };
-  const Eigen::Vector3i c = voxel_coord(p, inv_);
-  const int own = find(c);
-  if (own >= 0 && scan(own)) return true;
-  float gap[3][3];
-  slab_gaps(p, c, cell_, gap);
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > r2) continue;
-        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
-        if (id >= 0 && scan(id)) return true;
-      }
-    }
-  }
-  return false;
+  });
+  return found;
 }
 
 void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
@@ -184,7 +178,7 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
   const std::size_t kk = static_cast<std::size_t>(k);
   // Pruning bound: r2 until k points are held, then the k-th best distance.
   float bound = r2;
-  auto scan = [&](int cell) {
+  search(p, bound, false, [&](int cell) {
     for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
       const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
       if (!(e.first <= bound)) continue;  // also drops NaN distances
@@ -195,22 +189,8 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
       out.insert(std::upper_bound(out.begin(), out.end(), e), e);
       if (out.size() == kk) bound = out.back().first;
     }
-  };
-  const Eigen::Vector3i c = voxel_coord(p, inv_);
-  const int own = find(c);
-  if (own >= 0) scan(own);
-  float gap[3][3];
-  slab_gaps(p, c, cell_, gap);
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (dx == 0 && dy == 0 && dz == 0) continue;
-        if (gap[0][dx + 1] + gap[1][dy + 1] + gap[2][dz + 1] > bound) continue;
-        const int id = find(c + Eigen::Vector3i(dx, dy, dz));
-        if (id >= 0) scan(id);
-      }
-    }
-  }
+    return false;
+  });
 }
 
 void GridIndex::neighbour_cells(int cell, std::vector<int>& out) const {

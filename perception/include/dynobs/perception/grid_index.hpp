@@ -77,6 +77,11 @@ class GridIndex {
     return table_[static_cast<std::size_t>((r.z() * dims_.y() + r.y()) * dims_.x() + r.x())];
   }
   bool use_dense(std::size_t n);
+  /// The pruned search behind nearest, knearest and any_within: scan(cell) on p's own cell, then
+  /// on each neighbour cell whose slab gap does not exceed `bound` (read anew for every cell, so
+  /// it may tighten during the search); stops when scan returns true.
+  template <typename Scan>
+  void search(const Eigen::Vector3f& p, const float& bound, bool planar, Scan&& scan) const;
   const std::vector<Eigen::Vector3f>* points_ = nullptr;
   float inv_ = 1.0f;
   float cell_ = 1.0f;
