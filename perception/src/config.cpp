@@ -163,6 +163,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.kin_score", c.decision.kin_score, 0.0, 100.0);
   real(t, "decision.kin_judged", c.decision.kin_judged, 0.0, 1.0);
   integer(t, "decision.kin_min_points", c.decision.kin_min_points, 0, 1e9);
+  real(t, "decision.kin_range_tolerance", c.decision.kin_range_tolerance, 0.0, 100.0);
+  integer(t, "decision.kin_range_min_points", c.decision.kin_range_min_points, 0, 1e9);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);

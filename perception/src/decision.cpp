@@ -65,4 +65,14 @@ bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& 
          std::abs((zb(1) - zb(0)) - (za(1) - za(0))) <= config.kin_size_tolerance;
 }
 
+bool beyond_sensor_drift(const Eigen::Vector3d& moved, const Eigen::Vector3d& sensor_moved,
+                         double tolerance) {
+  // A static surface cut by the range sphere shows the part within range; when the sphere's centre
+  // moves by s, that part's centre moves by s projected on the surface, a point of the circle with
+  // diameter [0, s] (Thales). A box displacement farther than tolerance from that circle is not
+  // the sensor's drift.
+  const Eigen::Vector2d d = moved.head<2>(), half = 0.5 * sensor_moved.head<2>();
+  return std::abs((d - half).norm() - half.norm()) > tolerance;
+}
+
 }  // namespace dynobs

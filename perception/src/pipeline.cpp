@@ -269,7 +269,7 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
     for (std::size_t f = 0; f < filters.size(); ++f) {
       const KalmanTrack& k = filters[f];
       if (!k.dynamic || cluster_of_track[f] < 0 || k.observed.empty()) continue;
-      Obb box = k.observed.back().second;  // its last observed box, moved to now
+      Obb box = k.observed.back().box;  // its last observed box, moved to now
       box.center += k.v * (t - k.t_last_update);
       int inside = 0;
       for (int i : cl.indices)

@@ -84,7 +84,7 @@ std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
     // between do not take part.
     const bool settled = !k.dynamic && !(k.evidence > 0.0) && t - k.t_birth >= 0.5;
     if (!k.dynamic && !settled) continue;
-    SplitBox b{k.observed.back().second, k.dynamic};
+    SplitBox b{k.observed.back().box, k.dynamic};
     b.box.center += k.v * (t - k.t_last_update);
     out.push_back(b);
   }
@@ -133,7 +133,7 @@ double Tracker::free_only_floor(const TrackMeasurement& m, double age, double sc
   return score;
 }
 
-KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
+KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor) {
   KalmanTrack k;
   k.id = next_id_++;
   k.p = model_ == Model::CentroidCv ? m.centroid : m.box.center;
@@ -148,7 +148,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t) {
     k.evidence = std::clamp(score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
-    k.observed.emplace_back(t, m.box);
+    k.observed.push_back({t, m.box, sensor});
   }
   k.first_center = k.p;
   k.P.setZero();
@@ -230,20 +230,27 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   k.t_last_update = t;
   if (decide_) {
     // Kinematic evidence against the oldest observation within the window.
-    k.observed.emplace_back(t, m.box);
-    while (k.observed.size() > 1 && t - k.observed.front().first > decision_.kin_window + 1e-6)
+    k.observed.push_back({t, m.box, sensor});
+    while (k.observed.size() > 1 && t - k.observed.front().t > decision_.kin_window + 1e-6)
       k.observed.pop_front();
     double score = m.score;
-    const double span = t - k.observed.front().first;
+    const double span = t - k.observed.front().t;
     const bool window = span >= 0.6 * decision_.kin_window;
-    const Eigen::Vector3d moved = m.box.center - k.observed.front().second.center;
+    const Eigen::Vector3d moved = m.box.center - k.observed.front().box.center;
     const bool stationary =
         span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     score = free_only_floor(m, t - k.t_birth, score);
-    if (decision_.kin_score > 0.0 && window && m.judged >= decision_.kin_judged &&
-        m.points >= decision_.kin_min_points &&
-        rigid_translation(k.observed.front().second, m.box, decision_))
+    const Observation& first = k.observed.front();
+    const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
+    // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
+    // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion.
+    const bool range_cut =
+        m.range_limit && decision_.kin_range_tolerance > 0.0 &&
+        m.points >= decision_.kin_range_min_points &&
+        beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_tolerance);
+    if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
+        rigid_translation(first.box, m.box, decision_))
       score = std::max(score, decision_.kin_score);
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;
@@ -317,7 +324,7 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
                             ? decision_.track_all || measurements[m].evidence == Evidence::Moving
                             : measurements[m].label != ObjectLabel::Static;
     if (!starts) continue;
-    filters_.push_back(spawn(measurements[m], t));
+    filters_.push_back(spawn(measurements[m], t, sensor));
     result[m] = filters_.back().id;
   }
   const double static_life = !decide_              ? config_.t_d

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "dynobs/perception/association.hpp"
+#include "dynobs/perception/decision.hpp"
 #include "dynobs/perception/free_space.hpp"
 #include "dynobs/perception/ground.hpp"
 #include "dynobs/perception/local_ground.hpp"
@@ -231,6 +232,66 @@ TEST(Dynobs, KinematicEvidenceAloneNeedsEnoughPoints) {
   // thin terrace face) is not reported on that evidence alone.
   EXPECT_TRUE(kinematic_alone_reports(60));
   EXPECT_FALSE(kinematic_alone_reports(10));
+}
+
+/// A box 11.8 m out, at the range limit, that neither point test judges (judged 0, score 0)
+/// while the drone flies along +x at 1 m/s and the box moves at `speed` along `dir`: whether its
+/// track is ever reported dynamic within 1.5 s.
+bool range_limit_kinematics_report(double speed, const Eigen::Vector3d& dir, int points,
+                                   bool range_limit = true, double tolerance = 0.1) {
+  DecisionConfig dc;
+  dc.kin_range_tolerance = tolerance;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  bool dynamic = false;
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Vector3d sensor(t, 0.0, 2.0);
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(8.0, 8.5, 0.5) + speed * t * dir;
+    m[0].box.size = Eigen::Vector3d(0.5, 0.3, 0.8);
+    m[0].centroid = m[0].box.center;
+    m[0].evidence = Evidence::Unknown;
+    m[0].score = 0.0;
+    m[0].judged = 0.0;
+    m[0].points = points;
+    m[0].range_limit = range_limit;
+    tracker.predict(t);
+    tracker.update(t, m, sensor);
+    for (const Track& tr : tracker.tracks(t)) dynamic |= tr.label == ObjectLabel::Dynamic;
+  }
+  return dynamic;
+}
+
+TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  // A cuboid keeping pace 1.5 m/s ahead of the 1 m/s drone, and a walker crossing at 1 m/s ...
+  EXPECT_TRUE(range_limit_kinematics_report(1.5, x, 20));
+  EXPECT_TRUE(range_limit_kinematics_report(1.0, y, 20));
+  // ... but not the part of a static wall inside the range sphere, which slides with the drone,
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, x, 20));
+  // ... nor a cluster of few points, nor one away from the range limit that nothing judged.
+  EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 10));
+  EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 20, /*range_limit=*/false));
+  // kin_range_tolerance 0 switches it off.
+  EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 20, true, /*tolerance=*/0.0));
+}
+
+TEST(Dynobs, SensorDriftIsTheThalesCircleOfTheDronesDisplacement) {
+  const Eigen::Vector3d s(0.5, 0.0, 0.0);
+  // The drone's displacement projected on any vertical surface lies on the circle ...
+  for (double deg = 0.0; deg < 180.0; deg += 15.0) {
+    const double a = deg * M_PI / 180.0;
+    const Eigen::Vector3d u(std::cos(a), std::sin(a), 0.0);
+    EXPECT_FALSE(beyond_sensor_drift(s.dot(u) * u + Eigen::Vector3d(0, 0, 0.3), s, 0.1)) << deg;
+  }
+  // ... and a displacement off it by more than the tolerance is not drift.
+  EXPECT_TRUE(beyond_sensor_drift(Eigen::Vector3d(0.75, 0.0, 0.0), s, 0.1));
+  EXPECT_TRUE(beyond_sensor_drift(Eigen::Vector3d(0.0, 0.5, 0.0), s, 0.1));
+  EXPECT_TRUE(beyond_sensor_drift(Eigen::Vector3d(-0.2, 0.0, 0.0), s, 0.1));
+  EXPECT_FALSE(beyond_sensor_drift(Eigen::Vector3d(0.55, 0.0, 0.0), s, 0.1));
+  // A still drone: any displacement beyond the tolerance.
+  EXPECT_TRUE(beyond_sensor_drift(Eigen::Vector3d(0.0, 0.15, 0.0), Eigen::Vector3d::Zero(), 0.1));
+  EXPECT_FALSE(beyond_sensor_drift(Eigen::Vector3d(0.0, 0.05, 0.0), Eigen::Vector3d::Zero(), 0.1));
 }
 
 TEST(Dynobs, HungarianBeatsGreedyOnACrossing) {

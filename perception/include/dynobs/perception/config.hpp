@@ -263,6 +263,23 @@ struct DecisionConfig {
   /// Set on seeds 1-5: MOTA table2_cuboids3 80.7 -> 82.2 %, terrain 80.8 -> 87.1 %, the other
   /// shipped scenarios unchanged; every value from 15 to 30 gives the same figures. 0 disables it.
   int kin_min_points = 20;
+  /// Kinematic evidence at the range limit. A cluster reaching within free_only_band of
+  /// motion.max_range is judged by neither point test while it stays there (its old position was
+  /// out of range, its background is beyond range): a cuboid keeping pace 11.8 m ahead of the drone
+  /// was missed for 1.7 s in every run of table2_cuboids3. Its box's rigid translation counts
+  /// (kin_score), whatever the judged fraction, when the cluster has at least kin_range_min_points
+  /// points and the box's horizontal displacement over the window lies farther than
+  /// kin_range_tolerance (m) from every displacement the drone's own gives the part of a static
+  /// surface inside the range sphere (the circle with diameter [0, drone displacement]:
+  /// beyond_sensor_drift). Thin terrace faces of fewer points at the range limit move faster than
+  /// that model allows (terrain -11 points with 5 points, -1.1 with 10 or 12), so the point floor
+  /// stays. Set on seeds 1-5: MOTA crowd 88.9 -> 89.2 %, pedestrians 92.3 -> 92.4 %, cuboids3 86.1
+  /// -> 86.2 %, nothing lower (tolerance 0.05: terrain -0.6; 0.15: smaller gains). Seeds 6-10:
+  /// crowd 86.2 -> 87.4 %, pedestrians 89.7 -> 90.2 %, cuboids3 82.7 -> 83.0 %, nothing lower;
+  /// with the avia preset, at 2 m/s, flown at 3 m and on seeds 11-15 nothing lower either (terrain
+  /// at 3 m +2.4, crowd at 2 m/s +1.3). 0 disables it.
+  double kin_range_tolerance = 0.1;
+  int kin_range_min_points = 15;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;

@@ -33,4 +33,10 @@ double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig
 /// length along the motion and its height changed by at most kin_size_tolerance.
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config);
 
+/// Whether a box's horizontal displacement `moved` is farther than `tolerance` from every
+/// displacement that the sensor's own horizontal displacement `sensor_moved` gives the visible part
+/// of a static surface cut by the range limit (the circle with diameter [0, sensor_moved]).
+bool beyond_sensor_drift(const Eigen::Vector3d& moved, const Eigen::Vector3d& sensor_moved,
+                         double tolerance);
+
 }  // namespace dynobs

@@ -37,6 +37,13 @@ struct TrackMeasurement {
   bool range_limit = false;
 };
 
+/// Object-decision mode: a track's observed box at time t, seen from the sensor position `sensor`.
+struct Observation {
+  double t = 0.0;
+  Obb box;
+  Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
+};
+
 /// Internal state of one filter. The orientation error is a world-frame rotation vector δθ with
 /// R = Exp(δθ) R̂, so the 12-D error state is (δp, δθ, δv, δω).
 struct KalmanTrack {
@@ -59,7 +66,7 @@ struct KalmanTrack {
   double evidence = 0.0;    ///< object-decision mode: the motion evidence score
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
-  std::deque<std::pair<double, Obb>> observed;  ///< object-decision mode: recent observed boxes
+  std::deque<Observation> observed;  ///< object-decision mode: recent observed boxes
 };
 
 /// Multi-object tracker: predict all filters, associate box centres to predicted centres greedily
@@ -113,7 +120,7 @@ class Tracker {
   void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t);
   /// decision.free_only_clamp: the floor of a frame score for a track of this age.
   double free_only_floor(const TrackMeasurement& m, double age, double score) const;
-  KalmanTrack spawn(const TrackMeasurement& m, double t);
+  KalmanTrack spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor);
   ObjectLabel decided_label(const KalmanTrack& k, double t) const;
   TrackerConfig config_;
   Model model_;
