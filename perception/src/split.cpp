@@ -52,7 +52,6 @@ int split_by_boxes(const std::vector<Eigen::Vector3f>& points,
     // Owner of each point: the box containing it with the least scaled distance, or -1.
     owner.assign(idx.size(), -1);
     std::vector<int> count(near.size(), 0);
-    int outside = 0;
     for (std::size_t k = 0; k < idx.size(); ++k) {
       const Eigen::Vector3d p = points[idx[k]].cast<double>();
       double best = 1.0;
@@ -63,11 +62,7 @@ int split_by_boxes(const std::vector<Eigen::Vector3f>& points,
           owner[k] = static_cast<int>(n);
         }
       }
-      if (owner[k] >= 0) {
-        ++count[owner[k]];
-      } else {
-        ++outside;
-      }
+      if (owner[k] >= 0) ++count[owner[k]];
     }
     bool moving_holds = false, static_holds = false;
     for (std::size_t n = 0; n < near.size(); ++n) {
@@ -77,11 +72,8 @@ int split_by_boxes(const std::vector<Eigen::Vector3f>& points,
     if (!(moving_holds && static_holds)) continue;
     // Small shares go to the nearest box that holds a large share; the outside points go to the
     // nearest moving one (they are its object's part ahead of its last box).
-    const bool own_outside = false;
-    (void)outside;
     for (std::size_t k = 0; k < idx.size(); ++k) {
       if (owner[k] >= 0 && count[owner[k]] >= config.min_points) continue;
-      if (owner[k] < 0 && own_outside) continue;
       const Eigen::Vector3d p = points[idx[k]].cast<double>();
       double best = std::numeric_limits<double>::infinity();
       int to = -1;
