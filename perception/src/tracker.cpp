@@ -233,15 +233,15 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     k.observed.push_back({t, m.box, sensor});
     while (k.observed.size() > 1 && t - k.observed.front().t > decision_.kin_window + 1e-6)
       k.observed.pop_front();
+    const Observation& first = k.observed.front();
     double score = m.score;
-    const double span = t - k.observed.front().t;
+    const double span = t - first.t;
     const bool window = span >= 0.6 * decision_.kin_window;
-    const Eigen::Vector3d moved = m.box.center - k.observed.front().box.center;
+    const Eigen::Vector3d moved = m.box.center - first.box.center;
     const bool stationary =
         span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     score = free_only_floor(m, t - k.t_birth, score);
-    const Observation& first = k.observed.front();
     const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
     // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
     // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion.
