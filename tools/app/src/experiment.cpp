@@ -95,6 +95,34 @@ MeanStd mean_std(const std::vector<double>& v) {
   return s;
 }
 
+std::vector<PairedMargin> paired_margins(const ExperimentResult& res,
+                                         const std::string& reference) {
+  std::vector<PairedMargin> out;
+  for (const auto& ref : res.cells) {
+    if (ref.method != reference) continue;
+    for (const auto& c : res.cells) {
+      if (c.scenario != ref.scenario || c.method == reference) continue;
+      PairedMargin m;
+      m.scenario = c.scenario;
+      m.method = c.method;
+      std::vector<double> diff;
+      for (const auto& a : ref.runs) {
+        for (const auto& b : c.runs) {
+          if (b.seed != a.seed) continue;
+          const double d = a.report.mot.mota - b.report.mot.mota;
+          if (!std::isfinite(d)) continue;
+          diff.push_back(d);
+          m.wins += d > 0.0;
+        }
+      }
+      if (diff.empty()) continue;
+      m.difference = mean_std(diff);
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
 OutputPlan experiment_outputs(const ExperimentOptions& o,
                               const std::vector<io::Scenario>& scenarios) {
   OutputPlan plan;
@@ -242,6 +270,21 @@ std::string experiment_markdown(const ExperimentResult& res) {
     }
     md << "\n";
   }
+  if (!t3) {
+    const std::vector<PairedMargin> margins = paired_margins(res, "dynobs");
+    if (!margins.empty()) {
+      md << "## Margin of the dynobs method, seed by seed\n\n"
+            "MOTA of dynobs minus the method's on the same seed (mean ± sample std over the "
+            "seeds; a hard seed is hard for every method, so this spread, not either method's, "
+            "says whether the lead is more than seed-to-seed chance), and the seeds dynobs won.\n\n"
+            "| Scenario | Method | dynobs − method (MOTA points) | Seeds won |\n"
+            "|---|---|---|---|\n";
+      for (const auto& m : margins)
+        md << "| " << m.scenario << " | " << m.method << " | " << fmt_ms(m.difference, 100, 1)
+           << " | " << m.wins << " of " << m.difference.n << " |\n";
+      md << "\n";
+    }
+  }
   md << "Miss, false-positive and mismatch rates are CLEAR MOT's f_n, f_p, f_m (counts over the "
         "number of "
         "visible moving obstacles summed over frames); MOTA = 1 − (f_n + f_p + f_m). Static-only "
@@ -324,6 +367,18 @@ eval::Json experiment_json(const ExperimentResult& res) {
     cells.push_back(cj);
   }
   j["cells"] = cells;
+  Json margins = Json::array();
+  for (const auto& m : paired_margins(res, "dynobs")) {
+    Json q = Json::object();
+    q["scenario"] = m.scenario;
+    q["method"] = m.method;
+    q["mota_difference_mean"] = eval::rounded(m.difference.mean, 6);
+    q["mota_difference_std"] = eval::rounded(m.difference.std, 6);
+    q["seeds"] = m.difference.n;
+    q["seeds_won"] = m.wins;
+    margins.push_back(q);
+  }
+  j["dynobs_margins"] = margins;
   return j;
 }
 

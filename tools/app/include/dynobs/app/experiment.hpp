@@ -41,6 +41,20 @@ struct ExperimentResult {
   std::vector<ExperimentCell> cells;  ///< scenario-major, then method in options order
 };
 
+/// How one method's MOTA compares with another's on the same seeds of one scenario. The seeds are
+/// shared, so the spread that matters is that of the per-seed difference, not of either method's
+/// MOTA: a hard seed is hard for both.
+struct PairedMargin {
+  std::string scenario, method;  ///< `method` is compared against the reference method
+  MeanStd difference;            ///< reference MOTA − method MOTA over the seeds both ran
+  int wins = 0;                  ///< seeds on which the reference's MOTA is higher
+};
+
+/// For every scenario with a `reference` cell, one margin per other method, over the seeds both
+/// cells ran (matched by seed; runs with a non-finite MOTA, the static scenes', are skipped).
+std::vector<PairedMargin> paired_margins(const ExperimentResult& result,
+                                         const std::string& reference);
+
 /// The paths a table reads and writes: every scenario's files, then `out` (a destination: its
 /// NAME.md, .json, .csv and, for table3, the speed figure are replaced, nothing else touched).
 OutputPlan experiment_outputs(const ExperimentOptions& options,
