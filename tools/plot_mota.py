@@ -3,7 +3,9 @@
 
 usage: plot_mota.py TABLE2.json OUT.png
 Reads the table2.json written by `dynobs table2`; scenarios without ground-truth objects (static
-scenes, MOTA n/a) are drawn as the number of dynamic track reports per run instead.
+scenes, MOTA n/a) are drawn as the number of dynamic track reports per run instead. When the table
+holds the dynobs method and others, a last panel draws dynobs's margin over each of them seed by
+seed (mean and sample std of the per-seed MOTA difference, `dynobs_margins`).
 """
 import json
 import math
@@ -11,6 +13,39 @@ import os
 import sys
 
 from plot_common import LABELS, finite, plt, save_png
+
+
+MARGIN_TOP = 40.0  # MOTA points: baseline (a)'s margins (100-300) are drawn to here and labelled
+
+
+def draw_margins(ax, margins, methods):
+    group = []
+    for m in margins:
+        if m["scenario"] not in group:
+            group.append(m["scenario"])
+    others = [m for m in methods if m != "dynobs"]
+    width = 0.8 / max(len(methods), 1)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for m in margins:
+        if m["method"] not in others:
+            continue
+        k = methods.index(m["method"])
+        x = group.index(m["scenario"]) + (k - (len(methods) - 1) / 2) * width
+        mean, sd = 100 * m["mota_difference_mean"], 100 * m["mota_difference_std"]
+        colour = colours[k % len(colours)]
+        if mean > MARGIN_TOP:
+            ax.bar(x, MARGIN_TOP, width, color=colour, alpha=0.5)
+            ax.text(x, MARGIN_TOP, f"{mean:.0f}", ha="center", va="bottom", fontsize=6)
+        else:
+            ax.bar(x, mean, width, yerr=sd, capsize=2, color=colour)
+        ax.text(x, -4.5, f"{m['seeds_won']}/{m['seeds']}", ha="center", va="top", fontsize=6)
+    ax.axhline(0, color="black", linewidth=0.8)
+    ax.set_xticks(range(len(group)))
+    ax.set_xticklabels(group, rotation=30, ha="right")
+    ax.set_ylim(-8, MARGIN_TOP + 5)
+    ax.set_ylabel("dynobs − method, same seed (MOTA points)")
+    ax.set_title("margin seed by seed (seeds won below)", fontsize=9)
+    ax.grid(axis="y", alpha=0.3)
 
 
 def main():
@@ -31,10 +66,15 @@ def main():
     scored = [s for s in scenarios if any(finite(by.get((s, m), {}).get("mota", {}).get("mean"))
                                           for m in methods)]
     static = [s for s in scenarios if s not in scored]
+    margins = [m for m in table.get("dynobs_margins", []) if m.get("seeds", 0) > 1]
     panels = [p for p in (scored, static) if p]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4 + 1.6 * len(scenarios), 4.5), squeeze=False,
-                             gridspec_kw={"width_ratios": [max(len(p), 1) for p in panels]})
+    fig = plt.figure(figsize=(4 + 1.6 * len(scenarios), 8.5 if margins else 4.5))
+    grid = fig.add_gridspec(2 if margins else 1, len(panels),
+                            width_ratios=[max(len(p), 1) for p in panels])
+    axes = [[fig.add_subplot(grid[0, i]) for i in range(len(panels))]]
     width = 0.8 / max(len(methods), 1)
+    if margins:
+        draw_margins(fig.add_subplot(grid[1, :]), margins, methods)
     for ax, group in zip(axes[0], panels):
         is_static = group is static
         for k, m in enumerate(methods):
@@ -66,12 +106,13 @@ def main():
             ax.set_ylim(0, 100)
         ax.grid(axis="y", alpha=0.3)
     handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, ncol=len(methods), loc="upper center", bbox_to_anchor=(0.5, 0.93),
+    fig.legend(handles, labels, ncol=len(methods), loc="upper center",
+               bbox_to_anchor=(0.5, 0.965 if margins else 0.93),
                fontsize=9, frameon=False)
     seeds = sorted({r["seed"] for c in cells for r in c["runs"]})
     fig.suptitle(f"dynobs table2: mean and sample std over seeds {seeds[0]}..{seeds[-1]}"
                  if seeds else "dynobs table2")
-    fig.tight_layout(rect=(0, 0, 1, 0.86))
+    fig.tight_layout(rect=(0, 0, 1, 0.93 if margins else 0.86))
     save_png(fig, sys.argv[2], dpi=110)
 
 
