@@ -16,3 +16,26 @@ add_test(NAME Experiments.Table2
 add_test(NAME Experiments.Table3
          COMMAND dynobs table3 --seeds 6..10 --out ${CMAKE_BINARY_DIR}/results-table3 --quiet)
 set_tests_properties(Experiments.Table2 Experiments.Table3 PROPERTIES LABELS experiments TIMEOUT 3600)
+
+# The README's "MOTA (%) on every scenario" table must be what Experiments.Table2 writes: the
+# checker on its own (a matching table passes; a changed figure and a missing cell are named with
+# the README line), then on the real run.
+set(readme_check ${CMAKE_CURRENT_SOURCE_DIR}/readme_check)
+add_test(NAME Readme.Table2CheckAcceptsMatchingFigures
+         COMMAND /usr/bin/python3 ${DYNOBS_SOURCE_DIR}/tools/check_readme_table2.py
+                 ${readme_check}/README.md ${readme_check}/table2.json)
+add_test(NAME Readme.Table2CheckNamesEachMismatch
+         COMMAND /usr/bin/python3 ${DYNOBS_SOURCE_DIR}/tools/check_readme_table2.py
+                 ${readme_check}/README.md ${readme_check}/table2_off.json)
+set_tests_properties(
+  Readme.Table2CheckNamesEachMismatch
+  PROPERTIES
+    PASS_REGULAR_EXPRESSION
+    "README.md:9: s1 / dynobs: README 90.2 ± 2.8, table 90.6 ± 2.1\n.*README.md:10: s2 / baseline-nn: not in .*table2_off.json\n.*2 figure\\(s\\) of the README differ"
+)
+set_tests_properties(Experiments.Table2 PROPERTIES FIXTURES_SETUP table2_results)
+add_test(NAME Experiments.Table2MatchesReadme
+         COMMAND /usr/bin/python3 ${DYNOBS_SOURCE_DIR}/tools/check_readme_table2.py
+                 ${DYNOBS_SOURCE_DIR}/README.md ${CMAKE_BINARY_DIR}/results/table2.json)
+set_tests_properties(Experiments.Table2MatchesReadme PROPERTIES LABELS experiments
+                                                                FIXTURES_REQUIRED table2_results)
