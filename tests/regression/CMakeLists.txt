@@ -17,9 +17,9 @@ add_test(NAME Experiments.Table3
          COMMAND dynobs table3 --seeds 6..10 --out ${CMAKE_BINARY_DIR}/results-table3 --quiet)
 set_tests_properties(Experiments.Table2 Experiments.Table3 PROPERTIES LABELS experiments TIMEOUT 3600)
 
-# The README's "MOTA (%) on every scenario" table must be what Experiments.Table2 writes: the
-# checker on its own (a matching table passes; a changed figure and a missing cell are named with
-# the README line), then on the real run.
+# The README's Table 2 figures (the pedestrian table and "MOTA (%) on every scenario") must be what
+# Experiments.Table2 writes: the checker on its own (a matching table passes; changed figures and a
+# missing cell are named with their README line), then on the real run.
 set(readme_check ${CMAKE_CURRENT_SOURCE_DIR}/readme_check)
 add_test(NAME Readme.Table2CheckAcceptsMatchingFigures
          COMMAND /usr/bin/python3 ${DYNOBS_SOURCE_DIR}/tools/check_readme_table2.py
@@ -31,7 +31,7 @@ set_tests_properties(
   Readme.Table2CheckNamesEachMismatch
   PROPERTIES
     PASS_REGULAR_EXPRESSION
-    "README.md:9: s1 / dynobs: README 90.2 ± 2.8, table 90.6 ± 2.1\n.*README.md:10: s2 / baseline-nn: not in .*table2_off.json\n.*2 figure\\(s\\) of the README differ"
+    "README.md:15: table2_pedestrians / dynobs: README 90.2 ± 2.8, table 90.6 ± 2.1\n.*README.md:16: s2 / baseline-nn: not in .*\n.*README.md:9: table2_pedestrians / dynobs / latency: README 0.6 ± 0.36, table 0.55 ± 0.36\n.*4 figure\\(s\\) of the README differ"
 )
 set_tests_properties(Experiments.Table2 PROPERTIES FIXTURES_SETUP table2_results)
 add_test(NAME Experiments.Table2MatchesReadme
