@@ -26,42 +26,6 @@ def number(text):
     return float(text.replace("−", "-"))
 
 
-def readme_rows(path):
-    """(line number, scenario, [(mean, std) per method], iou) for each row of the table."""
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().split("\n")
-    try:
-        start = next(i for i, line in enumerate(lines) if line.startswith(HEADING))
-    except StopIteration:
-        raise SystemExit(f"{path}: no line starting with {HEADING!r}") from None
-    rows, seen_table = [], False
-    for i in range(start + 1, len(lines)):
-        line = lines[i]
-        if not line.startswith("|"):
-            if seen_table:
-                break
-            continue
-        seen_table = True
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if cells[0] in ("scenario", "") or set(cells[0]) <= set("-"):
-            continue
-        if len(cells) != 6:
-            raise SystemExit(f"{path}:{i + 1}: expected 6 cells, got {len(cells)}: {line}")
-        values = []
-        for c in cells[1:5]:
-            m = CELL.match(c)
-            if not m:
-                raise SystemExit(f"{path}:{i + 1}: expected 'mean ± std', got {c!r}")
-            values.append((number(m["mean"]), number(m["std"])))
-        m = IOU.match(cells[5])
-        if not m:
-            raise SystemExit(f"{path}:{i + 1}: expected 'NN.N %' for the IoU, got {cells[5]!r}")
-        rows.append((i + 1, cells[0], values, number(m["mean"])))
-    if not rows:
-        raise SystemExit(f"{path}: the table after {HEADING!r} has no rows")
-    return rows
-
-
 PEDESTRIANS_HEADING = "**Table 2 — `table2_pedestrians`**"
 PEDESTRIAN_ROWS = [("dynobs, paper's method", "paper"),
                    ("dynobs, baseline (a)", "baseline-nn"),
@@ -92,9 +56,28 @@ def table_after(lines, heading, path):
     return rows[1:]  # without the header row
 
 
-def pedestrian_mismatches(path, cells):
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().split("\n")
+def readme_rows(path, lines):
+    """(line number, scenario, [(mean, std) per method], iou) for each row of the table."""
+    rows = []
+    for line, cells in table_after(lines, HEADING, path):
+        if len(cells) != 6:
+            raise SystemExit(f"{path}:{line}: expected 6 cells, got {len(cells)}")
+        values = []
+        for c in cells[1:5]:
+            m = CELL.match(c)
+            if not m:
+                raise SystemExit(f"{path}:{line}: expected 'mean ± std', got {c!r}")
+            values.append((number(m["mean"]), number(m["std"])))
+        m = IOU.match(cells[5])
+        if not m:
+            raise SystemExit(f"{path}:{line}: expected 'NN.N %' for the IoU, got {cells[5]!r}")
+        rows.append((line, cells[0], values, number(m["mean"])))
+    if not rows:
+        raise SystemExit(f"{path}: the table after {HEADING!r} has no rows")
+    return rows
+
+
+def pedestrian_mismatches(path, lines, cells):
     out, found = [], 0
     for line, row in table_after(lines, PEDESTRIANS_HEADING, path):
         method = next((m for label, m in PEDESTRIAN_ROWS if row[0].startswith(label)), None)
@@ -129,8 +112,10 @@ def main():
     try:
         with open(table_path, encoding="utf-8") as f:
             cells = {(c["scenario"], c["method"]): c for c in json.load(f)["cells"]}
-        rows = readme_rows(readme)
-        pedestrians = pedestrian_mismatches(readme, cells)
+        with open(readme, encoding="utf-8") as f:
+            lines = f.read().split("\n")
+        rows = readme_rows(readme, lines)
+        pedestrians = pedestrian_mismatches(readme, lines, cells)
     except (OSError, ValueError, KeyError) as e:
         print(f"check_readme_table2: {e}", file=sys.stderr)
         return 2
