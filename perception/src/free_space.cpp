@@ -10,8 +10,6 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kPi = 3.14159265358979323846f;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-/// Frame times jitter by the last point's offset (microseconds): ages are compared with this slack.
-constexpr double kAgeSlack = 0.02;
 
 /// atan(z) for |z| <= 1 (odd minimax polynomial, |error| < 1e-5 rad). Deterministic and cheap; the
 /// same mapping builds and queries an image, so its small warp cancels out.
@@ -135,7 +133,7 @@ RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
 FreeSpaceHistory::FreeSpaceHistory(FreeSpaceConfig config) : config_(config) {}
 
 void FreeSpaceHistory::add(std::shared_ptr<const DepthImage> image) {
-  const double keep_from = image->time() - config_.max_age - kAgeSlack;
+  const double keep_from = image->time() - config_.max_age - kFrameTimeSlack;
   images_.push_back(std::move(image));
   while (!images_.empty() && images_.front()->time() < keep_from) images_.pop_front();
 }
@@ -144,7 +142,7 @@ std::vector<const DepthImage*> FreeSpaceHistory::images(double t) const {
   std::vector<const DepthImage*> out;
   for (const auto& im : images_) {
     const double age = t - im->time();
-    if (age >= config_.min_age - kAgeSlack && age <= config_.max_age + kAgeSlack)
+    if (age >= config_.min_age - kFrameTimeSlack && age <= config_.max_age + kFrameTimeSlack)
       out.push_back(im.get());
   }
   return out;

@@ -236,10 +236,12 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const Observation& first = k.observed.front();
     double score = m.score;
     const double span = t - first.t;
-    const bool window = span >= 0.6 * decision_.kin_window;
+    // Frame times jitter (kFrameTimeSlack): without the slack a frame 0.3 s after birth stamped
+    // 0.1 ms early opened the window one frame late (table2_cuboid: one more miss per seed).
+    const bool window = span >= 0.6 * decision_.kin_window - kFrameTimeSlack;
     const Eigen::Vector3d moved = m.box.center - first.box.center;
     const bool stationary =
-        span >= 0.2 - 1e-6 && moved.head<2>().norm() < decision_.stationary_speed * span;
+        span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     score = free_only_floor(m, t - k.t_birth, score);
     const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;

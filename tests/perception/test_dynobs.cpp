@@ -276,6 +276,40 @@ TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 20, true, /*tolerance=*/0.0));
 }
 
+/// The frame at which a box crossing at 1.2 m/s at the range limit, judged by neither point test,
+/// is first reported dynamic, with frame k stamped 0.1 k - jitter(k) (-1: never within 1.5 s).
+template <class Jitter>
+int first_dynamic_frame(Jitter jitter) {
+  DecisionConfig dc;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k - jitter(k);
+    const Eigen::Vector3d sensor(t, 0.0, 2.0);
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(8.0, 8.5, 0.5) + 1.2 * t * Eigen::Vector3d::UnitY();
+    m[0].box.size = Eigen::Vector3d(0.5, 0.3, 0.8);
+    m[0].centroid = m[0].box.center;
+    m[0].points = 40;
+    m[0].range_limit = true;
+    tracker.predict(t);
+    tracker.update(t, m, sensor);
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, KinematicWindowCountsFramesDespiteFrameTimeJitter) {
+  // A frame's time is its last return's: it falls a fraction of a millisecond short of 0.1 k when
+  // the last rays of the frame return nothing. The kinematic window (0.3 s of the 0.5 s) must
+  // still open at the third frame after birth, not one frame later.
+  const int exact = first_dynamic_frame([](int) { return 0.0; });
+  const int jittered = first_dynamic_frame([](int k) { return 1e-4 * ((7 * k) % 5); });
+  ASSERT_GT(exact, 0);
+  EXPECT_EQ(jittered, exact);
+  EXPECT_EQ(first_dynamic_frame([](int k) { return k == 3 ? 3e-5 : 0.0; }), exact);
+}
+
 TEST(Dynobs, SensorDriftIsTheThalesCircleOfTheDronesDisplacement) {
   const Eigen::Vector3d s(0.5, 0.0, 0.0);
   // The drone's displacement projected on any vertical surface lies on the circle ...
