@@ -231,6 +231,8 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   if (decide_) {
     // Kinematic evidence against the oldest observation within the window.
     k.observed.push_back({t, m.box, sensor});
+    // The window's old end keeps no kFrameTimeSlack on purpose: with it the window held 0.5 s
+    // instead of 0.4-0.5 s and cost terrain and crossing_stop_go (README, "Tried on 2026-12-23").
     while (k.observed.size() > 1 && t - k.observed.front().t > decision_.kin_window + 1e-6)
       k.observed.pop_front();
     const Observation& first = k.observed.front();

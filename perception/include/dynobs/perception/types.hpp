@@ -20,9 +20,8 @@ struct Scan {
   std::vector<std::int32_t> label;      ///< per point ground truth, may be empty (see GtLabel)
 };
 
-/// A frame's time is its last return's time, so frame times jitter by up to a few milliseconds
-/// around the frame period: time windows of whole frames ("0.3 s back") compare with this slack
-/// (s).
+/// Slack (s) for time windows of whole frames ("0.3 s back"): a frame's time is its last
+/// return's time, so frame times jitter by up to a few milliseconds around the frame period.
 constexpr double kFrameTimeSlack = 0.02;
 
 /// Ground-truth point labels carried by simulated scans: an actor id (>= 1), or one of these.
