@@ -51,14 +51,23 @@ Eigen::Vector2d extent_along(const Obb& b, const Eigen::Vector3d& u) {
 
 }  // namespace
 
+bool ends_follow(const Obb& before, const Obb& now) {
+  Eigen::Vector3d d = now.center - before.center;
+  d.z() = 0.0;
+  const double dist = d.norm();
+  if (!(dist > 0.0)) return false;
+  const Eigen::Vector3d u = d / dist;
+  const Eigen::Vector2d a = extent_along(before, u), b = extent_along(now, u);
+  return b(0) - a(0) >= 0.5 * dist && b(1) - a(1) >= 0.5 * dist;
+}
+
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config) {
   Eigen::Vector3d d = now.center - before.center;
   d.z() = 0.0;
   const double dist = d.norm();
-  if (!(dist >= config.kin_displacement) || !(dist > 0.0)) return false;
+  if (!(dist >= config.kin_displacement) || !ends_follow(before, now)) return false;
   const Eigen::Vector3d u = d / dist;
   const Eigen::Vector2d a = extent_along(before, u), b = extent_along(now, u);
-  if (b(0) - a(0) < 0.5 * dist || b(1) - a(1) < 0.5 * dist) return false;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   const Eigen::Vector2d za = extent_along(before, up), zb = extent_along(now, up);
   return std::abs((b(1) - b(0)) - (a(1) - a(0))) <= config.kin_size_tolerance &&

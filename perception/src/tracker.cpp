@@ -15,6 +15,31 @@ namespace dynobs {
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 
+namespace {
+
+/// The track's observed box kept moving over the last turn_window: at turn_speed or faster, every
+/// step of the way along that direction, and both of its ends with it (decision.turn_window).
+bool box_keeps_moving(const std::deque<Observation>& observed, const DecisionConfig& d) {
+  if (!(d.turn_window > 0.0) || observed.size() < 2) return false;
+  const Observation& now = observed.back();
+  std::size_t i0 = 0;
+  while (now.t - observed[i0].t > d.turn_window + kFrameTimeSlack) ++i0;
+  const Observation& first = observed[i0];
+  const double span = now.t - first.t;
+  if (span < d.turn_window - kFrameTimeSlack) return false;
+  const Eigen::Vector2d moved = (now.box.center - first.box.center).head<2>();
+  if (!(moved.norm() >= d.turn_speed * span) || !ends_follow(first.box, now.box)) return false;
+  const Eigen::Vector2d u = moved.normalized();
+  for (std::size_t i = i0 + 1; i < observed.size(); ++i) {
+    const Observation& a = observed[i - 1];
+    const Observation& b = observed[i];
+    if (u.dot((b.box.center - a.box.center).head<2>()) < d.turn_speed * (b.t - a.t)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& m) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
@@ -162,6 +187,8 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
 
 void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor,
                       double t) {
+  // What the track was last reported as, before this measurement changes its state.
+  const bool was_dynamic = decide_ && decided_label(k, k.t_last_update) == ObjectLabel::Dynamic;
   Eigen::Vector3d measured = m.centroid;  // the centre fed to the filter (for velocity init)
   if (model_ == Model::CentroidCv) {
     // Constant-velocity KF on the centroid: z = p, H = [I 0 0 0].
@@ -258,6 +285,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       score = std::max(score, decision_.kin_score);
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;
+    k.turning = was_dynamic && box_keeps_moving(k.observed, decision_);
     if (m.evidence == Evidence::Moving) {
       k.t_last_moving = t;
       ++k.hits;
@@ -346,9 +374,10 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
 ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
   if (!k.dynamic) return k.evidence > 0.0 ? ObjectLabel::Uncertain : ObjectLabel::Static;
   // A track that has lived long enough for its velocity to settle and now stands still stopped —
-  // unless its points still show motion (a walker turning round passes through v = 0).
+  // unless its points still show motion or its box still moves (a walker turning round passes
+  // through v = 0: the filter lags the box).
   if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed &&
-      k.last_score < decision_.evidence_on)
+      k.last_score < decision_.evidence_on && !k.turning)
     return ObjectLabel::Uncertain;
   return ObjectLabel::Dynamic;
 }

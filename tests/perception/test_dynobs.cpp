@@ -310,6 +310,63 @@ TEST(Dynobs, KinematicWindowCountsFramesDespiteFrameTimeJitter) {
   EXPECT_EQ(first_dynamic_frame([](int k) { return k == 3 ? 3e-5 : 0.0; }), exact);
 }
 
+/// Frames after t = 2 s in which a track is not reported dynamic. Its box moves along x at 1 m/s
+/// for 2 s with motion evidence (reported from the second frame), then, with no more point
+/// evidence, either turns round and walks back at 1 m/s, or jumps back 0.6 m and stands there (a
+/// track left on a static box by the object it was fused with).
+int frames_not_dynamic_after_2s(bool turns, double turn_window) {
+  DecisionConfig dc;
+  dc.turn_window = turn_window;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int not_dynamic = 0;
+  for (int k = 0; k <= 35; ++k) {
+    const double t = 0.1 * k;
+    const double x = t <= 2.0 + 1e-9 ? t : turns ? 4.0 - t : 1.4;
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(x, 5.0, 0.85);
+    m[0].box.size = Eigen::Vector3d(0.5, 0.4, 1.7);
+    m[0].centroid = m[0].box.center;
+    m[0].points = 150;
+    m[0].judged = 0.0;  // no kinematic evidence: only the stop rule decides after t = 2
+    m[0].score = t <= 2.0 + 1e-9 ? 1.0 : 0.0;
+    m[0].evidence = t <= 2.0 + 1e-9 ? Evidence::Moving : Evidence::Unknown;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
+    const std::vector<Track> tracks = tracker.tracks(t);
+    EXPECT_EQ(tracks.size(), 1u) << t;
+    if (t > 2.0 + 1e-9 && (tracks.empty() || tracks[0].label != ObjectLabel::Dynamic))
+      ++not_dynamic;
+  }
+  return not_dynamic;
+}
+
+TEST(Dynobs, AWalkerTurningRoundStaysDynamicWhileItsFilterCatchesUp) {
+  // The filtered velocity passes through zero for a few frames after the turn: the stop rule
+  // alone reports the walker stopped; its box, still moving, keeps it dynamic.
+  EXPECT_GT(frames_not_dynamic_after_2s(true, 0.0), 0);
+  EXPECT_EQ(frames_not_dynamic_after_2s(true, 0.2), 0);
+  // A box that jumps back once and then stands is not kept: it stops as soon as without the rule
+  // (without the rule's test of every step, one frame later).
+  const int standing = frames_not_dynamic_after_2s(false, 0.0);
+  EXPECT_GT(standing, 0);
+  EXPECT_EQ(frames_not_dynamic_after_2s(false, 0.2), standing);
+}
+
+TEST(Dynobs, EndsFollowABoxThatMovesNotOneThatShrinksAtOneEnd) {
+  Obb before;
+  before.center = Eigen::Vector3d(1.0, 0.0, 0.5);
+  before.size = Eigen::Vector3d(0.6, 0.4, 1.0);
+  Obb moved = before;
+  moved.center.x() += 0.1;
+  EXPECT_TRUE(ends_follow(before, moved));
+  // The far end stays where it was and the near end recedes by 0.2 m: the centre moves 0.1 m.
+  Obb shrunk = before;
+  shrunk.center.x() += 0.1;
+  shrunk.size.x() -= 0.2;
+  EXPECT_FALSE(ends_follow(before, shrunk));
+  EXPECT_FALSE(ends_follow(before, before));  // no motion, no direction
+}
+
 TEST(Dynobs, SensorDriftIsTheThalesCircleOfTheDronesDisplacement) {
   const Eigen::Vector3d s(0.5, 0.0, 0.0);
   // The drone's displacement projected on any vertical surface lies on the circle ...

@@ -284,6 +284,21 @@ struct DecisionConfig {
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
   double stop_age = 0.5;
+  /// ... unless the track was reported dynamic and its observed box kept moving over the last
+  /// turn_window (s): at turn_speed (m/s) or faster, every frame of the way in that direction, with
+  /// both of its ends (decision.hpp ends_follow). A walker turning round reverses at once, while
+  /// the filtered velocity passes through zero over about five frames: a walker of
+  /// table2_pedestrians (seed 5) seen by 180 points was reported stopped for three frames. Only a
+  /// track already reported stays reported; the steps and the ends keep out a track left on a
+  /// static box by the object it was fused with (its box jumps back once, then stands) and the
+  /// shrinking sliver of a face (one end moves). Set on seeds 1-5: terrain 90.2 -> 91.5 %,
+  /// pedestrians 92.4 -> 92.6 %, crossing_stop_go 87.5 -> 87.7 %, crowd +0.1, nothing lower
+  /// (0.1-0.3 s and 0.3-0.5 m/s gave the same or smaller gains). Without the step test, flown at
+  /// 3 m, table2_cuboids3 -0.2; without the ends, with the avia preset, table2_cuboids3 -0.1
+  /// (table2_cuboid -1.0 with neither).
+  /// turn_window 0 disables it.
+  double turn_window = 0.2;
+  double turn_speed = 0.3;
   /// m: Algorithm 2's validity check 1 (in the FOV at t - δ) also needs the point this much inside
   /// the maximum range then: a wall coming into range is sparse there, and its first returns have
   /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m, and

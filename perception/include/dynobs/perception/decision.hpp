@@ -33,6 +33,11 @@ double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig
 /// length along the motion and its height changed by at most kin_size_tolerance.
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config);
 
+/// Both ends of `now` along the horizontal displacement of its centre from `before` moved by at
+/// least half of that displacement (the box moved, it did not just grow or shrink at one end).
+/// False when the centre did not move.
+bool ends_follow(const Obb& before, const Obb& now);
+
 /// Whether a box's horizontal displacement `moved` is farther than `tolerance` from every
 /// displacement that the sensor's own horizontal displacement `sensor_moved` gives the visible part
 /// of a static surface cut by the range limit (the circle with diameter [0, sensor_moved]).

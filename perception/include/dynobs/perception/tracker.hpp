@@ -66,6 +66,7 @@ struct KalmanTrack {
   double evidence = 0.0;    ///< object-decision mode: the motion evidence score
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
+  bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
   std::deque<Observation> observed;  ///< object-decision mode: recent observed boxes
 };
 
