@@ -150,10 +150,13 @@ void Tracker::predict(double t) {
   }
 }
 
-double Tracker::free_only_floor(const TrackMeasurement& m, double age, double score) const {
-  // A young track at the range limit judged by the free-space test alone: its silence is weak
-  // evidence of rest (decision.free_only_clamp).
-  if (m.judged <= 0.0 && m.range_limit && age <= decision_.free_only_age + 1e-6)
+double Tracker::free_only_floor(const TrackMeasurement& m, double age, bool drifts,
+                                double score) const {
+  // A track at the range limit judged by the free-space test alone, young or moving in a way the
+  // drone's own motion does not explain: its silence is weak evidence of rest
+  // (decision.free_only_clamp, free_only_moving).
+  if (m.judged <= 0.0 && m.range_limit &&
+      (age <= decision_.free_only_age + 1e-6 || (decision_.free_only_moving && drifts)))
     return std::max(score, -decision_.free_only_clamp);
   return score;
 }
@@ -169,7 +172,8 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
-    const double score = free_only_floor(m, 0.0, std::max(m.score, -decision_.negative_clamp));
+    const double score =
+        free_only_floor(m, 0.0, false, std::max(m.score, -decision_.negative_clamp));
     k.evidence = std::clamp(score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
@@ -272,14 +276,14 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const bool stationary =
         span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
-    score = free_only_floor(m, t - k.t_birth, score);
-    const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
     // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
     // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion.
-    const bool range_cut =
+    const bool drifts_apart =
         m.range_limit && decision_.kin_range_tolerance > 0.0 &&
-        m.points >= decision_.kin_range_min_points &&
         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_tolerance);
+    score = free_only_floor(m, t - k.t_birth, window && !stationary && drifts_apart, score);
+    const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
+    const bool range_cut = drifts_apart && m.points >= decision_.kin_range_min_points;
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
         rigid_translation(first.box, m.box, decision_))
       score = std::max(score, decision_.kin_score);

@@ -276,6 +276,46 @@ TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 20, true, /*tolerance=*/0.0));
 }
 
+/// Whether a track at the range limit is still listed after 1.5 s. It starts with some motion
+/// evidence (two frames of +0.6), then only the free-space test judges it and finds no free space
+/// (-0.4 a frame); its box, of too few points for kinematic evidence, moves at `speed` along `dir`
+/// while the drone flies along x at 1 m/s. A track whose evidence falls to 0 is not listed.
+bool listed_after_free_space_silence(double speed, const Eigen::Vector3d& dir, bool moving_floor) {
+  DecisionConfig dc;
+  dc.free_only_moving = moving_floor;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  bool listed = false;
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Vector3d sensor(t, 0.0, 2.0);
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(11.0, 3.0, 0.85) + speed * t * dir;
+    m[0].box.size = Eigen::Vector3d(0.4, 0.3, 1.6);
+    m[0].centroid = m[0].box.center;
+    m[0].points = 10;
+    m[0].judged = 0.0;
+    m[0].range_limit = true;
+    m[0].score = k < 2 ? 0.6 : -0.4;
+    m[0].evidence = k < 2 ? Evidence::Moving : Evidence::Unknown;
+    tracker.predict(t);
+    tracker.update(t, m, sensor);
+    listed = !tracker.tracks(t).empty();
+  }
+  return listed;
+}
+
+TEST(Dynobs, FreeSpaceSilenceDoesNotSinkAMoverAtTheRangeLimit) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  // A walker walking away at the range limit moves into space its own body hid: the free-space
+  // test cannot see it move. While its box moves in a way the drone does not explain, that silence
+  // does not lower its evidence ...
+  EXPECT_TRUE(listed_after_free_space_silence(1.5, y, true));
+  EXPECT_FALSE(listed_after_free_space_silence(1.5, y, false));
+  // ... but the part of a static surface inside the range sphere, sliding with the drone, sinks.
+  EXPECT_FALSE(listed_after_free_space_silence(1.0, x, true));
+  EXPECT_FALSE(listed_after_free_space_silence(0.0, x, true));
+}
+
 /// The frame at which a box crossing at 1.2 m/s at the range limit, judged by neither point test,
 /// is first reported dynamic, with frame k stamped 0.1 k - jitter(k) (-1: never within 1.5 s).
 template <class Jitter>

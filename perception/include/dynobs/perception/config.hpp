@@ -229,6 +229,14 @@ struct DecisionConfig {
   double free_only_clamp = 0.0;
   double free_only_age = 0.5;
   double free_only_band = 1.0;
+  /// ... and so does an older track there whose observed box moved, over the kinematic window, in
+  /// a way the drone's own motion does not explain (beyond_sensor_drift, kin_range_tolerance; the
+  /// box not stationary). A walker walking away from the drone at the range limit shows the
+  /// free-space test no free space by construction (it moves into space its own body hid), and
+  /// scored -0.3 to -0.6 a frame for 2 s (crowd, seed 2). Set on seeds 1-5: table2_cuboids3 86.28
+  /// -> 86.42 %, crowd +0.03, the rest unchanged; seeds 6-10 and 11-15 unchanged; avia preset
+  /// cuboids3 +0.22; 2 m/s crowd +0.06; flown at 3 m crowd +0.04; no new false report anywhere.
+  bool free_only_moving = true;
   double evidence_on = 1.5;
   double evidence_off = 0.5;
   double evidence_min = -2.0;

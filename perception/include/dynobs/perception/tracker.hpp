@@ -120,7 +120,7 @@ class Tracker {
  private:
   void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t);
   /// decision.free_only_clamp: the floor of a frame score for a track of this age.
-  double free_only_floor(const TrackMeasurement& m, double age, double score) const;
+  double free_only_floor(const TrackMeasurement& m, double age, bool drifts, double score) const;
   KalmanTrack spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor);
   ObjectLabel decided_label(const KalmanTrack& k, double t) const;
   TrackerConfig config_;
