@@ -166,6 +166,11 @@ ParamTable table(PipelineConfig& c) {
   integer(t, "decision.kin_min_points", c.decision.kin_min_points, 0, 1e9);
   real(t, "decision.kin_range_tolerance", c.decision.kin_range_tolerance, 0.0, 100.0);
   integer(t, "decision.kin_range_min_points", c.decision.kin_range_min_points, 0, 1e9);
+  integer(t, "decision.kin_range_upright_min_points", c.decision.kin_range_upright_min_points, 0,
+          1e9);
+  real(t, "decision.kin_range_upright_height", c.decision.kin_range_upright_height, 0.0, 100.0);
+  real(t, "decision.kin_range_upright_footprint", c.decision.kin_range_upright_footprint, 0.0,
+       100.0);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);

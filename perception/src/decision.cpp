@@ -61,6 +61,17 @@ bool ends_follow(const Obb& before, const Obb& now) {
   return b(0) - a(0) >= 0.5 * dist && b(1) - a(1) >= 0.5 * dist;
 }
 
+bool upright_compact(const Obb& box, double min_height, double max_footprint) {
+  int up = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(box.axes(2, j)) > std::abs(box.axes(2, up))) up = j;
+  double footprint = 0.0;
+  for (int j = 0; j < 3; ++j)
+    if (j != up) footprint = std::max(footprint, box.size(j));
+  const Eigen::Vector2d z = extent_along(box, Eigen::Vector3d::UnitZ());
+  return z(1) - z(0) >= min_height && footprint <= max_footprint;
+}
+
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config) {
   Eigen::Vector3d d = now.center - before.center;
   d.z() = 0.0;

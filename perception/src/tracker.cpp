@@ -283,7 +283,14 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_tolerance);
     score = free_only_floor(m, t - k.t_birth, window && !stationary && drifts_apart, score);
     const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
-    const bool range_cut = drifts_apart && m.points >= decision_.kin_range_min_points;
+    // ... and a walker-sized upright box, which the range-limit geometry cannot fake, with fewer.
+    const int upright_min = decision_.kin_range_upright_min_points;
+    const bool upright = upright_min > 0 && m.points >= upright_min &&
+                         upright_compact(first.box, decision_.kin_range_upright_height,
+                                         decision_.kin_range_upright_footprint) &&
+                         upright_compact(m.box, decision_.kin_range_upright_height,
+                                         decision_.kin_range_upright_footprint);
+    const bool range_cut = drifts_apart && (m.points >= decision_.kin_range_min_points || upright);
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
         rigid_translation(first.box, m.box, decision_))
       score = std::max(score, decision_.kin_score);

@@ -238,9 +238,12 @@ TEST(Dynobs, KinematicEvidenceAloneNeedsEnoughPoints) {
 /// while the drone flies along +x at 1 m/s and the box moves at `speed` along `dir`: whether its
 /// track is ever reported dynamic within 1.5 s.
 bool range_limit_kinematics_report(double speed, const Eigen::Vector3d& dir, int points,
-                                   bool range_limit = true, double tolerance = 0.1) {
+                                   bool range_limit = true, double tolerance = 0.1,
+                                   const Eigen::Vector3d& size = Eigen::Vector3d(0.5, 0.3, 0.8),
+                                   int upright_min_points = 5) {
   DecisionConfig dc;
   dc.kin_range_tolerance = tolerance;
+  dc.kin_range_upright_min_points = upright_min_points;
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   bool dynamic = false;
   for (int k = 0; k <= 15; ++k) {
@@ -248,7 +251,7 @@ bool range_limit_kinematics_report(double speed, const Eigen::Vector3d& dir, int
     const Eigen::Vector3d sensor(t, 0.0, 2.0);
     std::vector<TrackMeasurement> m(1);
     m[0].box.center = Eigen::Vector3d(8.0, 8.5, 0.5) + speed * t * dir;
-    m[0].box.size = Eigen::Vector3d(0.5, 0.3, 0.8);
+    m[0].box.size = size;
     m[0].centroid = m[0].box.center;
     m[0].evidence = Evidence::Unknown;
     m[0].score = 0.0;
@@ -276,6 +279,39 @@ TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   EXPECT_FALSE(range_limit_kinematics_report(1.5, x, 20, true, /*tolerance=*/0.0));
 }
 
+TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d walker(0.5, 0.3, 1.6), low_face(1.5, 0.3, 0.4), slab(1.5, 0.3, 1.6);
+  // A walker at the range limit seen by 8 points (below kin_range_min_points) ...
+  EXPECT_TRUE(range_limit_kinematics_report(1.0, y, 8, true, 0.1, walker));
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, y, 8, true, 0.1, walker, /*upright=*/0));
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, y, 4, true, 0.1, walker));
+  // ... but not a low strip of a terrace face, nor a wide slab, moving the same way ...
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, y, 8, true, 0.1, low_face));
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, y, 8, true, 0.1, slab));
+  // ... and a walker-sized box drifting with the drone is still the drone's drift.
+  EXPECT_FALSE(range_limit_kinematics_report(1.0, x, 8, true, 0.1, walker));
+}
+
+TEST(Dynobs, UprightCompactMeasuresTheVerticalSideWhateverItsAxis) {
+  Obb b;
+  b.size = Eigen::Vector3d(0.5, 0.3, 1.6);
+  EXPECT_TRUE(upright_compact(b, 1.2, 0.8));
+  EXPECT_FALSE(upright_compact(b, 1.7, 0.8));
+  EXPECT_FALSE(upright_compact(b, 1.2, 0.4));
+  // The same box with its axes permuted (the tall side along the first axis) ...
+  Obb p;
+  p.size = Eigen::Vector3d(1.6, 0.5, 0.3);
+  p.axes.col(0) = Eigen::Vector3d::UnitZ();
+  p.axes.col(1) = Eigen::Vector3d::UnitX();
+  p.axes.col(2) = Eigen::Vector3d::UnitY();
+  EXPECT_TRUE(upright_compact(p, 1.2, 0.8));
+  // ... and a box lying down is not upright.
+  Obb lying;
+  lying.size = Eigen::Vector3d(1.6, 0.5, 0.3);
+  EXPECT_FALSE(upright_compact(lying, 1.2, 0.8));
+}
+
 /// Whether a track at the range limit is still listed after 1.5 s. It starts with some motion
 /// evidence (two frames of +0.6), then only the free-space test judges it and finds no free space
 /// (-0.4 a frame); its box, of too few points for kinematic evidence, moves at `speed` along `dir`
@@ -283,6 +319,7 @@ TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
 bool listed_after_free_space_silence(double speed, const Eigen::Vector3d& dir, bool moving_floor) {
   DecisionConfig dc;
   dc.free_only_moving = moving_floor;
+  dc.kin_range_upright_min_points = 0;  // no kinematic evidence for its few points either
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   bool listed = false;
   for (int k = 0; k <= 15; ++k) {

@@ -288,6 +288,19 @@ struct DecisionConfig {
   /// at 3 m +2.4, crowd at 2 m/s +1.3). 0 disables it.
   double kin_range_tolerance = 0.1;
   int kin_range_min_points = 15;
+  /// ... or kin_range_upright_min_points, when the box, now and at the start of the window, stands
+  /// at least kin_range_upright_height (m) tall on a footprint of at most
+  /// kin_range_upright_footprint (m) a side (decision.hpp upright_compact): a walker. The thin
+  /// terrace faces that the point floor keeps out are low and long. Walkers at the range limit are
+  /// seen by 5-25 points (a crowd walker of seed 3, 12 m away, by 6-26 for 1.5 s, reported 1 s
+  /// late). Set on seeds 1-5: crossing_stop_go 87.70 -> 88.03 %, crowd 89.34 -> 89.51 %, the rest
+  /// unchanged (3-8 points, heights from 1.0 m and footprints to 1.0 m: the same or smaller
+  /// gains). Seeds 6-10: crowd 87.5 -> 88.6 %, pedestrians +0.24, crossing_stop_go +0.26; seeds
+  /// 11-15 crossing +0.3; avia preset crossing +0.6; 2 m/s crossing_stop_go +2.4; flown at 3 m
+  /// crossing +0.3; nothing lower and no new false report. 0 disables it.
+  int kin_range_upright_min_points = 5;
+  double kin_range_upright_height = 1.2;
+  double kin_range_upright_footprint = 0.8;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;

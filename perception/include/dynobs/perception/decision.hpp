@@ -38,6 +38,10 @@ bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& 
 /// False when the centre did not move.
 bool ends_follow(const Obb& before, const Obb& now);
 
+/// The box stands upright and is walker-sized: at least min_height tall, and its sides other than
+/// the most vertical one at most max_footprint long.
+bool upright_compact(const Obb& box, double min_height, double max_footprint);
+
 /// Whether a box's horizontal displacement `moved` is farther than `tolerance` from every
 /// displacement that the sensor's own horizontal displacement `sensor_moved` gives the visible part
 /// of a static surface cut by the range limit (the circle with diameter [0, sensor_moved]).
