@@ -277,13 +277,15 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
     if (!stationary) score = std::max(score, -decision_.negative_clamp);
     // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
-    // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion.
+    // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion:
+    // drifts_apart is a displacement the drone's own motion does not explain.
     const bool drifts_apart =
         m.range_limit && decision_.kin_range_tolerance > 0.0 &&
         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_tolerance);
     score = free_only_floor(m, t - k.t_birth, window && !stationary && drifts_apart, score);
     const bool judged = m.judged >= decision_.kin_judged && m.points >= decision_.kin_min_points;
-    // ... and a walker-sized upright box, which the range-limit geometry cannot fake, with fewer.
+    // There kinematic evidence needs kin_range_min_points, or fewer for a walker-sized upright
+    // box: the thin terrace faces whose cut outruns the drift model are low and long.
     const int upright_min = decision_.kin_range_upright_min_points;
     const bool upright = upright_min > 0 && m.points >= upright_min &&
                          upright_compact(first.box, decision_.kin_range_upright_height,
