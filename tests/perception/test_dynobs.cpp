@@ -234,6 +234,21 @@ TEST(Dynobs, KinematicEvidenceAloneNeedsEnoughPoints) {
   EXPECT_FALSE(kinematic_alone_reports(10));
 }
 
+/// One upright box measurement that no point test judged (frame score 0), of `points` points.
+TrackMeasurement unjudged_box(const Eigen::Vector3d& center, const Eigen::Vector3d& size,
+                              int points, bool range_limit) {
+  TrackMeasurement m;
+  m.box.center = center;
+  m.box.size = size;
+  m.centroid = center;
+  m.evidence = Evidence::Unknown;
+  m.score = 0.0;
+  m.judged = 0.0;
+  m.points = points;
+  m.range_limit = range_limit;
+  return m;
+}
+
 /// A box 11.8 m out, at the range limit, that neither point test judges (judged 0, score 0)
 /// while the drone flies along +x at 1 m/s and the box moves at `speed` along `dir`: whether its
 /// track is ever reported dynamic within 1.5 s.
@@ -249,15 +264,8 @@ bool range_limit_kinematics_report(double speed, const Eigen::Vector3d& dir, int
   for (int k = 0; k <= 15; ++k) {
     const double t = 0.1 * k;
     const Eigen::Vector3d sensor(t, 0.0, 2.0);
-    std::vector<TrackMeasurement> m(1);
-    m[0].box.center = Eigen::Vector3d(8.0, 8.5, 0.5) + speed * t * dir;
-    m[0].box.size = size;
-    m[0].centroid = m[0].box.center;
-    m[0].evidence = Evidence::Unknown;
-    m[0].score = 0.0;
-    m[0].judged = 0.0;
-    m[0].points = points;
-    m[0].range_limit = range_limit;
+    const std::vector<TrackMeasurement> m{
+        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.5) + speed * t * dir, size, points, range_limit)};
     tracker.predict(t);
     tracker.update(t, m, sensor);
     for (const Track& tr : tracker.tracks(t)) dynamic |= tr.label == ObjectLabel::Dynamic;
@@ -325,13 +333,8 @@ bool listed_after_free_space_silence(double speed, const Eigen::Vector3d& dir, b
   for (int k = 0; k <= 15; ++k) {
     const double t = 0.1 * k;
     const Eigen::Vector3d sensor(t, 0.0, 2.0);
-    std::vector<TrackMeasurement> m(1);
-    m[0].box.center = Eigen::Vector3d(11.0, 3.0, 0.85) + speed * t * dir;
-    m[0].box.size = Eigen::Vector3d(0.4, 0.3, 1.6);
-    m[0].centroid = m[0].box.center;
-    m[0].points = 10;
-    m[0].judged = 0.0;
-    m[0].range_limit = true;
+    std::vector<TrackMeasurement> m{unjudged_box(Eigen::Vector3d(11.0, 3.0, 0.85) + speed * t * dir,
+                                                 Eigen::Vector3d(0.4, 0.3, 1.6), 10, true)};
     m[0].score = k < 2 ? 0.6 : -0.4;
     m[0].evidence = k < 2 ? Evidence::Moving : Evidence::Unknown;
     tracker.predict(t);
