@@ -294,8 +294,14 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
                                          decision_.kin_range_upright_footprint);
     const bool range_cut = drifts_apart && (m.points >= decision_.kin_range_min_points || upright);
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
-        rigid_translation(first.box, m.box, decision_))
-      score = std::max(score, decision_.kin_score);
+        rigid_translation(first.box, m.box, decision_)) {
+      // A walker-sized box that Algorithm 2 cannot judge and that keeps moving frame by frame
+      // needs one such frame, not three (decision.kin_range_upright_score).
+      const bool walker = upright && drifts_apart && !judged &&
+                          decision_.kin_range_upright_score > 0.0 &&
+                          box_keeps_moving(k.observed, decision_);
+      score = std::max(score, walker ? decision_.kin_range_upright_score : decision_.kin_score);
+    }
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;
     k.turning = was_dynamic && box_keeps_moving(k.observed, decision_);

@@ -301,6 +301,39 @@ TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
   EXPECT_FALSE(range_limit_kinematics_report(1.0, x, 8, true, 0.1, walker));
 }
 
+/// The first frame at which a walker-sized box of 8 points at the range limit, judged by neither
+/// point test, crossing at 1 m/s while the drone flies along x at 1 m/s, is reported dynamic (-1:
+/// never within 1.5 s). `wobble` (m) moves the box back and forth along its way, frame by frame.
+int range_limit_walker_first_report(double upright_score, double wobble = 0.0) {
+  DecisionConfig dc;
+  dc.kin_range_upright_score = upright_score;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    const double y = 8.5 + 1.0 * t + (k % 2 == 0 ? wobble : -wobble);
+    const std::vector<TrackMeasurement> m{
+        unjudged_box(Eigen::Vector3d(8.0, y, 0.85), Eigen::Vector3d(0.5, 0.3, 1.6), 8, true)};
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
+  // The kinematic window opens 0.3 s after the track's birth: one frame of it reports the walker
+  // whose box keeps moving ...
+  EXPECT_EQ(range_limit_walker_first_report(1.5), 3);
+  // ... where kin_score alone needs three frames ...
+  EXPECT_EQ(range_limit_walker_first_report(0.0), 5);
+  // ... and a box that jumps back and forth on its way (the strip of a static face beside a moving
+  // shadow edge looks so) gains nothing from it.
+  const int wobbling = range_limit_walker_first_report(0.0, 0.12);
+  EXPECT_GT(wobbling, 3);
+  EXPECT_EQ(range_limit_walker_first_report(1.5, 0.12), wobbling);
+}
+
 TEST(Dynobs, UprightCompactMeasuresTheVerticalSideWhateverItsAxis) {
   Obb b;
   b.size = Eigen::Vector3d(0.5, 0.3, 1.6);

@@ -301,6 +301,20 @@ struct DecisionConfig {
   int kin_range_upright_min_points = 5;
   double kin_range_upright_height = 1.2;
   double kin_range_upright_footprint = 0.8;
+  /// Such a walker-sized box at the range limit whose kinematic evidence holds, and that Algorithm
+  /// 2 does not judge, scores kin_range_upright_score instead of kin_score when its box has also
+  /// kept moving frame by frame for the last turn_window (at least turn_speed each frame; the
+  /// turning rule's test): at evidence_on, one such frame reports it instead of three. Most misses
+  /// left on walkers were such frames: seeds 1-5 of table2_pedestrians lost 32 of their 72 missed
+  /// frames on walkers 10.5-12 m away, coming into range as the drone approached. Set on seeds
+  /// 1-5: crowd 89.51 -> 89.88 %, crossing_stop_go 88.03 -> 88.54 %, pedestrians 92.62 -> 92.78 %,
+  /// the rest unchanged. Without the frame-by-frame test crowd gained 0.8, but at 2 m/s cuboids3
+  /// lost 0.4: the strip of a static box face beside a moving cuboid's shadow edge, its box
+  /// jumping back and forth, was reported for three frames. Scores of 1.0 or a second consecutive
+  /// frame asked for gained less (pedestrians at 2 m/s -0.5). Seeds 6-10: pedestrians +0.47,
+  /// crowd +0.61, crossing_stop_go +0.45; seeds 11-15, the avia preset, 2 m/s and 3 m: up to +1.3
+  /// (pedestrians at 2 m/s), nothing lower and no new false report. 0 gives kin_score.
+  double kin_range_upright_score = 1.5;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
