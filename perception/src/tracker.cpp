@@ -292,12 +292,18 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
                                          decision_.kin_range_upright_footprint) &&
                          upright_compact(m.box, decision_.kin_range_upright_height,
                                          decision_.kin_range_upright_footprint);
-    const bool range_cut = drifts_apart && (m.points >= decision_.kin_range_min_points || upright);
+    // A walker-sized box's displacement needs to stand out from the drift by less
+    // (decision.kin_range_upright_tolerance): a walker coming into range grows as well as moves.
+    const bool walker_drifts_apart =
+        upright && m.range_limit && decision_.kin_range_tolerance > 0.0 &&
+        beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_upright_tolerance);
+    const bool range_cut =
+        (drifts_apart && m.points >= decision_.kin_range_min_points) || walker_drifts_apart;
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
         rigid_translation(first.box, m.box, decision_)) {
       // A walker-sized box that Algorithm 2 cannot judge and that keeps moving frame by frame
       // needs one such frame, not three (decision.kin_range_upright_score).
-      const bool walker = upright && drifts_apart && !judged &&
+      const bool walker = walker_drifts_apart && !judged &&
                           decision_.kin_range_upright_score > 0.0 &&
                           box_keeps_moving(k.observed, decision_);
       score = std::max(score, walker ? decision_.kin_range_upright_score : decision_.kin_score);

@@ -302,17 +302,18 @@ TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
 }
 
 /// The first frame at which a walker-sized box of 8 points at the range limit, judged by neither
-/// point test, crossing at 1 m/s while the drone flies along x at 1 m/s, is reported dynamic (-1:
-/// never within 1.5 s). `wobble` (m) moves the box back and forth along its way, frame by frame.
-int range_limit_walker_first_report(double upright_score, double wobble = 0.0) {
-  DecisionConfig dc;
-  dc.kin_range_upright_score = upright_score;
+/// point test, moving at `velocity` (m/s) while the drone flies along x at 1 m/s, is reported
+/// dynamic (-1: never within 1.5 s). `wobble` (m) moves the box back and forth along y, frame by
+/// frame.
+int range_limit_walker_first_report(const DecisionConfig& dc, const Eigen::Vector3d& velocity,
+                                    double wobble = 0.0) {
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   for (int k = 0; k <= 15; ++k) {
     const double t = 0.1 * k;
-    const double y = 8.5 + 1.0 * t + (k % 2 == 0 ? wobble : -wobble);
+    const Eigen::Vector3d shake(0.0, k % 2 == 0 ? wobble : -wobble, 0.0);
     const std::vector<TrackMeasurement> m{
-        unjudged_box(Eigen::Vector3d(8.0, y, 0.85), Eigen::Vector3d(0.5, 0.3, 1.6), 8, true)};
+        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake,
+                     Eigen::Vector3d(0.5, 0.3, 1.6), 8, true)};
     tracker.predict(t);
     tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
     for (const Track& tr : tracker.tracks(t))
@@ -322,16 +323,33 @@ int range_limit_walker_first_report(double upright_score, double wobble = 0.0) {
 }
 
 TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
+  const Eigen::Vector3d crossing(0.0, 1.0, 0.0);
+  DecisionConfig fast, slow;
+  slow.kin_range_upright_score = 0.0;
   // The kinematic window opens 0.3 s after the track's birth: one frame of it reports the walker
   // whose box keeps moving ...
-  EXPECT_EQ(range_limit_walker_first_report(1.5), 3);
+  EXPECT_EQ(range_limit_walker_first_report(fast, crossing), 3);
   // ... where kin_score alone needs three frames ...
-  EXPECT_EQ(range_limit_walker_first_report(0.0), 5);
+  EXPECT_EQ(range_limit_walker_first_report(slow, crossing), 5);
   // ... and a box that jumps back and forth on its way (the strip of a static face beside a moving
   // shadow edge looks so) gains nothing from it.
-  const int wobbling = range_limit_walker_first_report(0.0, 0.12);
+  const int wobbling = range_limit_walker_first_report(slow, crossing, 0.12);
   EXPECT_GT(wobbling, 3);
-  EXPECT_EQ(range_limit_walker_first_report(1.5, 0.12), wobbling);
+  EXPECT_EQ(range_limit_walker_first_report(fast, crossing, 0.12), wobbling);
+}
+
+TEST(Dynobs, RangeLimitWalkerStandsOutFromTheDriftByLess) {
+  // Walking away at 1.1 m/s, 30 degrees off the drone's course: its box lies 0.064 m from the
+  // circle of the drone's drift 0.3 s on and 0.085 m 0.4 s on, beyond kin_range_upright_tolerance
+  // (0.05), and passes kin_range_tolerance (0.1) only 0.5 s on (0.106 m).
+  const double c = std::cos(M_PI / 6.0), s = std::sin(M_PI / 6.0);
+  const Eigen::Vector3d away = 1.1 * Eigen::Vector3d(c, s, 0.0);
+  DecisionConfig walker, like_any_box;
+  like_any_box.kin_range_upright_tolerance = like_any_box.kin_range_tolerance;
+  EXPECT_EQ(range_limit_walker_first_report(walker, away), 3);
+  EXPECT_EQ(range_limit_walker_first_report(like_any_box, away), 5);
+  // A box drifting with the drone (the part of a wall inside the range sphere) is still the drift.
+  EXPECT_EQ(range_limit_walker_first_report(walker, Eigen::Vector3d::UnitX()), -1);
 }
 
 TEST(Dynobs, UprightCompactMeasuresTheVerticalSideWhateverItsAxis) {

@@ -315,6 +315,15 @@ struct DecisionConfig {
   /// crowd +0.61, crossing_stop_go +0.45; seeds 11-15, the avia preset, 2 m/s and 3 m: up to +1.3
   /// (pedestrians at 2 m/s), nothing lower and no new false report. 0 gives kin_score.
   double kin_range_upright_score = 1.5;
+  /// Such a box's displacement stands out from the drone's drift when it lies
+  /// kin_range_upright_tolerance (m) from the drift circle, not kin_range_tolerance: a walker
+  /// coming into range grows as it moves, and its box centre lags (a crowd walker of seed 1
+  /// crossing at 1 m/s, 11.7 m away, moved its box 0.23 m in 0.3 s, 0.08 m from the circle of the
+  /// drone's 0.3 m, and was missed for six frames). Set on seeds 1-5 with the rule above: crowd
+  /// 89.88 -> 90.66 % (0.03: 90.73 %), the rest unchanged; seeds 6-10 crowd +0.36, 11-15 +0.08,
+  /// avia preset +0.89, flown at 3 m +0.93; at 2 m/s cuboids3 +0.42, pedestrians +0.20; nothing
+  /// lower and no new false report.
+  double kin_range_upright_tolerance = 0.05;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
