@@ -13,7 +13,8 @@ double test_llr(int k, int n, double p_static, double p_moving) {
          (n - k) * std::log((1.0 - p_moving) / (1.0 - p_static));
 }
 
-double frame_score(const TestCounts& n, bool use_free, const DecisionConfig& config) {
+double frame_score(const TestCounts& n, bool use_free, const DecisionConfig& config,
+                   bool silence_contradicts) {
   const int plane_moved = n.plane_moved, plane_tested = n.plane_tested;
   const int free_moved = n.free_moved, free_tested = n.free_tested;
   const bool plane = plane_tested > 0, free = use_free && free_tested > 0;
@@ -31,8 +32,8 @@ double frame_score(const TestCounts& n, bool use_free, const DecisionConfig& con
   const double llr = std::max(plane_llr, free_llr) / config.correlation;
   // Algorithm 2 alone, contradicted by a free-space test that had a good look: its systematic
   // false passes (corners) must persist for two frames.
-  const bool contradicted =
-      !(free_llr > 0.0) && free && free_tested >= config.plane_only_tested * n.points;
+  const bool contradicted = silence_contradicts && !(free_llr > 0.0) && free &&
+                            free_tested >= config.plane_only_tested * n.points;
   const double clamp =
       contradicted ? std::min(config.frame_clamp, config.plane_only_clamp) : config.frame_clamp;
   return std::clamp(llr, -config.frame_clamp, clamp);

@@ -359,11 +359,19 @@ void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& o
   if (dynobs()) {
     // Frame score per cluster; the label is the object decision, made in track().
     const DecisionConfig& d = config_.decision;
+    // While every depth image is younger than young_free_age, a walker has not yet left the
+    // free-space test's margin: its silence does not contradict Algorithm 2.
+    const std::vector<const DepthImage*> images = free_space_.images(t);
+    const bool young =
+        d.young_free_age > 0.0 &&
+        (images.empty() || t - images.front()->time() < d.young_free_age - kFrameTimeSlack);
     for (std::size_t c = 0; c < n; ++c) {
       Cluster& cl = out.clusters[c];
       const TestCounts counts{static_cast<int>(cl.indices.size()), cl.total, cl.dyn, cl.free_tested,
                               cl.free};
-      cl.score = frame_score(counts, config_.free_space.enabled, d);
+      const bool walker = young && upright_compact(cl.box, d.kin_range_upright_height,
+                                                   d.kin_range_upright_footprint);
+      cl.score = frame_score(counts, config_.free_space.enabled, d, !walker);
       cl.evidence = cl.score >= d.spawn_score    ? Evidence::Moving
                     : cl.score <= -d.spawn_score ? Evidence::Static
                                                  : Evidence::Unknown;

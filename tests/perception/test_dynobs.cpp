@@ -76,6 +76,43 @@ TEST(Dynobs, WalkerSeenSideOnIsDetectedWithinThreeFramesAndThePaperIsNot) {
   EXPECT_TRUE(paper < 0 || paper > 3) << "paper detected it at frame " << paper;
 }
 
+/// First frame at which the dynobs method reports `mover` (walking towards the static sensor at
+/// 0.8 m/s, in front of a wall) with decision.young_free_age `young`.
+int first_detection_approaching(const synth::Box& mover, double young) {
+  SideOnCase c = side_on(false);
+  c.scene.boxes.back() = mover;
+  c.mover = mover;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.decision.young_free_age = young;
+  Pipeline p(cfg);
+  const int frames = 8;
+  const Trajectory poses = synth::trajectory(c.path, 0.0, frames * c.scan.frame_period + 0.05);
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(c.scene, c.path, c.scan, k), poses);
+    const Eigen::Vector3d truth = c.mover.center_at(r.time);
+    for (const Track& t : r.tracks)
+      if (t.label == ObjectLabel::Dynamic && (t.box.center - truth).head<2>().norm() < 0.6)
+        return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, ARunsFirstFramesDoNotHoldBackAnApproachingWalker) {
+  // In a run's first frames no depth image is old enough for a walker at 0.8 m/s to have left the
+  // free-space margin: the test's silence does not clamp Algorithm 2 for a walker-sized cluster ...
+  synth::Box walker = synth::person({6.0, 0.0}, {-0.8, 0.0}, 1);
+  const int young = first_detection_approaching(walker, 0.3);
+  const int clamped = first_detection_approaching(walker, 0.0);
+  EXPECT_GE(young, 0);
+  EXPECT_LT(young, clamped);
+  // ... but it still does for a wide box moving the same way.
+  synth::Box cuboid = walker;
+  cuboid.size = Eigen::Vector3d(0.6, 1.5, 1.4);
+  cuboid.center.z() = 0.7;
+  EXPECT_EQ(first_detection_approaching(cuboid, 0.3), first_detection_approaching(cuboid, 0.0));
+}
+
 TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperIsNot) {
   const SideOnCase c = side_on(true);
   const int dyn = first_detection(c, Method::Dynobs, 10);

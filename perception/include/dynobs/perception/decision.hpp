@@ -25,8 +25,10 @@ struct TestCounts {
 /// objects whose box moves, see DecisionConfig::negative_clamp); 0 when neither test
 /// judged a point. Algorithm 2's static pass rate is plane_p_static + plane_p_static_n /
 /// plane_tested. When only Algorithm 2 saw motion although the free-space test judged at least
-/// plane_only_tested of the points, the score is clamped to plane_only_clamp.
-double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig& config);
+/// plane_only_tested of the points, the score is clamped to plane_only_clamp, unless
+/// `silence_contradicts` is false (the free-space test could not yet have seen the cluster move).
+double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig& config,
+                   bool silence_contradicts = true);
 
 /// Kinematic evidence: `now` is `before` moved rigidly — its centre moved horizontally by at least
 /// kin_displacement, both of its ends along that direction moved by at least half of it, and its
