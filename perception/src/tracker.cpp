@@ -301,12 +301,17 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         (drifts_apart && m.points >= decision_.kin_range_min_points) || walker_drifts_apart;
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
         rigid_translation(first.box, m.box, decision_)) {
-      // A walker-sized box that Algorithm 2 cannot judge and that keeps moving frame by frame
-      // needs one such frame, not three (decision.kin_range_upright_score).
-      const bool walker = walker_drifts_apart && !judged &&
-                          decision_.kin_range_upright_score > 0.0 &&
-                          box_keeps_moving(k.observed, decision_);
-      score = std::max(score, walker ? decision_.kin_range_upright_score : decision_.kin_score);
+      // A walker-sized box, or a tall one of kin_range_min_points, that Algorithm 2 cannot judge
+      // and that keeps moving frame by frame needs one such frame, not three
+      // (decision.kin_range_upright_score, kin_range_tall_height).
+      const double h = decision_.kin_range_tall_height,
+                   any = std::numeric_limits<double>::infinity();
+      const bool tall = h > 0.0 && drifts_apart && m.points >= decision_.kin_range_min_points &&
+                        upright_compact(first.box, h, any) && upright_compact(m.box, h, any);
+      const bool one_frame = (walker_drifts_apart || tall) && !judged &&
+                             decision_.kin_range_upright_score > 0.0 &&
+                             box_keeps_moving(k.observed, decision_);
+      score = std::max(score, one_frame ? decision_.kin_range_upright_score : decision_.kin_score);
     }
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;

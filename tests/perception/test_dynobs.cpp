@@ -343,14 +343,15 @@ TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
 /// dynamic (-1: never within 1.5 s). `wobble` (m) moves the box back and forth along y, frame by
 /// frame.
 int range_limit_walker_first_report(const DecisionConfig& dc, const Eigen::Vector3d& velocity,
-                                    double wobble = 0.0) {
+                                    double wobble = 0.0,
+                                    const Eigen::Vector3d& size = Eigen::Vector3d(0.5, 0.3, 1.6),
+                                    int points = 8) {
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   for (int k = 0; k <= 15; ++k) {
     const double t = 0.1 * k;
     const Eigen::Vector3d shake(0.0, k % 2 == 0 ? wobble : -wobble, 0.0);
     const std::vector<TrackMeasurement> m{
-        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake,
-                     Eigen::Vector3d(0.5, 0.3, 1.6), 8, true)};
+        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake, size, points, true)};
     tracker.predict(t);
     tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
     for (const Track& tr : tracker.tracks(t))
@@ -373,6 +374,21 @@ TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
   const int wobbling = range_limit_walker_first_report(slow, crossing, 0.12);
   EXPECT_GT(wobbling, 3);
   EXPECT_EQ(range_limit_walker_first_report(fast, crossing, 0.12), wobbling);
+}
+
+TEST(Dynobs, RangeLimitTallBoxIsReportedAtItsFirstKinematicFrame) {
+  const Eigen::Vector3d crossing(0.0, 1.0, 0.0);
+  DecisionConfig tall, off;
+  off.kin_range_tall_height = 0.0;
+  // A cuboid 1.4 m tall seen by 20 points coming into range: one frame, where kin_score needs
+  // three ...
+  const Eigen::Vector3d cuboid(1.0, 0.8, 1.4), low_face(1.5, 0.3, 0.6);
+  EXPECT_EQ(range_limit_walker_first_report(tall, crossing, 0.0, cuboid, 20), 3);
+  EXPECT_EQ(range_limit_walker_first_report(off, crossing, 0.0, cuboid, 20), 5);
+  // ... not with fewer than kin_range_min_points (15) ...
+  EXPECT_EQ(range_limit_walker_first_report(tall, crossing, 0.0, cuboid, 10), -1);
+  // ... and a low terrace face moving the same way still needs three.
+  EXPECT_EQ(range_limit_walker_first_report(tall, crossing, 0.0, low_face, 20), 5);
 }
 
 TEST(Dynobs, RangeLimitWalkerStandsOutFromTheDriftByLess) {

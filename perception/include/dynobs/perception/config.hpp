@@ -338,6 +338,15 @@ struct DecisionConfig {
   /// avia preset +0.89, flown at 3 m +0.93; at 2 m/s cuboids3 +0.42, pedestrians +0.20; nothing
   /// lower and no new false report.
   double kin_range_upright_tolerance = 0.05;
+  /// The one-frame rule (kin_range_upright_score) also holds for a box of kin_range_min_points,
+  /// whatever its footprint, that stands at least kin_range_tall_height (m) tall now and at the
+  /// start of the window: a cuboid coming into range. The terrace faces that outrun the drift model
+  /// there are 0.6-0.8 m tall (without the height test terrain lost 2.2 on seeds 1-5, while
+  /// table2_cuboid gained 1.0 and table2_cuboids3 3.7, the latter from a 0.9 m cuboid seen as a low
+  /// corner). Set on seeds 1-5: table2_cuboid 88.48 -> 89.49 % (0.9 m the same; 1.2 m: +0.6), the
+  /// rest unchanged. Seeds 6-10: cuboid +1.6; seeds 11-15 cuboid +1.4; avia preset, 2 m/s and 3 m
+  /// unchanged; no new false report. 0 disables it.
+  double kin_range_tall_height = 1.0;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
