@@ -50,9 +50,7 @@ SideOnCase side_on(bool cuboid) {
 }
 
 /// First frame (index) at which a dynamic track lies within 0.6 m of the mover, or -1.
-int first_detection(const SideOnCase& c, Method method, int frames) {
-  PipelineConfig cfg;
-  cfg.method = method;
+int first_detection(const SideOnCase& c, const PipelineConfig& cfg, int frames) {
   Pipeline p(cfg);
   const Trajectory poses = synth::trajectory(c.path, 0.0, frames * c.scan.frame_period + 0.05);
   for (int k = 0; k < frames; ++k) {
@@ -63,6 +61,12 @@ int first_detection(const SideOnCase& c, Method method, int frames) {
         return k;
   }
   return -1;
+}
+
+int first_detection(const SideOnCase& c, Method method, int frames) {
+  PipelineConfig cfg;
+  cfg.method = method;
+  return first_detection(c, cfg, frames);
 }
 
 TEST(Dynobs, WalkerSeenSideOnIsDetectedWithinThreeFramesAndThePaperIsNot) {
@@ -85,17 +89,7 @@ int first_detection_approaching(const synth::Box& mover, double young) {
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
   cfg.decision.young_free_age = young;
-  Pipeline p(cfg);
-  const int frames = 8;
-  const Trajectory poses = synth::trajectory(c.path, 0.0, frames * c.scan.frame_period + 0.05);
-  for (int k = 0; k < frames; ++k) {
-    const FrameResult r = p.process(synth::cast_frame(c.scene, c.path, c.scan, k), poses);
-    const Eigen::Vector3d truth = c.mover.center_at(r.time);
-    for (const Track& t : r.tracks)
-      if (t.label == ObjectLabel::Dynamic && (t.box.center - truth).head<2>().norm() < 0.6)
-        return k;
-  }
-  return -1;
+  return first_detection(c, cfg, 8);
 }
 
 TEST(Dynobs, ARunsFirstFramesDoNotHoldBackAnApproachingWalker) {
