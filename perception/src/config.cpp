@@ -185,6 +185,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.static_lifetime", c.decision.static_lifetime, 0.0, 1000.0);
   t.boolean("decision.labels_from_objects", c.decision.labels_from_objects);
   t.boolean("decision.horizontal_velocity", c.decision.horizontal_velocity);
+  t.boolean("decision.centroid_velocity", c.decision.centroid_velocity);
   t.boolean("decision.line_distance", c.decision.line_distance);
   t.boolean("decision.center_correction", c.decision.center_correction);
   return t;

@@ -38,6 +38,37 @@ bool box_keeps_moving(const std::deque<Observation>& observed, const DecisionCon
   return true;
 }
 
+/// The centroid filter of decision.centroid_velocity: constant velocity per axis, state (c, v),
+/// one 2x2 covariance for the three axes (isotropic noise keeps them alike and independent).
+void predict_centroid(KalmanTrack& k, double dt, double accel_noise) {
+  k.cp += k.cv * dt;
+  Eigen::Matrix2d F;
+  F << 1.0, dt, 0.0, 1.0;
+  Eigen::Matrix2d Q;
+  Q << dt * dt * dt / 3.0, dt * dt / 2.0, dt * dt / 2.0, dt;
+  k.cP = F * k.cP * F.transpose() + accel_noise * Q;
+}
+
+/// z = centroid, H = [1 0] per axis, with the box filter's velocity initialisation and v_z clamp.
+/// (Setting the centroid too at the second observation, a two-point initialisation, measured
+/// worse: table3_wall_walker 0.102 -> 0.104 m/s, seeds 1-5.)
+void correct_centroid(KalmanTrack& k, const Eigen::Vector3d& centroid, double t,
+                      const TrackerConfig& config) {
+  const double r = config.sigma_position * config.sigma_position;
+  const double s = k.cP(0, 0) + r;
+  const Eigen::Vector2d K(k.cP(0, 0) / s, k.cP(1, 0) / s);
+  const Eigen::Vector3d residual = centroid - k.cp;
+  k.cp += K(0) * residual;
+  k.cv += K(1) * residual;
+  Eigen::Matrix2d IKH = Eigen::Matrix2d::Identity();
+  IKH.col(0) -= K;
+  k.cP = IKH * k.cP * IKH.transpose() + K * r * K.transpose();
+  if (config.init_velocity_from_two && k.hits == 1 && t > k.t_birth)
+    k.cv = (centroid - k.first_centroid) / (t - k.t_birth);
+  if (config.max_vertical_speed >= 0.0)
+    k.cv.z() = std::clamp(k.cv.z(), -config.max_vertical_speed, config.max_vertical_speed);
+}
+
 }  // namespace
 
 Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& m) {
@@ -146,6 +177,7 @@ void Tracker::predict(double t) {
     Q.block<3, 3>(9, 3) = I * qw * q2;
     Q.block<3, 3>(9, 9) = I * qw * dt;
     k.P = F * k.P * F.transpose() + Q;
+    if (decide_) predict_centroid(k, dt, qa);
     k.t_state = t;
   }
 }
@@ -178,6 +210,10 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
     k.observed.push_back({t, m.box, sensor});
+    k.cp = k.first_centroid = m.centroid;
+    k.cv.setZero();
+    const double sp = config_.sigma_position, sv = config_.init_sigma_velocity;
+    k.cP << sp * sp, 0.0, 0.0, sv * sv;
   }
   k.first_center = k.p;
   k.P.setZero();
@@ -258,6 +294,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     k.v.z() = std::clamp(k.v.z(), -config_.max_vertical_speed, config_.max_vertical_speed);
   }
   k.label = m.label;
+  if (decide_) correct_centroid(k, m.centroid, t, config_);
   k.t_last_update = t;
   if (decide_) {
     // Kinematic evidence against the oldest observation within the window.
@@ -438,7 +475,11 @@ std::vector<Track> Tracker::tracks(double t) const {
     }
     tr.box = box_of(k);
     tr.box.center += k.v * config_.report_lead;
-    tr.velocity = k.v;
+    // A walker-sized track reports its centroid filter's velocity (decision.centroid_velocity).
+    const bool walker = decide_ && decision_.centroid_velocity &&
+                        upright_compact(tr.box, decision_.kin_range_upright_height,
+                                        decision_.kin_range_upright_footprint);
+    tr.velocity = walker ? k.cv : k.v;
     if (decide_ && decision_.horizontal_velocity) tr.velocity.z() = 0.0;  // ground-bound output
     tr.angular_velocity = k.w;
     tr.age = t - k.t_birth;

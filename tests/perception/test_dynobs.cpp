@@ -603,6 +603,45 @@ TEST(Dynobs, GroundBoundTracksReportHorizontalVelocity) {
   EXPECT_EQ(on.y(), off.y());
 }
 
+/// A track walking at 1.5 m/s along x whose box centre swings 0.1 m ahead and behind with the
+/// limbs every frame while its centroid moves steadily: the mean error of the reported velocity
+/// over frames 2-10, with decision.centroid_velocity on/off, for a walker-sized box (footprint
+/// 0.5 m) or a cuboid-sized one (1.2 m).
+double swinging_velocity_error(bool centroid_velocity, double footprint) {
+  DecisionConfig dc;
+  dc.centroid_velocity = centroid_velocity;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  double sum = 0.0;
+  int n = 0;
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.1 * k, swing = k % 2 == 0 ? 0.1 : -0.1;
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(1.5 * t + swing, 3.0, 0.85);
+    m[0].box.size = Eigen::Vector3d(footprint + 2.0 * std::abs(swing), 0.4, 1.7);
+    m[0].centroid = Eigen::Vector3d(1.5 * t, 2.9, 0.9);
+    m[0].evidence = Evidence::Moving;
+    m[0].score = 2.0;
+    m[0].points = 80;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0, -5, 1.5));
+    const std::vector<Track> tracks = tracker.tracks(t);
+    if (k < 2 || tracks.size() != 1) continue;
+    sum += (tracks[0].velocity - Eigen::Vector3d(1.5, 0.0, 0.0)).norm();
+    ++n;
+  }
+  return n == 9 ? sum / n : std::nan("");
+}
+
+TEST(Dynobs, AWalkerReportsItsCentroidsVelocityAndACuboidItsBoxs) {
+  const double walker_on = swinging_velocity_error(true, 0.5);
+  const double walker_off = swinging_velocity_error(false, 0.5);
+  ASSERT_TRUE(std::isfinite(walker_on) && std::isfinite(walker_off));
+  EXPECT_LT(walker_on, 0.12);              // the steady centroid: only the start-up lag (0.09 m/s)
+  EXPECT_GT(walker_off, 2.0 * walker_on);  // the swinging box: 0.25 m/s
+  // A box too wide for a walker keeps its box filter's velocity.
+  EXPECT_EQ(swinging_velocity_error(true, 1.2), swinging_velocity_error(false, 1.2));
+}
+
 /// Fraction of the true ground points labelled ground, and the obstacle points more than 0.15 m
 /// above the true ground that were labelled ground (the bottom strip within the inlier threshold
 /// of any ground model is not counted).

@@ -388,6 +388,20 @@ struct DecisionConfig {
   /// seeds 1-5: 0.185 -> 0.160 m/s; Table 2 velocity error lower on every scenario (pedestrians
   /// 0.489 -> 0.469, crowd 0.216 -> 0.191).
   bool horizontal_velocity = true;
+  /// A walker-sized track (its filtered box upright and compact: kin_range_upright_height,
+  /// kin_range_upright_footprint) is reported with the velocity of a constant-velocity filter on
+  /// its cluster's centroid (tracker.sigma_position, tracker.accel_noise, tracker.
+  /// init_velocity_from_two) instead of its box filter's. A walker's box follows the swinging
+  /// limbs (table3_wall_walker: box lengths 0.43-0.85 m frame to frame, box-centre steps of 0 to
+  /// 0.27 m at a steady 0.15 m a frame), its centroid much less; a rigid cuboid's box is steadier
+  /// than its centroid, which follows the visible faces (all tracks on the centroid: table2_cuboid
+  /// with the avia preset 0.298 -> 0.329 m/s, cuboids_fast_slow at 2 m/s 1.060 -> 1.077). Only the
+  /// reported velocity changes: detection, association and the boxes are untouched (Table 2 MOT
+  /// counts identical). table3_wall_walker velocity error, seeds 1-5: 0.139 -> 0.102 m/s (seeds
+  /// 6-10: 0.143 -> 0.100); Table 2 velocity error, seeds 1-5: pedestrians 0.448 -> 0.419, crowd
+  /// 0.163 -> 0.142, crossing_stop_go 0.214 -> 0.199, terrain 0.184 -> 0.175, the cuboid scenes
+  /// within 0.001 (README, Results).
+  bool centroid_velocity = true;
   /// Algorithm 2 on collinear neighbours (middle/largest eigenvalue below motion.degenerate_ratio:
   /// a thin pole, a terrace edge, one stroke of the rosette) measures the distance to their line,
   /// not to the nearest of them (the paper's fallback). A pole at 10 m is sampled every 5-10 cm,

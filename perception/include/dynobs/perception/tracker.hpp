@@ -68,6 +68,13 @@ struct KalmanTrack {
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
   std::deque<Observation> observed;  ///< object-decision mode: recent observed boxes
+  /// object-decision mode: the constant-velocity filter on the cluster centroid whose velocity a
+  /// walker-sized track reports (DecisionConfig::centroid_velocity): centroid, velocity, their
+  /// per-axis covariance (the same for every axis), and the centroid at birth.
+  Eigen::Vector3d cp = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cv = Eigen::Vector3d::Zero();
+  Eigen::Matrix2d cP = Eigen::Matrix2d::Zero();
+  Eigen::Vector3d first_centroid = Eigen::Vector3d::Zero();
 };
 
 /// Multi-object tracker: predict all filters, associate box centres to predicted centres greedily
