@@ -336,19 +336,28 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_upright_tolerance);
     const bool range_cut =
         (drifts_apart && m.points >= decision_.kin_range_min_points) || walker_drifts_apart;
+    // A tall box of kin_range_min_points whose displacement the drift does not explain
+    // (decision.kin_range_tall_height).
+    const double h = decision_.kin_range_tall_height, any = std::numeric_limits<double>::infinity();
+    const bool tall = h > 0.0 && drifts_apart && m.points >= decision_.kin_range_min_points &&
+                      upright_compact(first.box, h, any) && upright_compact(m.box, h, any);
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
         rigid_translation(first.box, m.box, decision_)) {
-      // A walker-sized box, or a tall one of kin_range_min_points, that Algorithm 2 cannot judge
-      // and that keeps moving frame by frame needs one such frame, not three
-      // (decision.kin_range_upright_score, kin_range_tall_height).
-      const double h = decision_.kin_range_tall_height,
-                   any = std::numeric_limits<double>::infinity();
-      const bool tall = h > 0.0 && drifts_apart && m.points >= decision_.kin_range_min_points &&
-                        upright_compact(first.box, h, any) && upright_compact(m.box, h, any);
+      // A walker-sized box, or a tall one, that Algorithm 2 cannot judge and that keeps moving
+      // frame by frame needs one such frame, not three (decision.kin_range_upright_score).
       const bool one_frame = (walker_drifts_apart || tall) && !judged &&
                              decision_.kin_range_upright_score > 0.0 &&
                              box_keeps_moving(k.observed, decision_);
       score = std::max(score, one_frame ? decision_.kin_range_upright_score : decision_.kin_score);
+    } else if (!window && tall && m.judged < decision_.kin_judged &&
+               decision_.kin_early_span > 0.0 && decision_.kin_range_upright_score > 0.0 &&
+               span >= decision_.kin_early_span - kFrameTimeSlack) {
+      // ... and before the window opens, a tall box that Algorithm 2 could not judge for the most
+      // part may show its rigid translation over kin_early_span, by kin_early_displacement.
+      DecisionConfig early = decision_;
+      early.kin_displacement = decision_.kin_early_displacement;
+      if (rigid_translation(first.box, m.box, early))
+        score = std::max(score, decision_.kin_range_upright_score);
     }
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;

@@ -335,17 +335,18 @@ TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
 /// The first frame at which a walker-sized box of 8 points at the range limit, judged by neither
 /// point test, moving at `velocity` (m/s) while the drone flies along x at 1 m/s, is reported
 /// dynamic (-1: never within 1.5 s). `wobble` (m) moves the box back and forth along y, frame by
-/// frame.
+/// frame; `judged` is the fraction of its points Algorithm 2 judged (with a score of 0).
 int range_limit_walker_first_report(const DecisionConfig& dc, const Eigen::Vector3d& velocity,
                                     double wobble = 0.0,
                                     const Eigen::Vector3d& size = Eigen::Vector3d(0.5, 0.3, 1.6),
-                                    int points = 8) {
+                                    int points = 8, double judged = 0.0) {
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   for (int k = 0; k <= 15; ++k) {
     const double t = 0.1 * k;
     const Eigen::Vector3d shake(0.0, k % 2 == 0 ? wobble : -wobble, 0.0);
-    const std::vector<TrackMeasurement> m{
+    std::vector<TrackMeasurement> m{
         unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake, size, points, true)};
+    m[0].judged = judged;
     tracker.predict(t);
     tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
     for (const Track& tr : tracker.tracks(t))
@@ -374,6 +375,7 @@ TEST(Dynobs, RangeLimitTallBoxIsReportedAtItsFirstKinematicFrame) {
   const Eigen::Vector3d crossing(0.0, 1.0, 0.0);
   DecisionConfig tall, off;
   off.kin_range_tall_height = 0.0;
+  tall.kin_early_span = off.kin_early_span = 0.0;  // the window's own rule (see the next test)
   // A cuboid 1.4 m tall seen by 20 points coming into range: one frame, where kin_score needs
   // three ...
   const Eigen::Vector3d cuboid(1.0, 0.8, 1.4), low_face(1.5, 0.3, 0.6);
@@ -383,6 +385,21 @@ TEST(Dynobs, RangeLimitTallBoxIsReportedAtItsFirstKinematicFrame) {
   EXPECT_EQ(range_limit_walker_first_report(tall, crossing, 0.0, cuboid, 10), -1);
   // ... and a low terrace face moving the same way still needs three.
   EXPECT_EQ(range_limit_walker_first_report(tall, crossing, 0.0, low_face, 20), 5);
+}
+
+TEST(Dynobs, RangeLimitTallBoxIsReportedBeforeItsKinematicWindowOpens) {
+  const Eigen::Vector3d crossing(0.0, 1.0, 0.0), cuboid(1.0, 0.8, 1.4);
+  DecisionConfig early, at_window;
+  at_window.kin_early_span = 0.0;
+  // Unjudged, it moved 0.2 m in 0.2 s: reported then, a frame before the window opens ...
+  EXPECT_EQ(range_limit_walker_first_report(early, crossing, 0.0, cuboid, 20), 2);
+  EXPECT_EQ(range_limit_walker_first_report(at_window, crossing, 0.0, cuboid, 20), 3);
+  // ... not when it moved less than kin_early_displacement (0.1 m at 0.5 m/s) ...
+  const int slow = range_limit_walker_first_report(early, 0.5 * crossing, 0.0, cuboid, 20);
+  EXPECT_TRUE(slow < 0 || slow > 2) << slow;
+  // ... nor when Algorithm 2 judged most of it and found no motion (a static box's cut).
+  const int judged = range_limit_walker_first_report(early, crossing, 0.0, cuboid, 20, 0.8);
+  EXPECT_TRUE(judged < 0 || judged > 2) << judged;
 }
 
 TEST(Dynobs, RangeLimitWalkerStandsOutFromTheDriftByLess) {

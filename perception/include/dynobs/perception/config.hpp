@@ -347,6 +347,23 @@ struct DecisionConfig {
   /// rest unchanged. Seeds 6-10: cuboid +1.6; seeds 11-15 cuboid +1.4; avia preset, 2 m/s and 3 m
   /// unchanged; no new false report. 0 disables it.
   double kin_range_tall_height = 1.0;
+  /// Before the kinematic window opens (0.6 kin_window), such a tall box that Algorithm 2 judged
+  /// for less than kin_judged of its points scores kin_range_upright_score when its box translated
+  /// rigidly by at least kin_early_displacement (m) over at least kin_early_span (s). A cuboid that
+  /// came into range or into view was reported a frame late at each entry: table2_cuboid missed
+  /// its frames 16-18 and 71-73 in every seed of 1-5, at 41-105 points, judged by nobody (its old
+  /// position was out of range) and contradicted by the free-space test (a face sliding along
+  /// itself). The judged fraction keeps out a static box at the range limit, fully judged by
+  /// Algorithm 2, whose cut slid 0.28 m in 0.2 s (table2_cuboid seed 3: four false frames without
+  /// it); requiring the box to keep moving frame by frame as well cost cuboids3 0.15, and letting
+  /// the smaller walker-sized boxes (kin_range_upright_min_points) in cost pedestrians 0.5 and
+  /// crossing_stop_go 0.3. Set on seeds 1-5 (0.15 m; 0.2 m gave the same but cuboids3 -0.15):
+  /// table2_cuboid 89.49 -> 90.30 %, cuboids_fast_slow +0.36, cuboids3 +0.15, crowd +0.07, the
+  /// rest unchanged. Seeds 6-10: cuboid 88.89 -> 89.90 %, fast_slow +0.48, crowd +0.46, crossing
+  /// +0.13, pedestrians +0.08; seeds 11-15: cuboid +1.0, terrain +0.6, pedestrians +0.3; avia
+  /// preset, 2 m/s and 3 m: up to +0.2, nothing lower and no new false report. 0 disables it.
+  double kin_early_span = 0.2;
+  double kin_early_displacement = 0.15;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
