@@ -178,6 +178,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.kin_range_tall_height", c.decision.kin_range_tall_height, 0.0, 100.0);
   real(t, "decision.kin_early_span", c.decision.kin_early_span, 0.0, 100.0);
   real(t, "decision.kin_early_displacement", c.decision.kin_early_displacement, 0.0, 100.0);
+  real(t, "decision.kin_range_top_tolerance", c.decision.kin_range_top_tolerance, 0.0, 100.0);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);

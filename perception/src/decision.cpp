@@ -62,6 +62,23 @@ bool ends_follow(const Obb& before, const Obb& now) {
   return b(0) - a(0) >= 0.5 * dist && b(1) - a(1) >= 0.5 * dist;
 }
 
+Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance) {
+  if (!(top_tolerance > 0.0)) return before;
+  int up = 0, up_now = 0;
+  for (int j = 1; j < 3; ++j) {
+    if (std::abs(before.axes(2, j)) > std::abs(before.axes(2, up))) up = j;
+    if (std::abs(now.axes(2, j)) > std::abs(now.axes(2, up_now))) up_now = j;
+  }
+  const double top_before = before.center.z() + 0.5 * before.size(up);
+  const double top_now = now.center.z() + 0.5 * now.size(up_now);
+  if (!(std::abs(top_before - top_now) <= top_tolerance) || !(now.size(up_now) > before.size(up)))
+    return before;
+  Obb out = before;
+  out.size(up) = now.size(up_now);
+  out.center.z() = now.center.z();
+  return out;
+}
+
 bool upright_compact(const Obb& box, double min_height, double max_footprint) {
   int up = 0;
   for (int j = 1; j < 3; ++j)

@@ -339,10 +339,15 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     // A tall box of kin_range_min_points whose displacement the drift does not explain
     // (decision.kin_range_tall_height).
     const double h = decision_.kin_range_tall_height, any = std::numeric_limits<double>::infinity();
-    const bool tall = h > 0.0 && drifts_apart && m.points >= decision_.kin_range_min_points &&
-                      upright_compact(first.box, h, any) && upright_compact(m.box, h, any);
+    // Such a box's first one may be its top only, the rest still beyond range (decision.
+    // kin_range_top_tolerance): compared as if it reached down as far as the box now does.
+    const bool tall_now = h > 0.0 && m.range_limit && upright_compact(m.box, h, any);
+    const Obb before =
+        tall_now ? with_bottom_of(first.box, m.box, decision_.kin_range_top_tolerance) : first.box;
+    const bool tall = tall_now && drifts_apart && m.points >= decision_.kin_range_min_points &&
+                      upright_compact(before, h, any);
     if (decision_.kin_score > 0.0 && window && (judged || range_cut) &&
-        rigid_translation(first.box, m.box, decision_)) {
+        rigid_translation(tall ? before : first.box, m.box, decision_)) {
       // A walker-sized box, or a tall one, that Algorithm 2 cannot judge and that keeps moving
       // frame by frame needs one such frame, not three (decision.kin_range_upright_score).
       const bool one_frame = (walker_drifts_apart || tall) && !judged &&
@@ -356,7 +361,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       // part may show its rigid translation over kin_early_span, by kin_early_displacement.
       DecisionConfig early = decision_;
       early.kin_displacement = decision_.kin_early_displacement;
-      if (rigid_translation(first.box, m.box, early))
+      if (rigid_translation(before, m.box, early))
         score = std::max(score, decision_.kin_range_upright_score);
     }
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);

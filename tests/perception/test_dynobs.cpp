@@ -402,6 +402,56 @@ TEST(Dynobs, RangeLimitTallBoxIsReportedBeforeItsKinematicWindowOpens) {
   EXPECT_TRUE(judged < 0 || judged > 2) << judged;
 }
 
+TEST(Dynobs, ABoxGrowingDownwardsIsTheUpperPartOfTheSameObject) {
+  Obb top;
+  top.center = Eigen::Vector3d(3.0, -2.0, 0.92);
+  top.size = Eigen::Vector3d(0.8, 0.1, 0.96);  // z from 0.44 to 1.40
+  Obb full = top;
+  full.center = Eigen::Vector3d(3.0, -1.7, 0.70);
+  full.size = Eigen::Vector3d(0.9, 0.4, 1.40);  // z from 0 to 1.40
+  const Obb grown = with_bottom_of(top, full, 0.1);
+  EXPECT_DOUBLE_EQ(grown.size.z(), 1.40);
+  EXPECT_DOUBLE_EQ(grown.center.z(), 0.70);
+  EXPECT_EQ(grown.center.head<2>(), top.center.head<2>());  // only its vertical extent changes
+  EXPECT_EQ(grown.size.head<2>(), top.size.head<2>());
+  // Tops apart by more than the tolerance, a shorter box now, or the rule off: unchanged.
+  Obb lower = full;
+  lower.center.z() -= 0.2;
+  EXPECT_EQ(with_bottom_of(top, lower, 0.1).size.z(), 0.96);
+  EXPECT_EQ(with_bottom_of(full, top, 0.1).size.z(), 1.40);
+  EXPECT_EQ(with_bottom_of(top, full, 0.0).size.z(), 0.96);
+}
+
+/// The first frame at which a cuboid (1.0 x 0.8 m, 1.4 m tall, 40 points, judged by neither point
+/// test) crossing at 1.2 m/s into range is reported, while the drone flies along x at 1 m/s: the
+/// range sphere shows its top 0.96 m first, and its box grows down to the ground over three
+/// frames.
+int cuboid_growing_down_first_report(const DecisionConfig& dc) {
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k, height = std::min(1.4, 0.96 + 0.15 * k);
+    const Eigen::Vector3d centre(8.0, 8.5 + 1.2 * t, 1.4 - 0.5 * height);
+    const std::vector<TrackMeasurement> m{
+        unjudged_box(centre, Eigen::Vector3d(1.0, 0.8, height), 40, true)};
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) return k;
+  }
+  return -1;
+}
+
+TEST(Dynobs, RangeLimitCuboidSeenTopFirstIsReportedAsEarlyAsAWholeOne) {
+  DecisionConfig top_first, off;
+  off.kin_range_top_tolerance = 0.0;
+  // Its first box is its top: compared as reaching down as far, it translated rigidly by 0.24 m
+  // at 0.2 s (kin_early_span) ...
+  EXPECT_EQ(cuboid_growing_down_first_report(top_first), 2);
+  // ... where its height seemed to change by more than kin_size_tolerance until the window's
+  // first box was no longer the top alone, and kin_score then needed three frames.
+  EXPECT_EQ(cuboid_growing_down_first_report(off), 6);
+}
+
 TEST(Dynobs, RangeLimitWalkerStandsOutFromTheDriftByLess) {
   // Walking away at 1.1 m/s, 30 degrees off the drone's course: its box lies 0.064 m from the
   // circle of the drone's drift 0.3 s on and 0.085 m 0.4 s on, beyond kin_range_upright_tolerance

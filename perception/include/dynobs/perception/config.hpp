@@ -364,6 +364,18 @@ struct DecisionConfig {
   /// preset, 2 m/s and 3 m: up to +0.2, nothing lower and no new false report. 0 disables it.
   double kin_early_span = 0.2;
   double kin_early_displacement = 0.15;
+  /// A tall box's first box in the window may be the object's top only: a drone flying above cuts
+  /// an object coming into range at its bottom first, and the box grows downwards (table2_cuboid
+  /// seed 5: 0.96 m tall at birth, 1.41 m three frames later, so its height "changed" beyond
+  /// kin_size_tolerance and the cuboid was missed for four frames). When the two tops agree within
+  /// kin_range_top_tolerance (m), the tall-box rules compare the first box as if it reached down
+  /// as far as the current one (decision.hpp with_bottom_of). Applied to every box at the range
+  /// limit whatever its height, in every kinematic rule, it cost terrain 1.4 on seeds 6-10.
+  /// Set on seeds 1-5 (0.05 and 0.2 m the same): table2_cuboid 90.30 -> 91.11 %, cuboids3 +0.44,
+  /// the rest unchanged. Seeds 6-10: cuboids3 +0.58; seeds 11-15: cuboids3 +0.29, crowd +0.11;
+  /// avia preset crowd +0.04; 3 m crossing_stop_go +0.2; 2 m/s unchanged; nothing lower, no new
+  /// false report. 0 disables it.
+  double kin_range_top_tolerance = 0.1;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;

@@ -40,6 +40,12 @@ bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& 
 /// False when the centre did not move.
 bool ends_follow(const Obb& before, const Obb& now);
 
+/// `before` extended down to `now`'s height when it is the upper part of the same upright object:
+/// their tops (centre plus half the most vertical side) agree within top_tolerance and `now` is
+/// taller. A drone flying above cuts an object coming into range at its bottom first, so the box
+/// grows downwards. Otherwise, or with top_tolerance <= 0, `before` unchanged.
+Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance);
+
 /// The box stands upright and is walker-sized: at least min_height tall, and its sides other than
 /// the most vertical one at most max_footprint long.
 bool upright_compact(const Obb& box, double min_height, double max_footprint);
