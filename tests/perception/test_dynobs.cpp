@@ -332,6 +332,21 @@ TEST(Dynobs, RangeLimitKinematicsTrustAFewPointsOfAWalkerSizedBox) {
   EXPECT_FALSE(range_limit_kinematics_report(1.0, x, 8, true, 0.1, walker));
 }
 
+/// The first frame k (of 0..15, 0.1 s apart) at which the one box `box_at(k, t)` gives is reported
+/// dynamic while the drone flies along x at 1 m/s (-1: never).
+template <typename BoxAt>
+int first_dynamic_frame(const DecisionConfig& dc, BoxAt&& box_at) {
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 0.1 * k;
+    tracker.predict(t);
+    tracker.update(t, {box_at(k, t)}, Eigen::Vector3d(t, 0.0, 2.0));
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.label == ObjectLabel::Dynamic) return k;
+  }
+  return -1;
+}
+
 /// The first frame at which a walker-sized box of 8 points at the range limit, judged by neither
 /// point test, moving at `velocity` (m/s) while the drone flies along x at 1 m/s, is reported
 /// dynamic (-1: never within 1.5 s). `wobble` (m) moves the box back and forth along y, frame by
@@ -340,19 +355,13 @@ int range_limit_walker_first_report(const DecisionConfig& dc, const Eigen::Vecto
                                     double wobble = 0.0,
                                     const Eigen::Vector3d& size = Eigen::Vector3d(0.5, 0.3, 1.6),
                                     int points = 8, double judged = 0.0) {
-  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
-  for (int k = 0; k <= 15; ++k) {
-    const double t = 0.1 * k;
+  return first_dynamic_frame(dc, [&](int k, double t) {
     const Eigen::Vector3d shake(0.0, k % 2 == 0 ? wobble : -wobble, 0.0);
-    std::vector<TrackMeasurement> m{
-        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake, size, points, true)};
-    m[0].judged = judged;
-    tracker.predict(t);
-    tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
-    for (const Track& tr : tracker.tracks(t))
-      if (tr.label == ObjectLabel::Dynamic) return k;
-  }
-  return -1;
+    TrackMeasurement m =
+        unjudged_box(Eigen::Vector3d(8.0, 8.5, 0.85) + t * velocity + shake, size, points, true);
+    m.judged = judged;
+    return m;
+  });
 }
 
 TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
@@ -427,18 +436,11 @@ TEST(Dynobs, ABoxGrowingDownwardsIsTheUpperPartOfTheSameObject) {
 /// range sphere shows its top 0.96 m first, and its box grows down to the ground over three
 /// frames.
 int cuboid_growing_down_first_report(const DecisionConfig& dc) {
-  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
-  for (int k = 0; k <= 15; ++k) {
-    const double t = 0.1 * k, height = std::min(1.4, 0.96 + 0.15 * k);
+  return first_dynamic_frame(dc, [](int k, double t) {
+    const double height = std::min(1.4, 0.96 + 0.15 * k);
     const Eigen::Vector3d centre(8.0, 8.5 + 1.2 * t, 1.4 - 0.5 * height);
-    const std::vector<TrackMeasurement> m{
-        unjudged_box(centre, Eigen::Vector3d(1.0, 0.8, height), 40, true)};
-    tracker.predict(t);
-    tracker.update(t, m, Eigen::Vector3d(t, 0.0, 2.0));
-    for (const Track& tr : tracker.tracks(t))
-      if (tr.label == ObjectLabel::Dynamic) return k;
-  }
-  return -1;
+    return unjudged_box(centre, Eigen::Vector3d(1.0, 0.8, height), 40, true);
+  });
 }
 
 TEST(Dynobs, RangeLimitCuboidSeenTopFirstIsReportedAsEarlyAsAWholeOne) {
