@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "temp_dir.hpp"
@@ -204,6 +206,35 @@ TEST(Cli, PerceiveAndScoreARecording) {
   const fs::path run = tmp("run");
   ASSERT_EQ(sh("run table2_pedestrians --duration 1.5 --quiet --out " + run.string()).code, 0);
   EXPECT_EQ(read_text(run / "tracks.csv"), read_text(out / "tracks.csv"));
+  // misses.csv lists the run's misses, one row each, and score --misses lists the same objects
+  // (its times come from gt.csv and its distances from rounded track centres).
+  const std::string misses = read_text(run / "misses.csv");
+  ASSERT_EQ(misses.rfind("frame,time,gt_id,visible_points,x,y,z,gap,nearest\n", 0), 0u) << misses;
+  const std::string metrics = read_text(run / "metrics.json");
+  const auto at = metrics.find("\"num_misses\": ");
+  ASSERT_NE(at, std::string::npos);
+  const long num_misses = std::stol(metrics.substr(at + 14));
+  EXPECT_GT(num_misses, 0);
+  EXPECT_EQ(std::count(misses.begin(), misses.end(), '\n'), num_misses + 1);
+  ASSERT_EQ(sh("score --quiet --gt " + (run / "gt.csv").string() + " --tracks " +
+               (run / "tracks.csv").string() + " --misses " + (out / "misses.csv").string())
+                .code,
+            0);
+  auto without_time_and_nearest = [](const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line, kept;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::istringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (i != 1 && i != 8) kept += cells[i] + ",";
+      kept += "\n";
+    }
+    return kept;
+  };
+  EXPECT_EQ(without_time_and_nearest(read_text(out / "misses.csv")),
+            without_time_and_nearest(misses));
   // dynobs score with its defaults scores as the run did (K and T from the run's meta.yaml).
   const auto again = sh("score --gt " + (run / "gt.csv").string() + " --tracks " +
                         (run / "tracks.csv").string() + " --json " + (out / "again.json").string());

@@ -5,6 +5,8 @@
 // apart than the threshold T.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/io/gt.hpp"
 #include "dynobs/io/tracks_csv.hpp"
@@ -192,4 +194,53 @@ TEST(EvalMot, IncrementalApiValidatesFrames) {
   EXPECT_THROW(acc.add_frame(4, 0.4, {g, g}, {}), std::invalid_argument);  // duplicate GT id
   EXPECT_THROW(acc.add_frame(5, 0.5, {}, {t, t}), std::invalid_argument);  // duplicate track id
   EXPECT_THROW(MotAccumulator(MotOptions{-1.0}), std::invalid_argument);
+}
+
+// Every miss is listed with its position, its points, the frames since the object last counted
+// and the nearest hypothesis: the facts a user needs to tell a range-limit miss from one on
+// reappearance.
+TEST(EvalMot, MissesAreListedWithGapAndNearestHypothesis) {
+  auto object = [](double x, int points) {
+    dynobs::GtObject g;
+    g.id = 7;
+    g.moving = true;
+    g.visible_points = points;
+    g.center = Eigen::Vector3d(x, 2.0, 0.9);
+    return g;
+  };
+  auto track = [](double x) {
+    dynobs::Track t;
+    t.id = 3;
+    t.box.center = Eigen::Vector3d(x, 2.0, 0.9);
+    return t;
+  };
+  MotOptions opt;
+  opt.min_visible_points = 5;
+  MotAccumulator acc(opt);
+  acc.add_frame(0, 0.0, {object(0.0, 20)}, {});            // first frame, no hypothesis
+  acc.add_frame(1, 0.1, {object(0.1, 20)}, {track(3.1)});  // a hypothesis 3 m away
+  acc.add_frame(2, 0.2, {object(0.2, 2)}, {});             // too few points: not an object
+  acc.add_frame(3, 0.3, {object(0.3, 20)}, {track(0.5)});  // matched
+  acc.add_frame(6, 0.6, {object(0.6, 9)}, {});             // back after two frames out
+  const std::vector<dynobs::eval::MotMiss>& misses = acc.misses();
+  ASSERT_EQ(misses.size(), 3u);
+  EXPECT_EQ(static_cast<long>(misses.size()), acc.metrics().num_misses);
+  EXPECT_EQ(misses[0].frame, 0);
+  EXPECT_EQ(misses[0].gap, -1);
+  EXPECT_TRUE(std::isnan(misses[0].nearest));
+  EXPECT_EQ(misses[1].frame, 1);
+  EXPECT_EQ(misses[1].gap, 1);
+  EXPECT_NEAR(misses[1].nearest, 3.0, 1e-12);
+  EXPECT_EQ(misses[2].frame, 6);
+  EXPECT_EQ(misses[2].gap, 3);  // last counted in frame 3
+  EXPECT_EQ(misses[2].visible_points, 9);
+  EXPECT_EQ(misses[2].gt_id, 7);
+  EXPECT_NEAR(misses[2].gt_p.x(), 0.6, 1e-12);
+  // Without history only the last frame's misses are kept, like the matched pairs.
+  opt.keep_history = false;
+  MotAccumulator flat(opt);
+  flat.add_frame(0, 0.0, {object(0.0, 20)}, {});
+  flat.add_frame(1, 0.1, {object(0.1, 20)}, {track(0.1)});
+  EXPECT_TRUE(flat.misses().empty());
+  EXPECT_EQ(flat.metrics().num_misses, 1);
 }

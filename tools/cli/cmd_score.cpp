@@ -59,6 +59,9 @@ Action setup(CLI::App& app) {
   app.add_option("--json", o.json, "write the metrics as JSON")->type_name("FILE");
   app.add_option("--series", o.series, "write per-match true/estimated speed (Figure 6) as CSV")
       ->type_name("FILE");
+  app.add_option("--misses", o.misses,
+                 "write every missed ground-truth object (frame, id, points, position) as CSV")
+      ->type_name("FILE");
   app.add_flag("--quiet", f->quiet, "no table on stdout");
   app.add_flag("--strict", o.strict,
                "warnings are errors (no label column, track frames not in gt.csv, another "

@@ -214,6 +214,7 @@ RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) 
     io::write_tracks(dir + "/tracks.csv", all_tracks);
     eval::write_metrics_json(dir + "/metrics.json", result.report);
     eval::write_speed_series_csv(dir + "/speed.csv", result.report.motion.series);
+    eval::write_misses_csv(dir + "/misses.csv", result.report.misses);
     eval::write_json(dir + "/run.json", run_json(result));
     // Wall-clock figures vary from run to run: kept apart so everything else is bit-identical.
     eval::write_json(dir + "/timings.json", timings_json(result));

@@ -77,6 +77,7 @@ eval::EvalReport score_files(const ScoreOptions& o,
       .input("--tracks", o.tracks_csv)
       .file("--json", o.json)
       .file("--series", o.series)
+      .file("--misses", o.misses)
       .check();
   eval::MotOptions mot;
   mot.max_dist = o.max_dist;
@@ -117,6 +118,7 @@ eval::EvalReport score_files(const ScoreOptions& o,
   const eval::EvalReport report = eval::evaluate(gt, tracks, mot);
   if (!o.json.empty()) eval::write_metrics_json(o.json, report);
   if (!o.series.empty()) eval::write_speed_series_csv(o.series, report.motion.series);
+  if (!o.misses.empty()) eval::write_misses_csv(o.misses, report.misses);
   return report;
 }
 

@@ -51,6 +51,7 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObjec
   if (!options_.keep_history) {
     pairs_.clear();
     frames_.clear();
+    misses_.clear();
   }
 
   // Objects and hypotheses of this frame, sorted by id so results never depend on input order.
@@ -116,8 +117,22 @@ void MotAccumulator::add_frame(int frame, double time, const std::vector<GtObjec
   for (std::size_t i = 0; i < no; ++i) {
     const GtObject& g = *objs[i];
     first_seen_.emplace(g.id, FirstSeen{frame, time});
+    const auto last = last_gt_frame_.find(g.id);
+    const int gap = last == last_gt_frame_.end() ? -1 : frame - last->second;
+    last_gt_frame_[g.id] = frame;
     if (obj_to_hyp[i] < 0) {
       ++st.misses;
+      MotMiss miss;
+      miss.frame = frame;
+      miss.time = time;
+      miss.gt_id = g.id;
+      miss.visible_points = g.visible_points;
+      miss.gt_p = g.center;
+      miss.gap = gap;
+      miss.nearest = kNaN;
+      for (std::size_t j = 0; j < nh; ++j)
+        if (std::isfinite(dist(i, j)) && !(dist(i, j) >= miss.nearest)) miss.nearest = dist(i, j);
+      misses_.push_back(miss);
       continue;
     }
     const Track& h = *hyps[static_cast<std::size_t>(obj_to_hyp[i])];

@@ -39,6 +39,7 @@ EvalReport make_report(const MotAccumulator& acc) {
   r.mot = acc.metrics();
   r.motion = acc.motion_errors();
   r.latency = detection_latency(acc);
+  r.misses = acc.misses();
   return r;
 }
 
@@ -193,6 +194,17 @@ void write_speed_series_csv(const std::string& path, const std::vector<SpeedSamp
            io::format_fixed(x.true_speed, 6) + "," + io::format_fixed(x.est_speed, 6) + "," +
            io::format_fixed(x.position_error, 6) + "," + io::format_fixed(x.velocity_error, 6) +
            "\n";
+  util::write_file_atomic(path, out);
+}
+
+void write_misses_csv(const std::string& path, const std::vector<MotMiss>& misses) {
+  std::string out = "frame,time,gt_id,visible_points,x,y,z,gap,nearest\n";
+  for (const MotMiss& x : misses)
+    out += std::to_string(x.frame) + "," + io::format_fixed(x.time, 9) + "," +
+           std::to_string(x.gt_id) + "," + std::to_string(x.visible_points) + "," +
+           io::format_fixed(x.gt_p.x(), 6) + "," + io::format_fixed(x.gt_p.y(), 6) + "," +
+           io::format_fixed(x.gt_p.z(), 6) + "," + std::to_string(x.gap) + "," +
+           io::format_fixed(x.nearest, 6) + "\n";
   util::write_file_atomic(path, out);
 }
 

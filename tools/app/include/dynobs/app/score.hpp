@@ -18,6 +18,7 @@ struct ScoreOptions {
   bool ignore_near_occluded = true;  ///< unmatched tracks near occluded actors are excused
   std::string json;                  ///< metrics JSON to write ("": none)
   std::string series;                ///< per-match speed series CSV to write ("": none)
+  std::string misses;                ///< per-miss CSV to write ("": none)
   bool strict = false;               ///< the warnings below are errors
 };
 

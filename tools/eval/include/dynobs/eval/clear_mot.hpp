@@ -59,6 +59,20 @@ struct MotFrameStats {
   long num_gt = 0, num_hypotheses = 0, matches = 0, switches = 0, misses = 0, fp = 0, ignored = 0;
 };
 
+/// A GT object no hypothesis was matched to in one frame.
+struct MotMiss {
+  int frame = 0;
+  double time = 0;
+  int gt_id = 0;
+  int visible_points = 0;
+  Eigen::Vector3d gt_p = Eigen::Vector3d::Zero();
+  /// Frames since the object last counted as a GT object (1: it did in the previous frame
+  /// scored); -1 when this is the first frame it counts.
+  int gap = -1;
+  /// Distance to the nearest hypothesis of the frame, matched or not (m); NaN when there is none.
+  double nearest = 0;
+};
+
 /// When an object first counted as a GT object.
 struct FirstSeen {
   int frame = 0;
@@ -82,6 +96,9 @@ class MotAccumulator {
   const std::vector<MotPair>& pairs() const { return pairs_; }
   /// Per-frame counts, in frame order (the last frame's only without keep_history).
   const std::vector<MotFrameStats>& frames() const { return frames_; }
+  /// Every miss, in frame order and by GT id within a frame (the last frame's only without
+  /// keep_history).
+  const std::vector<MotMiss>& misses() const { return misses_; }
   /// Position and velocity errors of every matched pair so far.
   MotionErrors motion_errors() const { return motion_.result(); }
   /// The first pair of each GT id whose track was labelled dynamic (detection).
@@ -97,6 +114,8 @@ class MotAccumulator {
   std::map<int, FirstSeen> first_seen_;
   std::vector<MotPair> pairs_;
   std::vector<MotFrameStats> frames_;
+  std::vector<MotMiss> misses_;
+  std::map<int, int> last_gt_frame_;  // GT id -> last frame it counted as a GT object
   std::map<int, FirstSeen> first_dynamic_;
   MotFrameStats totals_;  // every frame's counts summed
   long num_frames_ = 0;

@@ -21,6 +21,7 @@ struct EvalReport {
   MotionErrors motion;
   LatencyResult latency;
   std::optional<PointMetrics> points;  ///< set by callers that have per-point labels
+  std::vector<MotMiss> misses;         ///< MotAccumulator::misses()
 };
 
 /// The report of an accumulator that has seen every frame.
@@ -44,5 +45,9 @@ std::string format_report(const EvalReport& report);
 /// Writes the speed series (frame,time,gt_id,track_id,true_speed,est_speed,position_error,
 /// velocity_error) atomically, for plotting the paper's Figure 6.
 void write_speed_series_csv(const std::string& path, const std::vector<SpeedSample>& series);
+
+/// Writes the misses (frame,time,gt_id,visible_points,x,y,z,gap,nearest; see MotMiss) atomically,
+/// for finding where and when objects were missed.
+void write_misses_csv(const std::string& path, const std::vector<MotMiss>& misses);
 
 }  // namespace dynobs::eval
