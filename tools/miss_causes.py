@@ -11,7 +11,8 @@ in the first class it fits:
 - entry: within N frames (default 3) of the object counting again after at least N frames in
   which it did not (out of view, occluded, or too few points), or of its first frame;
 - other.
-Prints the count and share of each class per directory and in total; --json writes the totals.
+Prints the count and share of each class per directory and in total; --json writes the totals
+(atomically; a path that is, or lies inside, a RUNDIR is refused).
 Exits 2, naming the file and line, when an input cannot be read.
 """
 import argparse
@@ -21,6 +22,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 
 CLASSES = ["first", "range", "entry", "other"]
 
@@ -162,6 +164,15 @@ def main(argv):
     args = parser.parse_args(argv)
     if args.first < 0 or args.entry < 1 or not (math.isfinite(args.band) and args.band >= 0):
         parser.error("--first must be >= 0, --entry >= 1 and --band a finite number >= 0")
+    if args.json:
+        # An output never overwrites an input: the JSON may not be, or lie inside, a run directory.
+        out = os.path.realpath(args.json)
+        for run in args.runs:
+            r = os.path.realpath(run)
+            if out == r or out.startswith(r.rstrip(os.sep) + os.sep):
+                print(f"miss_causes: --json {args.json}: refused: it lies inside the input {run}",
+                      file=sys.stderr)
+                return 2
     total = dict.fromkeys(CLASSES, 0)
     total_gt = 0
     try:
@@ -181,13 +192,17 @@ def main(argv):
         share = 100.0 * total[c] / total_gt if total_gt else float("nan")
         print(f"  {c:6s} {total[c]:5d}  {share:5.1f} % of the frames")
     if args.json:
-        out = {"misses": misses, "num_gt": total_gt, "classes": total,
+        result = {"misses": misses, "num_gt": total_gt, "classes": total,
                "options": {"first": args.first, "band": args.band, "entry": args.entry}}
-        tmp = args.json + ".tmp"
-        with open(tmp, "w", encoding="utf-8") as f:
-            json.dump(out, f, indent=2)
-            f.write("\n")
-        os.replace(tmp, args.json)
+        fd, tmp = tempfile.mkstemp(prefix=".miss_causes.", dir=os.path.dirname(out) or ".")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                json.dump(result, f, indent=2)
+                f.write("\n")
+            os.replace(tmp, out)
+        except BaseException:
+            os.unlink(tmp)
+            raise
     return 0
 
 

@@ -62,9 +62,9 @@ def main():
         if not cond:
             failures.append(what)
 
-    with tempfile.TemporaryDirectory() as d:
+    with tempfile.TemporaryDirectory() as d, tempfile.TemporaryDirectory() as o:
         build(d)
-        out_json = os.path.join(d, "causes.json")
+        out_json = os.path.join(o, "causes.json")
         code, out, err = run(d, "--json", out_json)
         check(code == 0, f"exit {code}: {err}")
         with open(out_json, encoding="utf-8") as f:
@@ -79,6 +79,14 @@ def main():
         with open(out_json, encoding="utf-8") as f:
             wide = json.load(f)["classes"]
         check(wide == {"first": 4, "range": 6, "entry": 0, "other": 0}, f"wide band {wide}")
+
+        # An output inside an input is refused, and nothing is written.
+        code, out, err = run(d, "--json", os.path.join(d, "gt.csv"))
+        check(code == 2 and "refused: it lies inside the input" in err, f"json in input: {err}")
+        with open(os.path.join(d, "gt.csv"), encoding="utf-8") as f:
+            check(f.readline().startswith("frame,time,id"), "gt.csv was overwritten")
+        code, out, err = run(d, "--json", d)
+        check(code == 2 and "refused" in err, f"json is input: {err}")
 
         # Bad input: named file and line, exit 2, no traceback.
         write(os.path.join(d, "misses.csv"), "frame,time,gt_id,x,y,z\n3,0.4,1,11,0,zero\n")
