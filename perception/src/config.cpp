@@ -181,6 +181,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.kin_range_top_tolerance", c.decision.kin_range_top_tolerance, 0.0, 100.0);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
+  real(t, "decision.lost_gate_growth", c.decision.lost_gate_growth, 0.0, 100.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);
   real(t, "decision.stop_age", c.decision.stop_age, 0.0, 1000.0);
   real(t, "decision.turn_window", c.decision.turn_window, 0.0, 100.0);

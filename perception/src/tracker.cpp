@@ -396,7 +396,9 @@ std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measure
         d(f, m) = (centre(measurements[static_cast<std::size_t>(m)]) -
                    filters_[static_cast<std::size_t>(f)].p)
                       .norm();
-    return dynobs::associate(d, config_.gate, AssociationPolicy::Hungarian);
+    std::vector<int> filter_of = dynobs::associate(d, config_.gate, AssociationPolicy::Hungarian);
+    if (decision_.lost_gate_growth > 0.0) reach_lost_walkers(d, filter_of);
+    return filter_of;
   }
   // Squared centre distances; moving (dynamic/uncertain) boxes are served first, then static
   // ones, each closest pair first.
@@ -409,6 +411,36 @@ std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measure
       d2(f, m) = (centre(mm) - filters_[static_cast<std::size_t>(f)].p).squaredNorm();
   }
   return dynobs::associate(d2, config_.gate * config_.gate, AssociationPolicy::Greedy, tier);
+}
+
+void Tracker::reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& filter_of) const {
+  // Leftovers only (decision.lost_gate_growth): unmatched clusters against unmatched, lost,
+  // reported dynamic walker-sized tracks, each within its own grown gate.
+  const Eigen::Index rows = d.rows(), cols = d.cols();
+  std::vector<bool> taken(filters_.size(), false);
+  for (int f : filter_of)
+    if (f >= 0) taken[static_cast<std::size_t>(f)] = true;
+  Eigen::MatrixXd wide =
+      Eigen::MatrixXd::Constant(rows, cols, std::numeric_limits<double>::infinity());
+  double widest = 0.0;
+  for (Eigen::Index f = 0; f < rows; ++f) {
+    const KalmanTrack& k = filters_[static_cast<std::size_t>(f)];
+    if (taken[static_cast<std::size_t>(f)] || !k.dynamic ||
+        !upright_compact(box_of(k), decision_.kin_range_upright_height,
+                         decision_.kin_range_upright_footprint))
+      continue;
+    const double gate =
+        config_.gate + decision_.lost_gate_growth * std::max(0.0, k.t_state - k.t_last_update -
+                                                                      decision_.report_lost - 1e-6);
+    for (Eigen::Index m = 0; m < cols; ++m)
+      if (filter_of[static_cast<std::size_t>(m)] < 0 && d(f, m) <= gate) wide(f, m) = d(f, m);
+    widest = std::max(widest, gate);
+  }
+  if (!(widest > 0.0)) return;
+  const std::vector<int> second = dynobs::associate(wide, widest, AssociationPolicy::Hungarian);
+  for (Eigen::Index m = 0; m < cols; ++m)
+    if (filter_of[static_cast<std::size_t>(m)] < 0)
+      filter_of[static_cast<std::size_t>(m)] = second[static_cast<std::size_t>(m)];
 }
 
 std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,

@@ -235,6 +235,70 @@ int identity_switches(bool hungarian) {
   return (after[0] != before[0]) + (after[1] != before[1]);
 }
 
+/// An object walks along x at 1 m/s, reported dynamic, then is hidden for 0.8 s (frames 1.0-1.7 s)
+/// and comes out 1.1 m to the side of where its track predicts (it turned while hidden), with
+/// a static box standing 0.6 m from that prediction. Returns whether the object keeps its track
+/// id, and (in static_id) the id of the box's cluster on its way out.
+bool keeps_identity_after_turn(const Eigen::Vector3d& size, double growth, int* static_id) {
+  DecisionConfig dc;
+  dc.lost_gate_growth = growth;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  auto measurement = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& s, double score) {
+    TrackMeasurement m;
+    m.box.center = c;
+    m.box.size = s;
+    m.centroid = c;
+    m.evidence = score > 0.0 ? Evidence::Moving : Evidence::Static;
+    m.score = score;
+    m.points = 100;
+    m.judged = 1.0;
+    return m;
+  };
+  const Eigen::Vector3d sensor(0.0, -6.0, 1.5), box_size(1.0, 1.0, 1.0);
+  const Eigen::Vector3d box_at(1.8 + 0.6, 0.0, 0.5);
+  int id = -1;
+  for (int k = 0; k <= 9; ++k) {
+    const double t = 0.1 * k;
+    tracker.predict(t);
+    const std::vector<int> ids =
+        tracker.update(t,
+                       {measurement(Eigen::Vector3d(t, 0.0, 0.5 * size.z()), size, 2.0),
+                        measurement(box_at, box_size, -2.0)},
+                       sensor);
+    id = ids[0];
+  }
+  for (int k = 10; k <= 17; ++k) {
+    tracker.predict(0.1 * k);
+    tracker.update(0.1 * k, {measurement(box_at, box_size, -2.0)}, sensor);
+  }
+  // Predicted at x = 1.8; the object is 1.1 m to the side of that, the box 0.6 m from it.
+  const double t = 1.8;
+  tracker.predict(t);
+  const std::vector<int> ids =
+      tracker.update(t,
+                     {measurement(Eigen::Vector3d(1.8, 1.1, 0.5 * size.z()), size, 0.0),
+                      measurement(box_at, box_size, -2.0)},
+                     sensor);
+  if (static_id != nullptr) *static_id = ids[1];
+  return ids[0] == id;
+}
+
+TEST(Dynobs, LostWalkerReachesFartherTheLongerItIsHidden) {
+  // A walker-sized track lost for 0.9 s reaches 1 m + 0.3 m/s x (0.9 - 0.1) s = 1.24 m: it keeps
+  // its identity (and its dynamic state) when the walker comes out 1.1 m off its prediction; with
+  // the gate fixed at 1 m the walker starts a new track. The static box 0.6 m from the prediction
+  // keeps its own track: the lost walker takes only clusters that no track took within the 1 m
+  // gate, not the nearest one.
+  const Eigen::Vector3d walker(0.5, 0.4, 1.7), cuboid(1.0, 0.8, 1.2);
+  int box_id = -1, box_id_fixed = -1;
+  EXPECT_TRUE(keeps_identity_after_turn(walker, 0.3, &box_id));
+  EXPECT_FALSE(keeps_identity_after_turn(walker, 0.0, &box_id_fixed));
+  EXPECT_EQ(box_id, box_id_fixed);
+  // Only walker-sized tracks: a cuboid's track lost while fused with a box must not take back a
+  // cluster the box's track lost.
+  EXPECT_FALSE(keeps_identity_after_turn(cuboid, 0.3, nullptr));
+}
+
 /// A box sliding rigidly at 1 m/s for 1.5 s with no point evidence at all (frame score 0):
 /// whether its track is ever reported dynamic, for a cluster of `points` points.
 bool kinematic_alone_reports(int points) {

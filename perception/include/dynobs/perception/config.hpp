@@ -405,6 +405,22 @@ struct DecisionConfig {
   /// lost tracks are objects that went behind an occluder, which scoring does not count, and a
   /// track lost because its cluster split off is wrong at once (0.3 gave 4x the false positives).
   double report_lost = 0.1;
+  /// m/s: a dynamic (evidence_on reached, evidence_off not yet) walker-sized track (upright_compact
+  /// with kin_range_upright_height and kin_range_upright_footprint) that is lost reaches, after the
+  /// association within tracker.gate, the clusters left unmatched within gate + lost_gate_growth x
+  /// the time it has been lost beyond report_lost (while it is still reported the gate stays: at
+  /// once, it gave 2 false frames at 2 m/s, pedestrians seed 4, -0.4). A walker may turn while
+  /// hidden: one coming out from behind a box 0.9 s later was 1.02 m from its track's prediction,
+  /// started a second track and was missed for 6 frames until that track turned dynamic
+  /// (table2_pedestrians seed 3). Only leftovers take part, so a lost track never takes a cluster
+  /// from a track within the normal gate (in one assignment over the wider gates, walkers swapped
+  /// identities: terrain -0.9), and only walker-sized tracks grow their gate (a cuboid's track,
+  /// lost while fused with a box, took the cuboid back from the box's track, which stayed dynamic:
+  /// table2_cuboid -3.6). Set on seeds 1-5: pedestrians 93.06 -> 93.48 %, the rest unchanged (0.3
+  /// and 0.5 the same, 0.7 and 1.0: false reports in pedestrians seed 2). Seeds 6-10: pedestrians
+  /// +0.53, cuboids3 +0.51; avia preset pedestrians +0.34; seeds 11-15, 2 m/s and flown at 3 m
+  /// unchanged; no new false report anywhere. 0 disables it.
+  double lost_gate_growth = 0.3;
   /// s: a track matched only to clusters without motion evidence for this long is deleted (longer
   /// than t_d, so an obstacle that stops and walks on keeps its identity).
   double static_lifetime = 3.0;

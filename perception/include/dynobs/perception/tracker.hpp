@@ -129,6 +129,9 @@ class Tracker {
   /// decision.free_only_clamp: the floor of a frame score for a track of this age.
   double free_only_floor(const TrackMeasurement& m, double age, bool drifts, double score) const;
   KalmanTrack spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor);
+  /// decision.lost_gate_growth: unmatched measurements (filter_of -1) to lost walker-sized dynamic
+  /// tracks within their grown gates; d holds the centre distances (filters x measurements).
+  void reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& filter_of) const;
   ObjectLabel decided_label(const KalmanTrack& k, double t) const;
   TrackerConfig config_;
   Model model_;
