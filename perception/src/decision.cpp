@@ -90,6 +90,17 @@ bool upright_compact(const Obb& box, double min_height, double max_footprint) {
   return z(1) - z(0) >= min_height && footprint <= max_footprint;
 }
 
+bool upright_body(const Obb& box, double min_height, double max_footprint, double min_depth) {
+  if (!upright_compact(box, min_height, max_footprint)) return false;
+  int up = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(box.axes(2, j)) > std::abs(box.axes(2, up))) up = j;
+  double depth = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < 3; ++j)
+    if (j != up) depth = std::min(depth, box.size(j));
+  return depth >= min_depth;
+}
+
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config) {
   Eigen::Vector3d d = now.center - before.center;
   d.z() = 0.0;

@@ -263,12 +263,21 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
       cluster_of_track[static_cast<std::size_t>(track_of[c])] = static_cast<int>(c);
   std::vector<int> into(out.clusters.size(), -1);
   bool any = false;
+  // Two whole walkers are two objects, not an object and its fragment (split.absorb_whole_*).
+  const SplitConfig& sc = config_.split;
+  auto whole = [&](const Cluster& c) {
+    return sc.absorb_whole_height > 0.0 &&
+           upright_body(c.box, sc.absorb_whole_height, config_.decision.kin_range_upright_footprint,
+                        sc.absorb_whole_depth);
+  };
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     if (track_of[c] >= 0) continue;
     const Cluster& cl = out.clusters[c];
+    const bool cl_whole = whole(cl);
     for (std::size_t f = 0; f < filters.size(); ++f) {
       const KalmanTrack& k = filters[f];
       if (!k.dynamic || cluster_of_track[f] < 0 || k.observed.empty()) continue;
+      if (cl_whole && whole(out.clusters[static_cast<std::size_t>(cluster_of_track[f])])) continue;
       Obb box = k.observed.back().box;  // its last observed box, moved to now
       box.center += k.v * (t - k.t_last_update);
       int inside = 0;

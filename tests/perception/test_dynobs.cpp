@@ -532,6 +532,62 @@ TEST(Dynobs, RangeLimitWalkerStandsOutFromTheDriftByLess) {
   EXPECT_EQ(range_limit_walker_first_report(walker, Eigen::Vector3d::UnitX()), -1);
 }
 
+/// Two walkers start side by side, their boxes 0.1 m apart (one DBSCAN cluster), and walk away
+/// from the static sensor at 0.8 m/s, parting at 0.6 m/s. Returns the frames of the second second
+/// (frames 10-19) in which each walker has its own dynamic track within 0.4 m.
+int frames_both_walkers_tracked(double whole_height) {
+  synth::Scene scene;
+  const synth::Box a = synth::person({5.0, -0.25}, {0.8, -0.3}, 1);
+  const synth::Box b = synth::person({5.0, 0.25}, {0.8, 0.3}, 2);
+  scene.boxes = {a, b};
+  synth::SensorPath path;
+  synth::ScanConfig scan;
+  scan.points_per_frame = 12000;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.split.absorb_whole_height = whole_height;
+  Pipeline p(cfg);
+  const int frames = 20;
+  const Trajectory poses = synth::trajectory(path, 0.0, frames * scan.frame_period + 0.05);
+  int both = 0;
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(scene, path, scan, k), poses);
+    if (k < 10) continue;
+    int found = 0;
+    for (const synth::Box* w : {&a, &b}) {
+      for (const Track& t : r.tracks) {
+        if (t.label == ObjectLabel::Dynamic &&
+            (t.box.center - w->center_at(r.time)).head<2>().norm() < 0.4) {
+          ++found;
+          break;
+        }
+      }
+    }
+    both += found == 2;
+  }
+  return both;
+}
+
+TEST(Dynobs, TwoWalkersWhoStartTogetherAreTrackedApart) {
+  // With split.absorb_whole_height the second walker, a whole body standing inside the first
+  // one's grown track box, is not absorbed as a fragment once the two clusters part. Without it,
+  // one track's box grows with both and takes the second walker every frame.
+  const int kept_apart = frames_both_walkers_tracked(1.6);
+  const int absorbed = frames_both_walkers_tracked(0.0);
+  EXPECT_GE(kept_apart, 8);
+  EXPECT_LE(absorbed, 2);
+}
+
+TEST(Dynobs, AnUprightBodyHasDepthAndABoxFaceHasNot) {
+  Obb walker, face;
+  walker.size = Eigen::Vector3d(0.5, 0.2, 1.7);
+  face.size = Eigen::Vector3d(0.6, 0.05, 1.8);
+  EXPECT_TRUE(upright_body(walker, 1.6, 0.8, 0.1));
+  EXPECT_FALSE(upright_body(face, 1.6, 0.8, 0.1));
+  EXPECT_TRUE(upright_compact(face, 1.6, 0.8));
+  EXPECT_FALSE(upright_body(walker, 1.8, 0.8, 0.1));  // not tall enough
+}
+
 TEST(Dynobs, UprightCompactMeasuresTheVerticalSideWhateverItsAxis) {
   Obb b;
   b.size = Eigen::Vector3d(0.5, 0.3, 1.6);

@@ -99,6 +99,23 @@ struct SplitConfig {
   /// object and joins its cluster (a walker's swinging arm, a cuboid's second face). < 0 disables.
   double absorb_margin = 0.3;
   double absorb_fraction = 0.8;
+  /// ... unless both are whole walkers: at least absorb_whole_height (m) tall on a footprint of at
+  /// most decision.kin_range_upright_footprint, and at least absorb_whole_depth (m) deep across it
+  /// (decision.hpp upright_body). Two walkers who start side by side are one cluster, then two;
+  /// the second, inside the first one's grown track box, was absorbed, the box grew with it and
+  /// took it again every frame: a walker of crowd seed 9 was missed for 2.2 s while one track
+  /// covered both (MOTA 84.9 -> 88.3 % with the rule). A fragment (an arm, the legs) is shorter
+  /// than a walker, and a box face is flat. Seeds 1-5: crowd 90.75 -> 91.23 %, the rest unchanged
+  /// (heights 1.3-1.6 m the same). Seeds 6-10: terrain 90.0 -> 92.4 %, crowd +0.7, pedestrians
+  /// +0.2; seeds 11-15: crowd +1.3, crossing_stop_go +0.7; avia preset crowd +0.5; 2 m/s
+  /// pedestrians +0.8, crowd +0.6; flown at 3 m crowd +0.3; nothing lower and no new false report.
+  /// Chosen with held-out data, as seeds 1-5 could not tell: 1.4 m caught the 1.4 m cuboid of
+  /// table2_cuboid (seeds 6-10 -3.4, at 3 m -7.3); 1.5 m cost the avia preset's pedestrians 0.5;
+  /// without the depth floor, the flat faces of cuboids3's 1.8 m cuboid at 2 m/s were kept apart
+  /// (-0.6), and so was a walker from the thin pole its track had taken (crossing_stop_go seeds
+  /// 6-10 -0.5); a floor of 0.15 m cost pedestrians 0.4 on seeds 6-10. 0 disables it.
+  double absorb_whole_height = 1.6;
+  double absorb_whole_depth = 0.1;
   /// Clusters no track box explains are split by their upper parts (head_split.hpp): two walkers
   /// DBSCAN joined still have two heads. A cluster at least head_min_height (m) tall and at most
   /// head_max_extent (m) wide whose points within head_layer (m) of its top form pieces of at least

@@ -50,6 +50,10 @@ Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance);
 /// the most vertical one at most max_footprint long.
 bool upright_compact(const Obb& box, double min_height, double max_footprint);
 
+/// upright_compact, and its shorter side other than the most vertical one is at least min_depth
+/// long: a body, whose visible surface curves, rather than the flat face of a box.
+bool upright_body(const Obb& box, double min_height, double max_footprint, double min_depth);
+
 /// Whether a box's horizontal displacement `moved` is farther than `tolerance` from every
 /// displacement that the sensor's own horizontal displacement `sensor_moved` gives the visible part
 /// of a static surface cut by the range limit (the circle with diameter [0, sensor_moved]).
