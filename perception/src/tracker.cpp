@@ -415,32 +415,55 @@ std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measure
 
 void Tracker::reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& filter_of) const {
   // Leftovers only (decision.lost_gate_growth): unmatched clusters against unmatched, lost,
-  // reported dynamic walker-sized tracks, each within its own grown gate.
+  // reported dynamic walker-sized tracks, each within its own grown gate. A track and a cluster
+  // both left unmatched within tracker.gate cannot exist (the assignment would have added that
+  // pair), so only tracks lost beyond report_lost take part, over the clusters they can reach.
   const Eigen::Index rows = d.rows(), cols = d.cols();
   std::vector<bool> taken(filters_.size(), false);
   for (int f : filter_of)
     if (f >= 0) taken[static_cast<std::size_t>(f)] = true;
-  Eigen::MatrixXd wide =
-      Eigen::MatrixXd::Constant(rows, cols, std::numeric_limits<double>::infinity());
-  double widest = 0.0;
+  std::vector<Eigen::Index> tracks;
+  std::vector<double> gates;
   for (Eigen::Index f = 0; f < rows; ++f) {
     const KalmanTrack& k = filters_[static_cast<std::size_t>(f)];
-    if (taken[static_cast<std::size_t>(f)] || !k.dynamic ||
-        !upright_compact(box_of(k), decision_.kin_range_upright_height,
-                         decision_.kin_range_upright_footprint))
+    if (taken[static_cast<std::size_t>(f)] || !k.dynamic) continue;
+    const double lost = k.t_state - k.t_last_update - decision_.report_lost - 1e-6;
+    if (!(lost > 0.0) || !upright_compact(box_of(k), decision_.kin_range_upright_height,
+                                          decision_.kin_range_upright_footprint))
       continue;
-    const double gate =
-        config_.gate + decision_.lost_gate_growth * std::max(0.0, k.t_state - k.t_last_update -
-                                                                      decision_.report_lost - 1e-6);
-    for (Eigen::Index m = 0; m < cols; ++m)
-      if (filter_of[static_cast<std::size_t>(m)] < 0 && d(f, m) <= gate) wide(f, m) = d(f, m);
-    widest = std::max(widest, gate);
+    tracks.push_back(f);
+    gates.push_back(config_.gate + decision_.lost_gate_growth * lost);
   }
-  if (!(widest > 0.0)) return;
+  if (tracks.empty()) return;
+  std::vector<Eigen::Index> clusters;
+  for (Eigen::Index m = 0; m < cols; ++m) {
+    if (filter_of[static_cast<std::size_t>(m)] >= 0) continue;
+    for (std::size_t r = 0; r < tracks.size(); ++r) {
+      if (d(tracks[r], m) <= gates[r]) {
+        clusters.push_back(m);
+        break;
+      }
+    }
+  }
+  if (clusters.empty()) return;
+  const auto nr = static_cast<Eigen::Index>(tracks.size());
+  const auto nc = static_cast<Eigen::Index>(clusters.size());
+  Eigen::MatrixXd wide(nr, nc);
+  double widest = 0.0;
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const double gate = gates[static_cast<std::size_t>(r)];
+    widest = std::max(widest, gate);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const double dist =
+          d(tracks[static_cast<std::size_t>(r)], clusters[static_cast<std::size_t>(c)]);
+      wide(r, c) = dist <= gate ? dist : std::numeric_limits<double>::infinity();
+    }
+  }
   const std::vector<int> second = dynobs::associate(wide, widest, AssociationPolicy::Hungarian);
-  for (Eigen::Index m = 0; m < cols; ++m)
-    if (filter_of[static_cast<std::size_t>(m)] < 0)
-      filter_of[static_cast<std::size_t>(m)] = second[static_cast<std::size_t>(m)];
+  for (Eigen::Index c = 0; c < nc; ++c)
+    if (second[static_cast<std::size_t>(c)] >= 0)
+      filter_of[static_cast<std::size_t>(clusters[static_cast<std::size_t>(c)])] =
+          static_cast<int>(tracks[static_cast<std::size_t>(second[static_cast<std::size_t>(c)])]);
 }
 
 std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& measurements,
