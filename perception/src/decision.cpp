@@ -50,6 +50,14 @@ Eigen::Vector2d extent_along(const Obb& b, const Eigen::Vector3d& u) {
   return {c - r, c + r};
 }
 
+/// Index of the box axis closest to vertical (the first of equals).
+int vertical_axis(const Obb& b) {
+  int up = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(b.axes(2, j)) > std::abs(b.axes(2, up))) up = j;
+  return up;
+}
+
 }  // namespace
 
 bool ends_follow(const Obb& before, const Obb& now) {
@@ -64,11 +72,7 @@ bool ends_follow(const Obb& before, const Obb& now) {
 
 Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance) {
   if (!(top_tolerance > 0.0)) return before;
-  int up = 0, up_now = 0;
-  for (int j = 1; j < 3; ++j) {
-    if (std::abs(before.axes(2, j)) > std::abs(before.axes(2, up))) up = j;
-    if (std::abs(now.axes(2, j)) > std::abs(now.axes(2, up_now))) up_now = j;
-  }
+  const int up = vertical_axis(before), up_now = vertical_axis(now);
   const double top_before = before.center.z() + 0.5 * before.size(up);
   const double top_now = now.center.z() + 0.5 * now.size(up_now);
   if (!(std::abs(top_before - top_now) <= top_tolerance) || !(now.size(up_now) > before.size(up)))
@@ -80,9 +84,7 @@ Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance) {
 }
 
 bool upright_compact(const Obb& box, double min_height, double max_footprint) {
-  int up = 0;
-  for (int j = 1; j < 3; ++j)
-    if (std::abs(box.axes(2, j)) > std::abs(box.axes(2, up))) up = j;
+  const int up = vertical_axis(box);
   double footprint = 0.0;
   for (int j = 0; j < 3; ++j)
     if (j != up) footprint = std::max(footprint, box.size(j));
@@ -92,9 +94,7 @@ bool upright_compact(const Obb& box, double min_height, double max_footprint) {
 
 bool upright_body(const Obb& box, double min_height, double max_footprint, double min_depth) {
   if (!upright_compact(box, min_height, max_footprint)) return false;
-  int up = 0;
-  for (int j = 1; j < 3; ++j)
-    if (std::abs(box.axes(2, j)) > std::abs(box.axes(2, up))) up = j;
+  const int up = vertical_axis(box);
   double depth = std::numeric_limits<double>::infinity();
   for (int j = 0; j < 3; ++j)
     if (j != up) depth = std::min(depth, box.size(j));
