@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynobs/perception/free_space.hpp"
 #include "dynobs/util/param_table.hpp"
 
 namespace dynobs {
@@ -139,6 +140,9 @@ ParamTable table(PipelineConfig& c) {
   real(t, "free_space.margin_per_m", c.free_space.margin_per_m, 0.0, 1.0);
   integer(t, "free_space.min_points", c.free_space.min_points, 1, 1e9);
   real(t, "free_space.min_fraction", c.free_space.min_fraction, 0.0, 1.0);
+  integer(t, "free_space.empty_radius", c.free_space.empty_radius, 0, DepthImage::kMaxRadius);
+  integer(t, "free_space.empty_images", c.free_space.empty_images, 1, 1000);
+  real(t, "free_space.empty_range_margin", c.free_space.empty_range_margin, 0.0, 1000.0);
   real(t, "decision.plane_p_static", c.decision.plane_p_static, 1e-9, 0.999);
   real(t, "decision.plane_p_static_n", c.decision.plane_p_static_n, 0.0, 1e6);
   real(t, "decision.plane_p_moving", c.decision.plane_p_moving, 1e-9, 0.999);

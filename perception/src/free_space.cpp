@@ -48,7 +48,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
                        double fov_h_deg, double fov_v_deg, double parallax,
-                       const FreeSpaceConfig& config)
+                       const FreeSpaceConfig& config, double max_range)
     : time_(time) {
   parallax_ = static_cast<float>(std::max(0.0, parallax));
   rt_ = pose.q.toRotationMatrix().transpose().cast<float>();
@@ -63,6 +63,10 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   el0_ = static_cast<float>(-0.5 * std::min(fov_v_deg, 180.0) * kDeg - cell);
   margin_ = static_cast<float>(config.margin);
   margin_per_m_ = static_cast<float>(config.margin_per_m);
+  az_half_ = static_cast<float>(0.5 * std::min(fov_h_deg, 360.0) * kDeg);
+  el_half_ = static_cast<float>(0.5 * std::min(fov_v_deg, 180.0) * kDeg);
+  empty_radius_ = std::clamp(config.empty_radius, 0, kMaxRadius);
+  empty_limit_ = static_cast<float>(std::max(0.0, max_range - config.empty_range_margin));
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   nearest_.assign(cells, kInf);
   for (const Eigen::Vector3f& p : points) {
@@ -130,6 +134,18 @@ RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
   return block_min_[r - 1][c] > range + margin ? RayTest::Free : RayTest::Seen;
 }
 
+bool DepthImage::empty(const Eigen::Vector3f& p_world) const {
+  if (empty_radius_ <= 0) return false;
+  const Eigen::Vector3f s = rt_ * (p_world - origin_);
+  float range = 0.0f;
+  const int c = cell_of(s, range);
+  if (c < 0 || !(range < empty_limit_)) return false;
+  const float az = fast_atan2(s.y(), s.x()) / az_half_;
+  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y())) / el_half_;
+  if (az * az + el * el > 1.0f) return false;
+  return !(block_min_[empty_radius_ - 1][c] < kInf);
+}
+
 FreeSpaceHistory::FreeSpaceHistory(FreeSpaceConfig config) : config_(config) {}
 
 void FreeSpaceHistory::add(std::shared_ptr<const DepthImage> image) {
@@ -151,15 +167,23 @@ std::vector<const DepthImage*> FreeSpaceHistory::images(double t) const {
 FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& images,
                                        const std::vector<Eigen::Vector3f>& points,
                                        const std::vector<int>& idx,
-                                       std::vector<std::uint8_t>& state) {
+                                       std::vector<std::uint8_t>& state,
+                                       const FreeSpaceConfig& config) {
   FreeSpaceCounts counts;
+  const bool empty_claims = config.empty_radius > 0 && !images.empty() &&
+                            images.size() >= static_cast<std::size_t>(config.empty_images);
   for (int i : idx) {
-    bool seen = false, free = false;
+    bool seen = false, free = false, judged = false;
     for (const DepthImage* im : images) {
       const RayTest r = im->test(points[i]);
       seen |= r == RayTest::Seen || r == RayTest::Free;
       free |= r == RayTest::Free;
+      judged |= r != RayTest::Unseen;
     }
+    if (empty_claims && !judged &&
+        std::all_of(images.begin(), images.end(),
+                    [&](const DepthImage* im) { return im->empty(points[i]); }))
+      seen = free = true;
     state[i] = free ? 2 : seen ? 1 : 0;
     counts.tested += seen;
     counts.free += free;

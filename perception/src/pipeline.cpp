@@ -348,7 +348,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
       cl.total = cm.total;
     }
     if (use_free && !images.empty()) {
-      const FreeSpaceCounts fc = FreeSpaceHistory::test(images, out.cloud, cl.indices, free_state);
+      const FreeSpaceCounts fc =
+          FreeSpaceHistory::test(images, out.cloud, cl.indices, free_state, config_.free_space);
       cl.free = fc.free;
       cl.free_tested = fc.tested;
     }
@@ -477,9 +478,9 @@ void Pipeline::remember(double t, const Pose& sensor, const Trajectory& poses,
     const double t0 = std::clamp(t - config_.accumulation.window, poses.begin(), poses.end());
     const double parallax =
         std::max((poses.at(t0).p - centre.p).norm(), (sensor.p - centre.p).norm());
-    free_space_.add(std::make_shared<const DepthImage>(t, centre, acc_, config_.motion.fov_h_deg,
-                                                       config_.motion.fov_v_deg, parallax,
-                                                       config_.free_space));
+    free_space_.add(std::make_shared<const DepthImage>(
+        t, centre, acc_, config_.motion.fov_h_deg, config_.motion.fov_v_deg, parallax,
+        config_.free_space, config_.motion.max_range));
   }
 }
 

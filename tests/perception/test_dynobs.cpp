@@ -177,6 +177,85 @@ TEST(Dynobs, FreeSpaceDoesNotFireOnSurfacesRevealedFromBehindAnOccluder) {
   EXPECT_EQ(n.free, 0);
 }
 
+/// A post carried sideways at 3 m/s, 9 m out (a fast cuboid's visible part at range), with nothing
+/// behind it within range (no wall, no ground): first frame of its dynamic report with
+/// free_space.empty_radius `radius`.
+int first_detection_in_open_space(int radius) {
+  SideOnCase c = side_on(true);
+  c.mover.center = Eigen::Vector3d(9.0, -1.5, 0.8);
+  c.mover.size = Eigen::Vector3d(0.2, 0.2, 1.6);
+  c.mover.velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
+  c.scene.ground = false;
+  c.scene.boxes = {c.mover};
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.free_space.empty_radius = radius;
+  return first_detection(c, cfg, 12);
+}
+
+TEST(Dynobs, FreeSpaceSeesAMoverAgainstOpenSpaceAsNoReturn) {
+  // No past ray ended behind the post, so the free-space test proper never judges it: the rays that
+  // went out of range where it now stands show that the space was empty, a frame or two before
+  // Algorithm 2's few valid points and the box's translation add up.
+  const int with = first_detection_in_open_space(2);
+  const int without = first_detection_in_open_space(0);
+  EXPECT_GE(with, 1);
+  EXPECT_LE(with, 4);
+  EXPECT_TRUE(without < 0 || without > with) << "without the no-return claims: frame " << without;
+}
+
+/// Free points and dynamic reports over 40 frames of a static scene of boxes, some coming into
+/// range, flown towards at 2 m/s while turning, under the rosette; the sensor returns up to 12 m,
+/// the pipeline is told `max_range` (motion.max_range).
+FreeCount open_static_scene(double max_range) {
+  synth::Scene scene;
+  const double xs[] = {6.0, 9.0, 12.5, 15.0};
+  for (int k = 0; k < 4; ++k) {
+    synth::Box b;
+    b.center = Eigen::Vector3d(xs[k], (k % 2 ? 1.5 : -1.5), 0.8);
+    b.size = Eigen::Vector3d(0.8, 0.8, 1.6);
+    scene.boxes.push_back(b);
+  }
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
+  path.v = Eigen::Vector3d(2.0, 0.0, 0.0);
+  path.yaw_rate = 0.15;
+  synth::ScanConfig sc;
+  sc.range_noise = 0.02;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.motion.max_range = max_range;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(path, 0.0, 40 * sc.frame_period + 0.05);
+  FreeCount out;
+  for (int k = 0; k < 40; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
+    for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+      out.free += (r.point_evidence[i] & kFreeMoved) != 0;
+      out.tested += (r.point_evidence[i] & kFreeTested) != 0;
+    }
+    for (const Track& t : r.tracks) out.dynamic_tracks += t.label == ObjectLabel::Dynamic;
+  }
+  return out;
+}
+
+TEST(Dynobs, NoReturnClaimsNothingOnStaticStructureComingIntoRange) {
+  // Boxes enter the range as the drone approaches: from the older poses they were beyond
+  // max_range, so those images make no claim; open sky and the far ground around them are gaps
+  // in no image's returns that a static point could fill.
+  const FreeCount n = open_static_scene(12.0);
+  EXPECT_GT(n.tested, 15000);
+  EXPECT_EQ(n.free, 0);
+  EXPECT_EQ(n.dynamic_tracks, 0);
+}
+
+TEST(Dynobs, NoReturnClaimsOnlyWhereASurfaceWouldHaveReturned) {
+  // The same flight with the pipeline told that the sensor reaches 20 m while it returns nothing
+  // beyond 12 m: the boxes coming into range fill space that was only out of range, and are
+  // claimed.
+  EXPECT_GT(open_static_scene(20.0).free, 0);
+}
+
 TEST(Dynobs, PointLabelsFollowTheObjectDecisions) {
   const SideOnCase c = side_on(false);
   PipelineConfig cfg;

@@ -191,6 +191,23 @@ struct FreeSpaceConfig {
   double margin_per_m = 0.02;  ///< ... plus this per metre of range
   int min_points = 3;          ///< cluster evidence: at least this many free points ...
   double min_fraction = 0.05;  ///< ... and this fraction of its tested points
+  /// Free space seen as no return: a point is also free when, in every consulted depth image (at
+  /// least empty_images of them), no return lies within empty_radius cells of its direction, the
+  /// direction lies inside the ellipse inscribed in the field of view (the rosette's envelope: the
+  /// rectangle's corners are never scanned), and its range from that image's pose is below
+  /// motion.max_range - empty_range_margin, so a surface there would have returned. An object
+  /// coming into view against open space or ground beyond range has no farther return to be judged
+  /// against, and the drone's own approach cannot fake it: a static surface now in range was beyond
+  /// max_range from the older poses (those images make no claim). A single image is not enough: one
+  /// 0.1 s rosette leaves gaps of several cells (radius 1, or the rectangle's corners, let static
+  /// points through: table2_cuboids3 -0.44 on seeds 1-5). Set on seeds 1-5: table2_cuboid 91.11 ->
+  /// 91.31 %, terrain +0.14, crowd +0.13, the rest unchanged (margin 0.3 m, 2 or 3 images, radius
+  /// 3 the same or smaller gains). Seeds 6-10: pedestrians +0.23; seeds 11-15: pedestrians +0.16;
+  /// avia preset: table2_cuboid +0.60; 2 m/s: terrain +1.0, pedestrians +0.34; nothing lower and no
+  /// new false report in the static scenes. 0 disables it.
+  int empty_radius = 2;
+  int empty_images = 3;
+  double empty_range_margin = 0.5;  ///< m
 };
 
 /// dynobs method: object-level decisions (decision.hpp). Each frame, a cluster's two point tests

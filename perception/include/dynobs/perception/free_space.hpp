@@ -41,15 +41,21 @@ class DepthImage {
   static constexpr int kMaxRadius = 4;
   /// Projects the world-frame `points` (every return of the frame, ground included) from `pose`.
   /// fov_h_deg / fov_v_deg bound the image (the sensor's field of view); `parallax` (m) bounds the
-  /// distance of the frame's ray origins from pose.p.
+  /// distance of the frame's ray origins from pose.p; `max_range` (m) is the farthest return the
+  /// frame can hold (0: unknown, and empty() never holds).
   DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
-             double fov_h_deg, double fov_v_deg, double parallax, const FreeSpaceConfig& config);
+             double fov_h_deg, double fov_v_deg, double parallax, const FreeSpaceConfig& config,
+             double max_range = 0.0);
   /// Time of the frame (end of its accumulation window).
   double time() const { return time_; }
   /// The test for a world-frame point p. Free needs returns on all four sides of p's cell (so a
   /// point at the silhouette of an object whose side was not sampled is Unseen, not Free) and the
   /// nearest of them farther than |p| + margin + margin_per_m |p|.
   RayTest test(const Eigen::Vector3f& p_world) const;
+  /// No return within config.empty_radius cells of p's direction, which lies inside the ellipse
+  /// inscribed in the field of view, at a range below max_range - config.empty_range_margin: the
+  /// rays around p went out of range without meeting anything where p now is.
+  bool empty(const Eigen::Vector3f& p_world) const;
 
  private:
   int cell_of(const Eigen::Vector3f& s, float& range) const;
@@ -59,6 +65,8 @@ class DepthImage {
   int width_ = 0, height_ = 0;
   float az0_ = 0, el0_ = 0, inv_cell_ = 1, cell_rad_ = 1;
   float margin_ = 0, margin_per_m_ = 0, parallax_ = 0;
+  float az_half_ = 1, el_half_ = 1, empty_limit_ = 0;  // rad, rad, m
+  int empty_radius_ = 0;
   std::vector<float> nearest_;                // per cell: nearest range (inf: no return)
   std::vector<float> block_min_[kMaxRadius];  // [r-1] per cell: nearest range in its (2r+1)^2
   std::vector<std::uint8_t> sides_;  // per cell: bit 0 left, 1 right, 2 below, 3 above hold returns
@@ -67,7 +75,7 @@ class DepthImage {
 /// Per point result of the free-space test over several past depth images.
 struct FreeSpaceCounts {
   int tested = 0;  ///< points seen (Seen or Free) in at least one image and occluded in none
-  int free = 0;    ///< of those, points Free in at least one image
+  int free = 0;    ///< of those, points Free in at least one image, or empty in all of them
 };
 
 /// The depth images of the last frames, kept while their age is at most max_age.
@@ -80,10 +88,13 @@ class FreeSpaceHistory {
   /// Images with age t - time in [min_age, max_age], oldest first.
   std::vector<const DepthImage*> images(double t) const;
   /// Tests points[idx] against `images`; writes per point 1 (tested, not free), 2 (free) or 0
-  /// (untested) into `state` (indexed like points) and returns the counts.
+  /// (untested) into `state` (indexed like points) and returns the counts. A point no image judges
+  /// is free when it is empty() in every image and there are at least config.empty_images of them
+  /// (config.empty_radius > 0).
   static FreeSpaceCounts test(const std::vector<const DepthImage*>& images,
                               const std::vector<Eigen::Vector3f>& points,
-                              const std::vector<int>& idx, std::vector<std::uint8_t>& state);
+                              const std::vector<int>& idx, std::vector<std::uint8_t>& state,
+                              const FreeSpaceConfig& config);
   /// Number of stored images.
   std::size_t size() const { return images_.size(); }
   /// Drops every image.
