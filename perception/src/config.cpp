@@ -158,6 +158,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.free_only_band", c.decision.free_only_band, 0.0, 1000.0);
   t.boolean("decision.free_only_moving", c.decision.free_only_moving);
   real(t, "decision.plane_only_tested", c.decision.plane_only_tested, 0.0, 1.0);
+  integer(t, "decision.plane_only_release_moved", c.decision.plane_only_release_moved, 0, 1e9);
+  integer(t, "decision.plane_only_release_free", c.decision.plane_only_release_free, 0, 1e9);
   real(t, "decision.young_free_age", c.decision.young_free_age, 0.0, 100.0);
   real(t, "decision.evidence_on", c.decision.evidence_on, -1000.0, 1000.0);
   real(t, "decision.evidence_off", c.decision.evidence_off, -1000.0, 1000.0);

@@ -31,9 +31,13 @@ double frame_score(const TestCounts& n, bool use_free, const DecisionConfig& con
     free_llr = test_llr(free_moved, free_tested, config.free_p_static, config.free_p_moving);
   const double llr = std::max(plane_llr, free_llr) / config.correlation;
   // Algorithm 2 alone, contradicted by a free-space test that had a good look: its systematic
-  // false passes (corners) must persist for two frames.
+  // false passes (corners) must persist for two frames — unless many points passed and the
+  // free-space test found some free (decision.plane_only_release_*).
+  const bool released = config.plane_only_release_moved > 0 &&
+                        plane_moved >= config.plane_only_release_moved &&
+                        free_moved >= config.plane_only_release_free;
   const bool contradicted = silence_contradicts && !(free_llr > 0.0) && free &&
-                            free_tested >= config.plane_only_tested * n.points;
+                            free_tested >= config.plane_only_tested * n.points && !released;
   const double clamp =
       contradicted ? std::min(config.frame_clamp, config.plane_only_clamp) : config.frame_clamp;
   return std::clamp(llr, -config.frame_clamp, clamp);

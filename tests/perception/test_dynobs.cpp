@@ -256,6 +256,23 @@ TEST(Dynobs, NoReturnClaimsOnlyWhereASurfaceWouldHaveReturned) {
   EXPECT_GT(open_static_scene(20.0).free, 0);
 }
 
+TEST(Dynobs, ManyPlanePassesWithAFreePointAreNotHeldBackAsACorner) {
+  DecisionConfig dc;
+  const double clamp = dc.plane_only_clamp;
+  // A terrain cuboid in a run's third frame: 96 of 213 points pass Algorithm 2, 3 of 205 are free
+  // (too few for the free-space test's own evidence). It scores the full frame clamp ...
+  const TestCounts cuboid{222, 213, 96, 205, 3};
+  EXPECT_DOUBLE_EQ(frame_score(cuboid, true, dc, true), dc.frame_clamp);
+  // ... which the plane-only clamp held back before.
+  DecisionConfig off = dc;
+  off.plane_only_release_moved = 0;
+  EXPECT_DOUBLE_EQ(frame_score(cuboid, true, off, true), clamp);
+  // A corner strip passing 25 of 28 points with none free stays clamped, and so does a static box
+  // passing 60 of 193 at 2.5 m/s, 0 of 173 free.
+  EXPECT_DOUBLE_EQ(frame_score({30, 28, 25, 29, 0}, true, dc, true), clamp);
+  EXPECT_DOUBLE_EQ(frame_score({204, 193, 60, 173, 0}, true, dc, true), clamp);
+}
+
 TEST(Dynobs, PointLabelsFollowTheObjectDecisions) {
   const SideOnCase c = side_on(false);
   PipelineConfig cfg;

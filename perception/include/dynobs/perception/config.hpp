@@ -247,6 +247,21 @@ struct DecisionConfig {
   /// object coming out of occlusion, which no past ray saw, is judged by Algorithm 2 alone at once.
   double plane_only_clamp = 1.0;
   double plane_only_tested = 0.5;
+  /// ... unless Algorithm 2 passed at least plane_only_release_moved points and the free-space
+  /// test found at least plane_only_release_free of them free: a corner strip is a few dozen
+  /// points, and a static cluster shows a free point about once in 100,000 points (see
+  /// free_p_static). A terrain cuboid of 213 points passing 96, 3 of them free, in a run's third
+  /// frame was held to +1 and reported a frame late in every seed. Set on seeds 1-5: MOTA
+  /// table2_cuboid 91.31 -> 92.12 %, cuboids_fast_slow 96.90 -> 97.50 %, terrain 91.95 -> 92.52 %,
+  /// crossing_stop_go 88.87 -> 89.13 %, the rest unchanged (20 and 30 the same; 40 and 50 without
+  /// the fast_slow gain). Without the free point (release on the count alone): a static box at
+  /// 2.5 m/s passed 60 of 193 points with 0 of 173 free, and fast_low_static made new false reports
+  /// for 40-60 points. Seeds 6-10: table2_cuboid 89.90 -> 90.51 %, terrain +0.55, cuboids_fast_slow
+  /// +0.36, crossing +0.26, cuboids3 +0.07; seeds 11-15: cuboids3 +1.39, terrain +0.70,
+  /// table2_cuboid +0.61; avia preset, 2 m/s and 3 m up to +1.84 (terrain at 2 m/s); nothing lower
+  /// and no new false report. plane_only_release_moved 0 disables it.
+  int plane_only_release_moved = 30;
+  int plane_only_release_free = 1;
   /// ... except, for a walker-sized cluster (upright and compact: kin_range_upright_height,
   /// kin_range_upright_footprint), while the free-space history's oldest depth image is younger
   /// than young_free_age (s): a walker has not yet left the test's margin (0.3 m + 2 cm per metre)
