@@ -128,6 +128,7 @@ Tracker::Tracker(TrackerConfig config, Model model, const DecisionConfig* decisi
 }
 
 void Tracker::reset() {
+  ghosts_.clear();
   filters_.clear();
   next_id_ = 1;
 }
@@ -193,6 +194,22 @@ double Tracker::free_only_floor(const TrackMeasurement& m, double age, bool drif
   return score;
 }
 
+bool Tracker::take_ghost(const TrackMeasurement& m, double t, Eigen::Vector3d& velocity) {
+  for (std::size_t g = 0; g < ghosts_.size(); ++g) {
+    const Ghost& ghost = ghosts_[g];
+    // Lost since t_d before its deletion: the gate grows over all of that time.
+    const double unseen = t - ghost.t + config_.t_d;
+    const Eigen::Vector3d predicted = ghost.p + ghost.v * (t - ghost.t);
+    if ((m.box.center - predicted).head<2>().norm() >
+        config_.gate + decision_.ghost_gate_growth * unseen)
+      continue;
+    velocity = ghost.v;
+    ghosts_.erase(ghosts_.begin() + static_cast<std::ptrdiff_t>(g));
+    return true;
+  }
+  return false;
+}
+
 KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor) {
   KalmanTrack k;
   k.id = next_id_++;
@@ -209,6 +226,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
     k.evidence = std::clamp(score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
+    if (m.range_limit) take_ghost(m, t, k.ghost_v);
     k.observed.push_back({t, m.box, sensor});
     k.cp = k.first_centroid = m.centroid;
     k.cv.setZero();
@@ -364,6 +382,14 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       if (rigid_translation(before, m.box, early))
         score = std::max(score, decision_.kin_range_upright_score);
     }
+    // A track that took a ghost at its start: one look, after ghost_span, at whether its box
+    // follows the ghost's velocity (decision.ghost_life).
+    if (k.ghost_v.head<2>().norm() > 0.0 && span >= decision_.ghost_span - kFrameTimeSlack) {
+      const Eigen::Vector2d gv = k.ghost_v.head<2>();
+      if (moved.head<2>().dot(gv.normalized()) >= decision_.ghost_follow * gv.norm() * span)
+        score = std::max(score, decision_.evidence_on);
+      k.ghost_v.setZero();
+    }
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;
     k.turning = was_dynamic && box_keeps_moving(k.observed, decision_);
@@ -381,6 +407,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   }
   k.lost = false;
+  k.last_range_limit = m.range_limit;
 }
 
 std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measurements) const {
@@ -498,6 +525,14 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
   const double static_life = !decide_              ? config_.t_d
                              : decision_.track_all ? std::numeric_limits<double>::infinity()
                                                    : decision_.static_lifetime;
+  if (decide_ && decision_.ghost_life > 0.0) {
+    for (const KalmanTrack& k : filters_)
+      if (t - k.t_last_update > config_.t_d && k.dynamic && k.last_range_limit)
+        ghosts_.push_back({k.p, k.v, t});
+    ghosts_.erase(std::remove_if(ghosts_.begin(), ghosts_.end(),
+                                 [&](const Ghost& g) { return t - g.t > decision_.ghost_life; }),
+                  ghosts_.end());
+  }
   filters_.erase(std::remove_if(filters_.begin(), filters_.end(),
                                 [&](const KalmanTrack& k) {
                                   return t - k.t_last_update > config_.t_d ||

@@ -464,6 +464,49 @@ bool range_limit_kinematics_report(double speed, const Eigen::Vector3d& dir, int
   return dynamic;
 }
 
+/// A cuboid at the range limit, reported dynamic for 1 s while moving at 1.4 m/s along +x, goes
+/// out of range for 1.7 s (its track is deleted after tracker.t_d) and a box of 8 points that no
+/// point test judges appears at the range limit 0.8 m beside where it would be, moving at
+/// `speed` along +x (0: a static surface). First time (s) the new box is reported dynamic, or -1.
+double reappearing_box_first_report(double speed, double ghost_life) {
+  DecisionConfig dc;
+  dc.ghost_life = ghost_life;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  const Eigen::Vector3d size(1.5, 1.0, 0.9), sensor(0.0, 0.0, 2.0);
+  for (int k = 0; k <= 35; ++k) {
+    const double t = 0.1 * k;
+    std::vector<TrackMeasurement> m;
+    if (t < 1.05) {
+      TrackMeasurement seen =
+          unjudged_box(Eigen::Vector3d(9.0 + 1.4 * t, 5.0, 0.45), size, 40, true);
+      seen.score = 2.0;
+      seen.evidence = Evidence::Moving;
+      m.push_back(seen);
+    } else if (t > 2.75) {
+      const double x = 9.0 + 1.4 * 2.8 + speed * (t - 2.8);
+      m.push_back(unjudged_box(Eigen::Vector3d(x, 5.8, 0.45), size, 8, true));
+    }
+    tracker.predict(t);
+    tracker.update(t, m, sensor);
+    if (t > 2.75)
+      for (const Track& tr : tracker.tracks(t))
+        if (tr.label == ObjectLabel::Dynamic) return t;
+  }
+  return -1.0;
+}
+
+TEST(Dynobs, AMoverComingBackIntoRangeTakesTheGhostOfItsTrack) {
+  // The deleted track's ghost, moved on at its velocity, lies 0.8 m from the new box: the new
+  // track takes it and is reported once its box has followed the ghost's velocity for 0.2 s ...
+  EXPECT_NEAR(reappearing_box_first_report(1.4, 2.0), 3.0, 1e-6);
+  // ... which nothing else reports (8 points are too few for the kinematic evidence alone) ...
+  EXPECT_LT(reappearing_box_first_report(1.4, 0.0), 0.0);
+  // ... and a static surface coming into range there does not follow it.
+  EXPECT_LT(reappearing_box_first_report(0.0, 2.0), 0.0);
+  // After ghost_life the ghost is gone.
+  EXPECT_LT(reappearing_box_first_report(1.4, 0.5), 0.0);
+}
+
 TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
   // A cuboid keeping pace 1.5 m/s ahead of the 1 m/s drone, and a walker crossing at 1 m/s ...

@@ -470,6 +470,27 @@ struct DecisionConfig {
   /// +0.53, cuboids3 +0.51; avia preset pedestrians +0.34; seeds 11-15, 2 m/s and flown at 3 m
   /// unchanged; no new false report anywhere. 0 disables it.
   double lost_gate_growth = 0.3;
+  /// s: a dynamic track deleted (tracker.t_d) after it was last seen reaching the range limit is
+  /// remembered this long as a ghost moving on at its last velocity. An object that goes out of
+  /// range comes back at the range limit, where neither point test judges it, and often receding,
+  /// where the free-space test cannot (its points lie behind its old returns): the 1.5 m cuboid of
+  /// table2_cuboids3 left the range ahead of the drone and came back 1.7 s later, missed for about
+  /// 1.4 s in every seed. A track started at the range limit within tracker.gate +
+  /// ghost_gate_growth x (time since the ghost was last seen) of a ghost's prediction takes that
+  /// ghost (each ghost once) and, once it has been observed for ghost_span (s), scores evidence_on
+  /// if its box moved along the ghost's velocity by at least ghost_follow x the ghost's speed x
+  /// that span: a static surface coming into range near where a mover left does not move with it.
+  /// Set on seeds 1-5: table2_cuboids3 87.01 -> 91.31 %, the rest unchanged (life 1.5-3 s, follow
+  /// 0.3-0.7 and growth 1.0 m/s the same; growth 0.3 m/s missed the cuboid; a span of one frame
+  /// judged the box's first step, which its growth into view blurs, and gained nothing). Seeds
+  /// 6-10: cuboids3 84.2 -> 88.5 %; seeds 11-15 +4.5; avia preset +4.4; flown at 3 m +3.7; nothing
+  /// lower and no new false report. Granted at once, without the motion check, it cost pedestrians
+  /// seed 7 four false frames (a pole near where a walker was last seen) and terrain flown at 3 m
+  /// four (a wall coming into range). ghost_life 0 disables it.
+  double ghost_life = 2.0;
+  double ghost_gate_growth = 0.5;  ///< m/s
+  double ghost_span = 0.2;
+  double ghost_follow = 0.5;
   /// s: a track matched only to clusters without motion evidence for this long is deleted (longer
   /// than t_d, so an obstacle that stops and walks on keeps its identity).
   double static_lifetime = 3.0;

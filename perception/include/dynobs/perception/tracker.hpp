@@ -67,6 +67,11 @@ struct KalmanTrack {
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
+  bool last_range_limit =
+      false;  ///< object-decision mode: its last cluster reached the range limit
+  /// object-decision mode: velocity of the ghost (decision.ghost_life) this track took at its
+  /// start, until its motion along it is checked; zero otherwise
+  Eigen::Vector3d ghost_v = Eigen::Vector3d::Zero();
   std::deque<Observation> observed;  ///< object-decision mode: recent observed boxes
   /// object-decision mode: the constant-velocity filter on the cluster centroid whose velocity a
   /// walker-sized track reports (DecisionConfig::centroid_velocity): centroid, velocity, their
@@ -139,6 +144,14 @@ class Tracker {
   DecisionConfig decision_;
   std::vector<KalmanTrack> filters_;
   int next_id_ = 1;
+  /// A dynamic track deleted after its last cluster reached the range limit (decision.ghost_life).
+  struct Ghost {
+    Eigen::Vector3d p, v;  ///< predicted position at time t, velocity
+    double t = 0.0;        ///< time of its deletion
+  };
+  std::vector<Ghost> ghosts_;
+  /// The ghost a track starting at time t on measurement m takes (removed from ghosts_), if any.
+  bool take_ghost(const TrackMeasurement& m, double t, Eigen::Vector3d& velocity);
 };
 
 /// Signed permutation of the box axes (proper rotation, 24 choices) closest to `reference`;
