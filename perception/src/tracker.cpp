@@ -226,6 +226,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
     k.evidence = std::clamp(score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = k.evidence;
     k.dynamic = k.evidence >= decision_.evidence_on;
+    k.last_range_limit = m.range_limit;
     if (m.range_limit) take_ghost(m, t, k.ghost_v);
     k.observed.push_back({t, m.box, sensor});
     k.cp = k.first_centroid = m.centroid;

@@ -67,8 +67,8 @@ struct KalmanTrack {
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
-  bool last_range_limit =
-      false;  ///< object-decision mode: its last cluster reached the range limit
+  /// object-decision mode: its last cluster reached the range limit
+  bool last_range_limit = false;
   /// object-decision mode: velocity of the ghost (decision.ghost_life) this track took at its
   /// start, until its motion along it is checked; zero otherwise
   Eigen::Vector3d ghost_v = Eigen::Vector3d::Zero();
