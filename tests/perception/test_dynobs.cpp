@@ -122,13 +122,15 @@ struct FreeCount {
   int dynamic_tracks = 0;
 };
 
+/// `max_range` is the pipeline's motion.max_range; the synthetic sensor returns up to 12 m.
 FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, int frames,
-                     bool rosette) {
+                     bool rosette, double max_range = 12.0) {
   synth::ScanConfig sc;
   sc.rosette = rosette;
   sc.range_noise = 0.02;
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
+  cfg.motion.max_range = max_range;
   Pipeline p(cfg);
   const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
   FreeCount n;
@@ -220,23 +222,7 @@ FreeCount open_static_scene(double max_range) {
   path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
   path.v = Eigen::Vector3d(2.0, 0.0, 0.0);
   path.yaw_rate = 0.15;
-  synth::ScanConfig sc;
-  sc.range_noise = 0.02;
-  PipelineConfig cfg;
-  cfg.method = Method::Dynobs;
-  cfg.motion.max_range = max_range;
-  Pipeline p(cfg);
-  const Trajectory poses = synth::trajectory(path, 0.0, 40 * sc.frame_period + 0.05);
-  FreeCount out;
-  for (int k = 0; k < 40; ++k) {
-    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
-    for (std::size_t i = 0; i < r.cloud.size(); ++i) {
-      out.free += (r.point_evidence[i] & kFreeMoved) != 0;
-      out.tested += (r.point_evidence[i] & kFreeTested) != 0;
-    }
-    for (const Track& t : r.tracks) out.dynamic_tracks += t.label == ObjectLabel::Dynamic;
-  }
-  return out;
+  return run_static(scene, path, 40, true, max_range);
 }
 
 TEST(Dynobs, NoReturnClaimsNothingOnStaticStructureComingIntoRange) {
