@@ -87,6 +87,15 @@ Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance) {
   return out;
 }
 
+bool overlaps_xy(const Obb& a, const Obb& b, double margin) {
+  for (int d = 0; d < 2; ++d) {
+    const Eigen::Vector3d u = Eigen::Vector3d::Unit(d);
+    const Eigen::Vector2d ea = extent_along(a, u), eb = extent_along(b, u);
+    if (ea(0) > eb(1) + margin || eb(0) > ea(1) + margin) return false;
+  }
+  return true;
+}
+
 bool upright_compact(const Obb& box, double min_height, double max_footprint) {
   const int up = vertical_axis(box);
   double footprint = 0.0;

@@ -244,8 +244,29 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
   return k;
 }
 
+std::vector<bool> Tracker::beside_movers(const std::vector<TrackMeasurement>& measurements,
+                                         const std::vector<int>& filter_of) const {
+  const std::size_t n = measurements.size();
+  std::vector<bool> out(n, false);
+  if (!decide_ || decision_.beside_mover_margin < 0.0) return out;
+  auto dynamic_track = [&](std::size_t m) {
+    const int f = m < filter_of.size() ? filter_of[m] : -1;
+    return f >= 0 && filters_[static_cast<std::size_t>(f)].dynamic ? f : -1;
+  };
+  for (std::size_t m = 0; m < n; ++m) {
+    const int f = dynamic_track(m);
+    if (f < 0 || !(measurements[m].score <= -decision_.frame_clamp)) continue;
+    const Obb own = box_of(filters_[static_cast<std::size_t>(f)]);
+    for (std::size_t o = 0; o < n && !out[m]; ++o) {
+      out[m] = o != m && dynamic_track(o) >= 0 && measurements[o].score > 0.0 &&
+               overlaps_xy(own, measurements[o].box, decision_.beside_mover_margin);
+    }
+  }
+  return out;
+}
+
 void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor,
-                      double t) {
+                      double t, bool beside_mover) {
   // What the track was last reported as, before this measurement changes its state.
   const bool was_dynamic = decide_ && decided_label(k, k.t_last_update) == ObjectLabel::Dynamic;
   Eigen::Vector3d measured = m.centroid;  // the centre fed to the filter (for velocity init)
@@ -331,7 +352,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const Eigen::Vector3d moved = m.box.center - first.box.center;
     const bool stationary =
         span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
-    if (!stationary) score = std::max(score, -decision_.negative_clamp);
+    if (!stationary && !beside_mover) score = std::max(score, -decision_.negative_clamp);
     // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
     // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion:
     // drifts_apart is a displacement the drone's own motion does not explain.
@@ -504,11 +525,13 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
   const std::size_t n = measurements.size();
   std::vector<int> result(n, -1);
   std::vector<bool> used(filters_.size(), false);
+  // Before any correction: which tracks were dynamic, where they were predicted.
+  const std::vector<bool> beside = beside_movers(measurements, filter_of);
   for (std::size_t m = 0; m < n; ++m) {
     const int f = m < filter_of.size() ? filter_of[m] : -1;
     if (f < 0 || used[static_cast<std::size_t>(f)]) continue;
     used[static_cast<std::size_t>(f)] = true;
-    correct(filters_[static_cast<std::size_t>(f)], measurements[m], sensor, t);
+    correct(filters_[static_cast<std::size_t>(f)], measurements[m], sensor, t, beside[m]);
     result[m] = filters_[static_cast<std::size_t>(f)].id;
   }
   for (std::size_t f = 0; f < filters_.size(); ++f) {

@@ -493,6 +493,51 @@ TEST(Dynobs, AMoverComingBackIntoRangeTakesTheGhostOfItsTrack) {
   EXPECT_LT(reappearing_box_first_report(1.4, 0.5), 0.0);
 }
 
+/// A box's track made dynamic by a mover fused with it: for 0.5 s the box's cluster also holds
+/// part of a mover (2.3 m long instead of 1.5, its centre 0.4 m off the box's, motion in its
+/// points: score +2); from then on it is the box alone (score -2) while the mover, tracked on its
+/// own from the start `gap_y` m to the side (score +2 every frame), stays beside it. How many
+/// frames of the following 1.5 s the box's track is still reported dynamic.
+int fused_box_frames_dynamic(double gap_y, double margin) {
+  DecisionConfig dc;
+  dc.beside_mover_margin = margin;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int frames = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.1 * k;
+    const bool fused = k <= 5;
+    TrackMeasurement box = unjudged_box(Eigen::Vector3d(fused ? 0.4 : 0.0, 0.0, 1.0),
+                                        Eigen::Vector3d(fused ? 2.3 : 1.5, 1.0, 2.0), 200, false);
+    box.judged = 1.0;
+    box.score = fused ? 2.0 : -2.0;
+    box.evidence = fused ? Evidence::Moving : Evidence::Static;
+    TrackMeasurement mover =
+        unjudged_box(Eigen::Vector3d(0.9, gap_y, 0.7), Eigen::Vector3d(0.8, 0.8, 1.4), 150, false);
+    mover.judged = 1.0;
+    mover.score = 2.0;
+    mover.evidence = Evidence::Moving;
+    tracker.predict(t);
+    const std::vector<int> ids = tracker.update(t, {box, mover}, Eigen::Vector3d(-8.0, 0.0, 2.0));
+    if (fused) continue;
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.id == ids[0] && tr.label == ObjectLabel::Dynamic) ++frames;
+  }
+  return frames;
+}
+
+TEST(Dynobs, ABoxsTrackLetsGoOnceTheMoverBesideItHasItsOwn) {
+  // The mover's track, 1 m to the side (0.1 m from the box), is matched with motion beside the
+  // box's: the box's static frames count in full, and its track is released within two frames ...
+  const int released = fused_box_frames_dynamic(1.0, 0.2);
+  EXPECT_LE(released, 2);
+  // ... instead of the negative clamp's slow decay (4 -> 0.5 at 0.5 a frame) ...
+  const int protected_frames = fused_box_frames_dynamic(1.0, -1.0);
+  EXPECT_GE(protected_frames, released + 4);
+  // ... which a track keeps when no mover is beside it (an object turning round: its tests fall
+  // silent for a moment).
+  EXPECT_EQ(fused_box_frames_dynamic(3.0, 0.2), protected_frames);
+}
+
 TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
   // A cuboid keeping pace 1.5 m/s ahead of the 1 m/s drone, and a walker crossing at 1 m/s ...

@@ -240,6 +240,19 @@ struct DecisionConfig {
   /// to -frame_clamp): a pillar passed at 2 m/s, falsely moving in two frames, is dropped at once.
   double negative_clamp = 0.5;
   double stationary_speed = 0.3;  ///< m/s
+  /// m: ... and count in full too for a dynamic track whose cluster scores -frame_clamp while its
+  /// box overlaps in x and y, or lies within beside_mover_margin of, the cluster of another dynamic
+  /// track that scores above 0 this frame: the motion is the neighbour's, and this track holds the
+  /// static object the mover was fused with. A cuboid passing a static box joins its cluster; the
+  /// box's own track takes the joined cluster and turns dynamic; once the cuboid's track takes the
+  /// cuboid again, the box's track, protected by negative_clamp, stayed dynamic for 8 frames
+  /// (table2_cuboid seed 6: 8 of its 12 false frames). Set on seeds 1-5: table2_cuboid 92.12
+  /// -> 92.53 %, the rest unchanged (0.05 m the same; by centre distance instead of overlap, 1.5 m,
+  /// a terrain cuboid turning round beside a walker lost its protection: terrain -0.09). Seeds
+  /// 6-10: table2_cuboid 90.5 -> 91.5 %, cuboids3 +0.2; avia preset table2_cuboid +3.4; flown at 3
+  /// m cuboids3 +1.1, crossing +0.3; seeds 11-15 and 2 m/s unchanged or higher; no new false
+  /// report. < 0 disables it.
+  double beside_mover_margin = 0.2;
   /// ... when only Algorithm 2 saw motion while the free-space test judged at least
   /// plane_only_tested of the cluster's points and saw none. Algorithm 2's false passes are
   /// systematic where the reference's local plane spans a corner (the bottom strip of a box face

@@ -46,6 +46,10 @@ bool ends_follow(const Obb& before, const Obb& now);
 /// grows downwards. Otherwise, or with top_tolerance <= 0, `before` unchanged.
 Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance);
 
+/// The boxes' extents along x and along y overlap or lie at most `margin` apart (their horizontal
+/// shadows, as axis-aligned bounds, touch once grown by `margin`).
+bool overlaps_xy(const Obb& a, const Obb& b, double margin);
+
 /// The box stands upright and is walker-sized: at least min_height tall, and its sides other than
 /// the most vertical one at most max_footprint long.
 bool upright_compact(const Obb& box, double min_height, double max_footprint);

@@ -130,7 +130,13 @@ class Tracker {
   void reset();
 
  private:
-  void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t);
+  void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t,
+               bool beside_mover = false);
+  /// Object-decision mode, per measurement: matched to a dynamic track and scoring -frame_clamp
+  /// beside a measurement of another dynamic track that scores above 0
+  /// (decision.beside_mover_margin).
+  std::vector<bool> beside_movers(const std::vector<TrackMeasurement>& measurements,
+                                  const std::vector<int>& filter_of) const;
   /// decision.free_only_clamp: the floor of a frame score for a track of this age.
   double free_only_floor(const TrackMeasurement& m, double age, bool drifts, double score) const;
   KalmanTrack spawn(const TrackMeasurement& m, double t, const Eigen::Vector3d& sensor);
