@@ -758,6 +758,23 @@ TEST(Dynobs, AnUprightBodyHasDepthAndABoxFaceHasNot) {
   EXPECT_FALSE(upright_body(walker, 1.8, 0.8, 0.1));  // not tall enough
 }
 
+TEST(Dynobs, OverlapsXyComparesTheRotatedBoxesShadows) {
+  Obb a, b;
+  a.size = Eigen::Vector3d(2.0, 1.0, 2.0);  // x in [-1, 1], y in [-0.5, 0.5]
+  b.size = Eigen::Vector3d(1.0, 1.0, 1.0);
+  b.center = Eigen::Vector3d(0.0, 1.1, 5.0);  // 0.1 m beside a in y, far above it
+  EXPECT_FALSE(overlaps_xy(a, b, 0.05));
+  EXPECT_TRUE(overlaps_xy(a, b, 0.15));
+  EXPECT_TRUE(overlaps_xy(b, a, 0.15));
+  // Turned 90 degrees about z, a reaches 1 m along y: now the two overlap without a margin ...
+  a.axes = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_TRUE(overlaps_xy(a, b, 0.0));
+  // ... but not when b lies beyond a's reach along x.
+  b.center.x() = 1.6;  // a's x extent is now [-0.5, 0.5], b's [1.1, 2.1]
+  EXPECT_FALSE(overlaps_xy(a, b, 0.55));
+  EXPECT_TRUE(overlaps_xy(a, b, 0.65));
+}
+
 TEST(Dynobs, UprightCompactMeasuresTheVerticalSideWhateverItsAxis) {
   Obb b;
   b.size = Eigen::Vector3d(0.5, 0.3, 1.6);
