@@ -195,6 +195,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.ghost_span", c.decision.ghost_span, 0.0, 100.0);
   real(t, "decision.ghost_follow", c.decision.ghost_follow, 0.0, 100.0);
   real(t, "decision.beside_mover_margin", c.decision.beside_mover_margin, -1.0, 100.0);
+  real(t, "decision.inside_static_margin", c.decision.inside_static_margin, -1.0, 100.0);
   real(t, "decision.range_margin", c.decision.range_margin, 0.0, 1000.0);
   real(t, "decision.stop_age", c.decision.stop_age, 0.0, 1000.0);
   real(t, "decision.turn_window", c.decision.turn_window, 0.0, 100.0);

@@ -96,6 +96,15 @@ bool overlaps_xy(const Obb& a, const Obb& b, double margin) {
   return true;
 }
 
+bool inside_xy(const Obb& inner, const Obb& outer, double margin) {
+  for (int d = 0; d < 2; ++d) {
+    const Eigen::Vector3d u = Eigen::Vector3d::Unit(d);
+    const Eigen::Vector2d i = extent_along(inner, u), o = extent_along(outer, u);
+    if (i(0) < o(0) - margin || i(1) > o(1) + margin) return false;
+  }
+  return true;
+}
+
 bool upright_compact(const Obb& box, double min_height, double max_footprint) {
   const int up = vertical_axis(box);
   double footprint = 0.0;

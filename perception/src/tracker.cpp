@@ -265,8 +265,32 @@ std::vector<bool> Tracker::beside_movers(const std::vector<TrackMeasurement>& me
   return out;
 }
 
+std::vector<bool> Tracker::inside_statics(const std::vector<TrackMeasurement>& measurements,
+                                          const std::vector<int>& filter_of, double t) const {
+  const std::size_t n = measurements.size();
+  std::vector<bool> out(n, false);
+  if (!decide_ || decision_.inside_static_margin < 0.0) return out;
+  std::vector<Obb> settled;
+  for (const KalmanTrack& g : filters_)
+    if (!g.dynamic && !(g.evidence > 0.0) && t - g.t_birth >= 0.5 - kFrameTimeSlack &&
+        t - g.t_last_update <= 0.2 + kFrameTimeSlack)
+      settled.push_back(box_of(g));
+  if (settled.empty()) return out;
+  for (std::size_t m = 0; m < n; ++m) {
+    const int f = m < filter_of.size() ? filter_of[m] : -1;
+    if (f < 0 || !filters_[static_cast<std::size_t>(f)].dynamic) continue;
+    for (const Obb& b : settled) {
+      if (inside_xy(measurements[m].box, b, decision_.inside_static_margin)) {
+        out[m] = true;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor,
-                      double t, bool beside_mover) {
+                      double t, bool beside_mover, bool inside_static) {
   // What the track was last reported as, before this measurement changes its state.
   const bool was_dynamic = decide_ && decided_label(k, k.t_last_update) == ObjectLabel::Dynamic;
   Eigen::Vector3d measured = m.centroid;  // the centre fed to the filter (for velocity init)
@@ -352,7 +376,10 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const Eigen::Vector3d moved = m.box.center - first.box.center;
     const bool stationary =
         span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
-    if (!stationary && !beside_mover) score = std::max(score, -decision_.negative_clamp);
+    // A part of a settled static object (decision.inside_static_margin) that shows no motion.
+    if (inside_static && score < 0.0) score = -decision_.frame_clamp;
+    if (!stationary && !beside_mover && !inside_static)
+      score = std::max(score, -decision_.negative_clamp);
     // At the range limit Algorithm 2 judges nothing (the old position was out of range), and the
     // kinematic evidence must not mistake the range sphere's cut sliding with the drone for motion:
     // drifts_apart is a displacement the drone's own motion does not explain.
@@ -527,11 +554,13 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
   std::vector<bool> used(filters_.size(), false);
   // Before any correction: which tracks were dynamic, where they were predicted.
   const std::vector<bool> beside = beside_movers(measurements, filter_of);
+  const std::vector<bool> inside = inside_statics(measurements, filter_of, t);
   for (std::size_t m = 0; m < n; ++m) {
     const int f = m < filter_of.size() ? filter_of[m] : -1;
     if (f < 0 || used[static_cast<std::size_t>(f)]) continue;
     used[static_cast<std::size_t>(f)] = true;
-    correct(filters_[static_cast<std::size_t>(f)], measurements[m], sensor, t, beside[m]);
+    correct(filters_[static_cast<std::size_t>(f)], measurements[m], sensor, t, beside[m],
+            inside[m]);
     result[m] = filters_[static_cast<std::size_t>(f)].id;
   }
   for (std::size_t f = 0; f < filters_.size(); ++f) {

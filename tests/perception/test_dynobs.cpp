@@ -758,6 +758,53 @@ TEST(Dynobs, AnUprightBodyHasDepthAndABoxFaceHasNot) {
   EXPECT_FALSE(upright_body(walker, 1.8, 0.8, 0.1));  // not tall enough
 }
 
+/// A static box's settled track (one frame of false motion, then static) beside a walker-sized
+/// mover whose track is dynamic, walking along the box's face 0.4 m from it at 1 m/s. At 0.8 s the
+/// mover goes behind the box: its track's nearest cluster is now a sliver at (`sliver_x`, 0.45),
+/// scoring -0.5 (a few points, no motion). How many frames of the following 1.2 s the mover's
+/// track is still reported dynamic.
+int hidden_mover_frames_dynamic(double sliver_x, double margin) {
+  DecisionConfig dc;
+  dc.inside_static_margin = margin;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int frames = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.1 * k;
+    TrackMeasurement box =
+        unjudged_box(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 1.0, 2.0), 300, false);
+    box.judged = 1.0;
+    box.score = k == 0 ? 1.0 : -2.0;
+    box.evidence = k == 0 ? Evidence::Moving : Evidence::Static;
+    const bool hidden = k >= 8;
+    TrackMeasurement other = hidden ? unjudged_box(Eigen::Vector3d(sliver_x, 0.45, 0.8),
+                                                   Eigen::Vector3d(0.05, 0.3, 1.2), 12, false)
+                                    : unjudged_box(Eigen::Vector3d(-0.9, 1.5 - t, 0.8),
+                                                   Eigen::Vector3d(0.5, 0.5, 1.6), 120, false);
+    other.judged = 1.0;
+    other.score = hidden ? -0.5 : 2.0;
+    other.evidence = hidden ? Evidence::Unknown : Evidence::Moving;
+    tracker.predict(t);
+    const std::vector<int> ids = tracker.update(t, {box, other}, Eigen::Vector3d(-8.0, 0.0, 2.0));
+    if (!hidden) continue;
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.id == ids[1] && tr.label == ObjectLabel::Dynamic) ++frames;
+  }
+  return frames;
+}
+
+TEST(Dynobs, AMoverHiddenBehindABoxDoesNotLeaveItsTrackOnTheBox) {
+  // The sliver lies on the box's face, inside its settled track's box: a part of the box. The
+  // mover's track, given it, is released within two frames ...
+  const int released = hidden_mover_frames_dynamic(-0.5, 0.1);
+  EXPECT_LE(released, 2);
+  // ... instead of decaying at 0.5 a frame under negative_clamp ...
+  const int protected_frames = hidden_mover_frames_dynamic(-0.5, -1.0);
+  EXPECT_GE(protected_frames, released + 4);
+  // ... which a mover's track still does on a cluster of its own beside the box (an object whose
+  // tests fall silent for a moment).
+  EXPECT_EQ(hidden_mover_frames_dynamic(-0.9, 0.1), protected_frames);
+}
+
 TEST(Dynobs, OverlapsXyComparesTheRotatedBoxesShadows) {
   Obb a, b;
   a.size = Eigen::Vector3d(2.0, 1.0, 2.0);  // x in [-1, 1], y in [-0.5, 0.5]

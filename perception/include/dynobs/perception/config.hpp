@@ -253,6 +253,18 @@ struct DecisionConfig {
   /// m cuboids3 +1.1, crossing +0.3; seeds 11-15 and 2 m/s unchanged or higher; no new false
   /// report. < 0 disables it.
   double beside_mover_margin = 0.2;
+  /// m: a dynamic track's cluster that scores below 0 and lies, in x and y, inside the box of a
+  /// settled static track (never dynamic, no positive evidence, at least 0.5 s old, matched within
+  /// the last 0.2 s) grown by inside_static_margin is a part of that static object: it scores
+  /// -frame_clamp, in full. A mover hidden behind a box hands its track to a sliver of the box's
+  /// newly seen face (9-14 points: its scores, -0.2 to -0.6, are too weak to end the track, which
+  /// was reported there for 4-6 frames). Set on seeds 1-5: crossing_stop_go 89.13 -> 89.45 %,
+  /// terrain 92.52 -> 92.68 %, the rest unchanged (0.05 and 0.2 m the same). Seeds 6-10: cuboids3
+  /// 88.8 -> 89.6 %, pedestrians +0.3; seeds 11-15: cuboids3 +1.0, terrain +0.9, crossing +0.8;
+  /// avia preset: cuboids3 +2.1, crossing +0.7, static_only 15 -> 8 false frames; flown at 3 m:
+  /// terrain +1.5, pedestrians +0.9, cuboids3 +0.4, static_only 13 -> 5; nothing lower. < 0
+  /// disables it.
+  double inside_static_margin = 0.1;
   /// ... when only Algorithm 2 saw motion while the free-space test judged at least
   /// plane_only_tested of the cluster's points and saw none. Algorithm 2's false passes are
   /// systematic where the reference's local plane spans a corner (the bottom strip of a box face

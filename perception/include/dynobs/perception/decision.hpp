@@ -50,6 +50,10 @@ Obb with_bottom_of(const Obb& before, const Obb& now, double top_tolerance);
 /// shadows, as axis-aligned bounds, touch once grown by `margin`).
 bool overlaps_xy(const Obb& a, const Obb& b, double margin);
 
+/// The extents of `inner` along x and along y lie within those of `outer` grown by `margin` on
+/// each side.
+bool inside_xy(const Obb& inner, const Obb& outer, double margin);
+
 /// The box stands upright and is walker-sized: at least min_height tall, and its sides other than
 /// the most vertical one at most max_footprint long.
 bool upright_compact(const Obb& box, double min_height, double max_footprint);

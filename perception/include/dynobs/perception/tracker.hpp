@@ -131,7 +131,11 @@ class Tracker {
 
  private:
   void correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Vector3d& sensor, double t,
-               bool beside_mover = false);
+               bool beside_mover = false, bool inside_static = false);
+  /// Object-decision mode, per measurement: matched to a dynamic track, and inside the box of a
+  /// settled static track (decision.inside_static_margin).
+  std::vector<bool> inside_statics(const std::vector<TrackMeasurement>& measurements,
+                                   const std::vector<int>& filter_of, double t) const;
   /// Object-decision mode, per measurement: matched to a dynamic track and scoring -frame_clamp
   /// beside a measurement of another dynamic track that scores above 0
   /// (decision.beside_mover_margin).
