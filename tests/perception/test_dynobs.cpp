@@ -493,6 +493,33 @@ TEST(Dynobs, AMoverComingBackIntoRangeTakesTheGhostOfItsTrack) {
   EXPECT_LT(reappearing_box_first_report(1.4, 0.5), 0.0);
 }
 
+/// A box that both point tests judged in full, with this frame score and evidence.
+TrackMeasurement scored_box(const Eigen::Vector3d& center, const Eigen::Vector3d& size, int points,
+                            double score, Evidence evidence) {
+  TrackMeasurement m = unjudged_box(center, size, points, false);
+  m.judged = 1.0;
+  m.score = score;
+  m.evidence = evidence;
+  return m;
+}
+
+/// Frames 0..20 (0.1 s apart) of the measurements `at(k, t)` gives, the drone 8 m out: in how many
+/// of those from frame `from` on the track of measurement `watched` is reported dynamic.
+template <typename At>
+int frames_reported_dynamic(const DecisionConfig& dc, int from, std::size_t watched, At&& at) {
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int frames = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.1 * k;
+    tracker.predict(t);
+    const std::vector<int> ids = tracker.update(t, at(k, t), Eigen::Vector3d(-8.0, 0.0, 2.0));
+    if (k < from) continue;
+    for (const Track& tr : tracker.tracks(t))
+      if (tr.id == ids[watched] && tr.label == ObjectLabel::Dynamic) ++frames;
+  }
+  return frames;
+}
+
 /// A box's track made dynamic by a mover fused with it: for 0.5 s the box's cluster also holds
 /// part of a mover (2.3 m long instead of 1.5, its centre 0.4 m off the box's, motion in its
 /// points: score +2); from then on it is the box alone (score -2) while the mover, tracked on its
@@ -501,28 +528,15 @@ TEST(Dynobs, AMoverComingBackIntoRangeTakesTheGhostOfItsTrack) {
 int fused_box_frames_dynamic(double gap_y, double margin) {
   DecisionConfig dc;
   dc.beside_mover_margin = margin;
-  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
-  int frames = 0;
-  for (int k = 0; k <= 20; ++k) {
-    const double t = 0.1 * k;
+  return frames_reported_dynamic(dc, 6, 0, [&](int k, double) {
     const bool fused = k <= 5;
-    TrackMeasurement box = unjudged_box(Eigen::Vector3d(fused ? 0.4 : 0.0, 0.0, 1.0),
-                                        Eigen::Vector3d(fused ? 2.3 : 1.5, 1.0, 2.0), 200, false);
-    box.judged = 1.0;
-    box.score = fused ? 2.0 : -2.0;
-    box.evidence = fused ? Evidence::Moving : Evidence::Static;
-    TrackMeasurement mover =
-        unjudged_box(Eigen::Vector3d(0.9, gap_y, 0.7), Eigen::Vector3d(0.8, 0.8, 1.4), 150, false);
-    mover.judged = 1.0;
-    mover.score = 2.0;
-    mover.evidence = Evidence::Moving;
-    tracker.predict(t);
-    const std::vector<int> ids = tracker.update(t, {box, mover}, Eigen::Vector3d(-8.0, 0.0, 2.0));
-    if (fused) continue;
-    for (const Track& tr : tracker.tracks(t))
-      if (tr.id == ids[0] && tr.label == ObjectLabel::Dynamic) ++frames;
-  }
-  return frames;
+    return std::vector<TrackMeasurement>{
+        scored_box(Eigen::Vector3d(fused ? 0.4 : 0.0, 0.0, 1.0),
+                   Eigen::Vector3d(fused ? 2.3 : 1.5, 1.0, 2.0), 200, fused ? 2.0 : -2.0,
+                   fused ? Evidence::Moving : Evidence::Static),
+        scored_box(Eigen::Vector3d(0.9, gap_y, 0.7), Eigen::Vector3d(0.8, 0.8, 1.4), 150, 2.0,
+                   Evidence::Moving)};
+  });
 }
 
 TEST(Dynobs, ABoxsTrackLetsGoOnceTheMoverBesideItHasItsOwn) {
@@ -766,30 +780,18 @@ TEST(Dynobs, AnUprightBodyHasDepthAndABoxFaceHasNot) {
 int hidden_mover_frames_dynamic(double sliver_x, double margin) {
   DecisionConfig dc;
   dc.inside_static_margin = margin;
-  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
-  int frames = 0;
-  for (int k = 0; k <= 20; ++k) {
-    const double t = 0.1 * k;
-    TrackMeasurement box =
-        unjudged_box(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 1.0, 2.0), 300, false);
-    box.judged = 1.0;
-    box.score = k == 0 ? 1.0 : -2.0;
-    box.evidence = k == 0 ? Evidence::Moving : Evidence::Static;
-    const bool hidden = k >= 8;
-    TrackMeasurement other = hidden ? unjudged_box(Eigen::Vector3d(sliver_x, 0.45, 0.8),
-                                                   Eigen::Vector3d(0.05, 0.3, 1.2), 12, false)
-                                    : unjudged_box(Eigen::Vector3d(-0.9, 1.5 - t, 0.8),
-                                                   Eigen::Vector3d(0.5, 0.5, 1.6), 120, false);
-    other.judged = 1.0;
-    other.score = hidden ? -0.5 : 2.0;
-    other.evidence = hidden ? Evidence::Unknown : Evidence::Moving;
-    tracker.predict(t);
-    const std::vector<int> ids = tracker.update(t, {box, other}, Eigen::Vector3d(-8.0, 0.0, 2.0));
-    if (!hidden) continue;
-    for (const Track& tr : tracker.tracks(t))
-      if (tr.id == ids[1] && tr.label == ObjectLabel::Dynamic) ++frames;
-  }
-  return frames;
+  return frames_reported_dynamic(dc, 8, 1, [&](int k, double t) {
+    const TrackMeasurement box =
+        scored_box(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 1.0, 2.0), 300,
+                   k == 0 ? 1.0 : -2.0, k == 0 ? Evidence::Moving : Evidence::Static);
+    if (k >= 8)
+      return std::vector<TrackMeasurement>{
+          box, scored_box(Eigen::Vector3d(sliver_x, 0.45, 0.8), Eigen::Vector3d(0.05, 0.3, 1.2), 12,
+                          -0.5, Evidence::Unknown)};
+    return std::vector<TrackMeasurement>{
+        box, scored_box(Eigen::Vector3d(-0.9, 1.5 - t, 0.8), Eigen::Vector3d(0.5, 0.5, 1.6), 120,
+                        2.0, Evidence::Moving)};
+  });
 }
 
 TEST(Dynobs, AMoverHiddenBehindABoxDoesNotLeaveItsTrackOnTheBox) {
