@@ -133,14 +133,17 @@ void Tracker::reset() {
   next_id_ = 1;
 }
 
+bool Tracker::settled(const KalmanTrack& k, double t) {
+  return !k.dynamic && !(k.evidence > 0.0) && t - k.t_birth >= 0.5;
+}
+
 std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
   std::vector<SplitBox> out;
   for (const KalmanTrack& k : filters_) {
     if (k.observed.empty() || t - k.t_last_update > max_age) continue;
     // Moving: reported dynamic. Static: never showed motion, for long enough to be sure. Tracks in
     // between do not take part.
-    const bool settled = !k.dynamic && !(k.evidence > 0.0) && t - k.t_birth >= 0.5;
-    if (!k.dynamic && !settled) continue;
+    if (!k.dynamic && !settled(k, t)) continue;
     SplitBox b{k.observed.back().box, k.dynamic};
     b.box.center += k.v * (t - k.t_last_update);
     out.push_back(b);
@@ -270,16 +273,14 @@ std::vector<bool> Tracker::inside_statics(const std::vector<TrackMeasurement>& m
   const std::size_t n = measurements.size();
   std::vector<bool> out(n, false);
   if (!decide_ || decision_.inside_static_margin < 0.0) return out;
-  std::vector<Obb> settled;
+  std::vector<Obb> statics;
   for (const KalmanTrack& g : filters_)
-    if (!g.dynamic && !(g.evidence > 0.0) && t - g.t_birth >= 0.5 - kFrameTimeSlack &&
-        t - g.t_last_update <= 0.2 + kFrameTimeSlack)
-      settled.push_back(box_of(g));
-  if (settled.empty()) return out;
+    if (settled(g, t) && t - g.t_last_update <= 0.2 + kFrameTimeSlack) statics.push_back(box_of(g));
+  if (statics.empty()) return out;
   for (std::size_t m = 0; m < n; ++m) {
     const int f = m < filter_of.size() ? filter_of[m] : -1;
     if (f < 0 || !filters_[static_cast<std::size_t>(f)].dynamic) continue;
-    for (const Obb& b : settled) {
+    for (const Obb& b : statics) {
       if (inside_xy(measurements[m].box, b, decision_.inside_static_margin)) {
         out[m] = true;
         break;

@@ -134,6 +134,9 @@ class Tracker {
                bool beside_mover = false, bool inside_static = false);
   /// Object-decision mode, per measurement: matched to a dynamic track, and inside the box of a
   /// settled static track (decision.inside_static_margin).
+  /// A static track sure to be static: never dynamic, no positive evidence, at least 0.5 s old
+  /// (the static boxes of the split, and decision.inside_static_margin).
+  static bool settled(const KalmanTrack& k, double t);
   std::vector<bool> inside_statics(const std::vector<TrackMeasurement>& measurements,
                                    const std::vector<int>& filter_of, double t) const;
   /// Object-decision mode, per measurement: matched to a dynamic track and scoring -frame_clamp
