@@ -1,6 +1,7 @@
 #include "dynobs/perception/dbscan.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 #include "dynobs/perception/grid_index.hpp"
@@ -38,34 +39,72 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& input, const DbscanConfi
   }
   const std::vector<int>& order = grid.order();
   const std::vector<Eigen::Vector3f>& sorted = grid.sorted_points();
-  // Range query: |N_ε(p)| (p included) and, in fresh[0..nfresh), the neighbours not yet in a
-  // cluster and not yet queued (only those can still change label). Raw pointers keep the inner
-  // loop free of reloads (no aliasing through push_back).
-  std::vector<int> fresh(n + 1);  // +1: the branch-free loop writes one slot past the last
+  // The search runs in the grid's order (position j holds point order[j]), so that a candidate's
+  // coordinates and flags are contiguous (no gather through order[]); points are still visited
+  // and queued in index order, so the labels are those of Algorithm 1. Coordinates are split per
+  // axis for the 4-wide distance test.
+  std::vector<int> pos(n);
+  for (std::size_t j = 0; j < n; ++j) pos[static_cast<std::size_t>(order[j])] = static_cast<int>(j);
+  // kPad spare slots: the 4-wide loop below reads up to 3 past a cell's end (masked off).
+  constexpr std::size_t kPad = 3;
+  std::vector<float> xs(n + kPad, 0.0f), ys(n + kPad, 0.0f), zs(n + kPad, 0.0f);
+  for (std::size_t j = 0; j < n; ++j) {
+    xs[j] = sorted[j].x();
+    ys[j] = sorted[j].y();
+    zs[j] = sorted[j].z();
+  }
+  std::vector<int> label(n);
+  for (std::size_t j = 0; j < n; ++j) label[j] = out.cluster_id[static_cast<std::size_t>(order[j])];
+  std::vector<std::uint8_t> core(n, 0);
+  // Range query: |N_ε(p)| (p included) and, in fresh[0..nfresh), the neighbours not yet queued.
+  // S is a set (S <- S ∪ N): each point enters it once. A labelled point was queued first, so
+  // "not queued" is also "not yet in a cluster". Raw pointers keep the inner loop free of reloads
+  // (no aliasing through push_back).
+  std::vector<int> fresh(n + 4);  // the branch-free loop writes up to 4 slots past the last
   std::size_t nfresh = 0;
-  std::vector<std::uint8_t> queued(n, 0);  // S is a set (S <- S ∪ N): each point enters it once
-  const Eigen::Vector3f* sp = sorted.data();
-  const int* op = order.data();
-  const int* label = out.cluster_id.data();
+  std::vector<std::uint8_t> queued(n + kPad, 0);
+  const float* xp = xs.data();
+  const float* yp = ys.data();
+  const float* zp = zs.data();
   const std::uint8_t* qd = queued.data();
   int* fp = fresh.data();
-  auto range_query = [&](std::size_t i) {
-    std::size_t count = 0, nf = 0;
-    const Eigen::Vector3f p = points[i];
-    const int c = grid.cell_of(i);
+  auto range_query = [&](std::size_t j0) {
+    std::size_t nf = 0;
+    const Eigen::Vector3f p = sorted[j0];
+    const float px = p.x(), py = p.y(), pz = p.z();
+    const int c = grid.cell_of(static_cast<std::size_t>(order[j0]));
+    // Four candidates at a time (GCC vector extensions: SSE on x86-64, NEON on ARM), with the same
+    // IEEE single-precision operations as (q - p).squaredNorm() <= ε², so the same neighbours.
+    using F4 = float __attribute__((vector_size(16)));
+    using I4 = std::int32_t __attribute__((vector_size(16)));
+    const F4 vx = {px, px, px, px}, vy = {py, py, py, py}, vz = {pz, pz, pz, pz};
+    const F4 ve = {eps2, eps2, eps2, eps2};
+    const I4 lane_id = {0, 1, 2, 3};
+    I4 vcount = {0, 0, 0, 0};
     for (int k = nb_begin[c]; k < nb_begin[c + 1]; ++k) {
       const int cell = nb[k];
       if (grid.cell_distance2(cell, p) > eps2) continue;  // no point of that cell can be within ε
       const int end = grid.cell_begin(cell + 1);
-      for (int j = grid.cell_begin(cell); j < end; ++j) {
+      for (int j = grid.cell_begin(cell); j < end; j += 4) {
+        F4 x, y, z;
+        std::memcpy(&x, xp + j, sizeof x);
+        std::memcpy(&y, yp + j, sizeof y);
+        std::memcpy(&z, zp + j, sizeof z);
+        const F4 dx = x - vx, dy = y - vy, dz = z - vz;
+        const F4 d2 = (dx * dx + dy * dy) + dz * dz;
+        // Lanes past the cell's end read the next cell (or the padding) and are masked off.
+        const I4 in = (d2 <= ve) & (lane_id < end - j);
+        vcount -= in;
         // Branch-free: about half of the candidates are neighbours, so a branch mispredicts often.
-        const int q = op[j];
-        const bool in = (sp[j] - p).squaredNorm() <= eps2;
-        count += in;
-        fp[nf] = q;
-        nf += in & (label[q] < 0) & (qd[q] == 0);
+        for (int l = 0; l < 4; ++l) {
+          fp[nf] = j + l;
+          nf += static_cast<std::size_t>(in[l] & 1) & (qd[j + l] == 0);
+        }
       }
     }
+    const std::size_t count =
+        static_cast<std::size_t>(vcount[0]) + static_cast<std::size_t>(vcount[1]) +
+        static_cast<std::size_t>(vcount[2]) + static_cast<std::size_t>(vcount[3]);
     nfresh = nf;
     return count;
   };
@@ -73,38 +112,43 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& input, const DbscanConfi
   std::vector<int> seeds;
   int next_id = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (out.cluster_id[i] != kUndefined) continue;
-    if (range_query(i) < min_pts) {
-      out.cluster_id[i] = kNoise;
+    const std::size_t ji = static_cast<std::size_t>(pos[i]);
+    if (label[ji] != kUndefined) continue;
+    if (range_query(ji) < min_pts) {
+      label[ji] = kNoise;
       continue;
     }
     const int id = next_id++;
-    out.cluster_id[i] = id;
-    out.core[i] = 1;
+    label[ji] = id;
+    core[ji] = 1;
     seeds.clear();
-    queued[i] = 1;
+    queued[ji] = 1;
     for (std::size_t f = 0; f < nfresh; ++f) {
       const int q = fresh[f];
-      if (static_cast<std::size_t>(q) != i) {
+      if (static_cast<std::size_t>(q) != ji) {
         seeds.push_back(q);
-        queued[q] = 1;
+        queued[static_cast<std::size_t>(q)] = 1;
       }
     }
     for (std::size_t s = 0; s < seeds.size(); ++s) {
-      const int q = seeds[s];
-      if (out.cluster_id[q] == kNoise) {
-        out.cluster_id[q] = id;  // border point (already known not to be core)
+      const std::size_t q = static_cast<std::size_t>(seeds[s]);
+      if (label[q] == kNoise) {
+        label[q] = id;  // border point (already known not to be core)
         continue;
       }
-      if (out.cluster_id[q] != kUndefined) continue;
-      out.cluster_id[q] = id;
-      if (range_query(static_cast<std::size_t>(q)) < min_pts) continue;  // border point
-      out.core[q] = 1;
+      if (label[q] != kUndefined) continue;
+      label[q] = id;
+      if (range_query(q) < min_pts) continue;  // border point
+      core[q] = 1;
       for (std::size_t f = 0; f < nfresh; ++f) {
         seeds.push_back(fresh[f]);
-        queued[fresh[f]] = 1;
+        queued[static_cast<std::size_t>(fresh[f])] = 1;
       }
     }
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    out.cluster_id[static_cast<std::size_t>(order[j])] = label[j];
+    out.core[static_cast<std::size_t>(order[j])] = core[j];
   }
   out.num_clusters = next_id;
   return out;

@@ -62,6 +62,8 @@ void GridIndex::build(const std::vector<Eigen::Vector3f>& points, float cell) {
   }
   // Counting sort of the point indices by cell.
   const std::size_t cells = cell_coord_.size();
+  cell_lo_.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) cell_lo_[c] = cell_coord_[c].cast<float>() * cell_;
   cell_begin_.assign(cells + 1, 0);
   for (std::size_t c = 0; c < cells; ++c) cell_begin_[c + 1] = cell_begin_[c] + count[c];
   std::vector<int> fill(cell_begin_.begin(), cell_begin_.end() - 1);
@@ -175,22 +177,36 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
                          std::vector<std::pair<float, int>>& out) const {
   out.clear();
   if (k <= 0) return;
-  const std::size_t kk = static_cast<std::size_t>(k);
+  // The k best so far, sorted, in a fixed array on the stack for the usual small k (the vector's
+  // insert and pop_back cost more than the search); a larger k uses the same code on a heap copy.
+  constexpr int kStack = 32;
+  std::pair<float, int> stack_best[kStack];
+  std::vector<std::pair<float, int>> heap_best;
+  std::pair<float, int>* best = stack_best;
+  if (k > kStack) {
+    heap_best.resize(static_cast<std::size_t>(k));
+    best = heap_best.data();
+  }
+  int held = 0;
   // Pruning bound: r2 until k points are held, then the k-th best distance.
   float bound = r2;
   search(p, bound, false, [&](int cell) {
     for (int j = cell_begin_[cell]; j < cell_begin_[cell + 1]; ++j) {
       const std::pair<float, int> e((sorted_[j] - p).squaredNorm(), order_[j]);
       if (!(e.first <= bound)) continue;  // also drops NaN distances
-      if (out.size() == kk) {
-        if (!(e < out.back())) continue;
-        out.pop_back();
+      if (held == k && !(e < best[k - 1])) continue;
+      // Insertion: shift the larger entries up one slot (the last falls off when full).
+      int i = held < k ? held++ : k - 1;
+      while (i > 0 && e < best[i - 1]) {
+        best[i] = best[i - 1];
+        --i;
       }
-      out.insert(std::upper_bound(out.begin(), out.end(), e), e);
-      if (out.size() == kk) bound = out.back().first;
+      best[i] = e;
+      if (held == k) bound = best[k - 1].first;
     }
     return false;
   });
+  out.assign(best, best + held);
 }
 
 void GridIndex::neighbour_cells(int cell, std::vector<int>& out) const {

@@ -1,5 +1,5 @@
-// DBSCAN against a brute-force reference: identical core sets and core partitions (up to
-// relabelling), borders within ε of a core of their own cluster, identical noise.
+// DBSCAN against a brute-force reference: identical core sets, identical labels (Algorithm 1's
+// index order), borders within ε of a core of their own cluster, identical noise.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -55,6 +55,10 @@ void expect_equivalent(const std::vector<Eigen::Vector3f>& pts, double eps, int 
   const DbscanResult b = brute_dbscan(pts, eps, min_pts);
   ASSERT_EQ(a.num_clusters, b.num_clusters);
   ASSERT_EQ(a.core, b.core);
+  // Algorithm 1's labels exactly, not only up to relabelling: clusters numbered by their smallest
+  // core index, a border point in the first (lowest-numbered) cluster that reaches it. The grid
+  // search visits candidates in its own order, four at a time; that must not show.
+  EXPECT_EQ(a.cluster_id, b.cluster_id);
   std::map<int, int> a2b, b2a;
   const float e2 = static_cast<float>(eps * eps);
   for (std::size_t i = 0; i < pts.size(); ++i) {

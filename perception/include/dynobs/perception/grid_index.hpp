@@ -49,7 +49,7 @@ class GridIndex {
   const std::vector<Eigen::Vector3f>& sorted_points() const { return sorted_; }
   /// Squared distance from p to the axis-aligned box of cell c (0 inside), for pruning.
   float cell_distance2(int c, const Eigen::Vector3f& p) const {
-    const Eigen::Vector3f lo = cell_coord_[c].cast<float>() * cell_;
+    const Eigen::Vector3f& lo = cell_lo_[c];
     const Eigen::Vector3f d = (lo - p).cwiseMax(p - lo - Eigen::Vector3f::Constant(cell_));
     return d.cwiseMax(0.0f).squaredNorm();
   }
@@ -92,6 +92,7 @@ class GridIndex {
   std::vector<int> table_;                          ///< dense table: cell id or -1
   std::vector<Eigen::Vector3i> coord_;              ///< build scratch: each point's cell
   std::vector<Eigen::Vector3i> cell_coord_;
+  std::vector<Eigen::Vector3f> cell_lo_;  ///< cell_coord_ * cell_: each cell's lower corner
   std::vector<int> cell_begin_{0};
   std::vector<int> order_;
   std::vector<Eigen::Vector3f> sorted_;
