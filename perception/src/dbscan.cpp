@@ -74,7 +74,8 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& input, const DbscanConfi
     const float px = p.x(), py = p.y(), pz = p.z();
     const int c = grid.cell_of(static_cast<std::size_t>(order[j0]));
     // Four candidates at a time (GCC vector extensions: SSE on x86-64, NEON on ARM), with the same
-    // IEEE single-precision operations as (q - p).squaredNorm() <= ε², so the same neighbours.
+    // IEEE single-precision operations as (q - p).squaredNorm() <= ε², summed in its order
+    // (dx² + (dy² + dz²)), so the same neighbours.
     using F4 = float __attribute__((vector_size(16)));
     using I4 = std::int32_t __attribute__((vector_size(16)));
     const F4 vx = {px, px, px, px}, vy = {py, py, py, py}, vz = {pz, pz, pz, pz};
@@ -91,7 +92,7 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& input, const DbscanConfi
         std::memcpy(&y, yp + j, sizeof y);
         std::memcpy(&z, zp + j, sizeof z);
         const F4 dx = x - vx, dy = y - vy, dz = z - vz;
-        const F4 d2 = (dx * dx + dy * dy) + dz * dz;
+        const F4 d2 = dx * dx + (dy * dy + dz * dz);
         // Lanes past the cell's end read the next cell (or the padding) and are masked off.
         const I4 in = (d2 <= ve) & (lane_id < end - j);
         vcount -= in;

@@ -2,6 +2,7 @@
 // index order), borders within ε of a core of their own cluster, identical noise.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -119,6 +120,41 @@ TEST(PerceptionDbscan, PointsExactlyEpsApartAreNeighbours) {
   EXPECT_EQ(r.cluster_id[3], -1);
   cfg.min_pts = 1;  // every point is its own core
   EXPECT_EQ(dbscan(pts, cfg).num_clusters, 2);
+}
+
+TEST(PerceptionDbscan, NeighbourTestRoundsAsSquaredNormDoes) {
+  // Offsets whose squared length, summed as Eigen's squaredNorm() does (dx² + (dy² + dz²)), is at
+  // most ε² while the other order ((dx² + dy²) + dz²) rounds above it, or the reverse. The grid
+  // search must decide them as the brute-force reference does, to the last bit.
+  const float eps = 0.3f;
+  const float e2 = eps * eps;
+  int found = 0;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.05f, 0.2f);
+  for (int trial = 0; trial < 20000 && found < 8; ++trial) {
+    const float dx = u(rng), dy = u(rng);
+    const float rest = e2 - dx * dx - dy * dy;
+    if (!(rest > 0.0f)) continue;
+    float dz = std::sqrt(rest);
+    for (int step = -4; step <= 4; ++step) {
+      const float z = dz + static_cast<float>(step) * 1e-8f;
+      // Two points that differ by about (dx, dy, z), minPts 2: one cluster exactly when
+      // squaredNorm() puts them within ε.
+      const std::vector<Eigen::Vector3f> pts = {{1.0f, 1.0f, 1.0f},
+                                                {1.0f + dx, 1.0f + dy, 1.0f + z}};
+      const Eigen::Vector3f d = pts[1] - pts[0];
+      const float other_order = (d.x() * d.x() + d.y() * d.y()) + d.z() * d.z();
+      if ((d.squaredNorm() <= e2) == (other_order <= e2)) continue;
+      DbscanConfig cfg;
+      cfg.eps = eps;
+      cfg.min_pts = 2;
+      EXPECT_EQ(dbscan(pts, cfg).num_clusters, d.squaredNorm() <= e2 ? 1 : 0)
+          << dx << " " << dy << " " << z;
+      EXPECT_EQ(brute_dbscan(pts, eps, 2).num_clusters, dbscan(pts, cfg).num_clusters);
+      ++found;
+    }
+  }
+  EXPECT_GE(found, 4);  // the search must have found boundary cases, or it tested nothing
 }
 
 TEST(PerceptionDbscan, DegenerateInputs) {
