@@ -177,16 +177,10 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
                          std::vector<std::pair<float, int>>& out) const {
   out.clear();
   if (k <= 0) return;
-  // The k best so far, sorted, in a fixed array on the stack for the usual small k (the vector's
-  // insert and pop_back cost more than the search); a larger k uses the same code on a heap copy.
-  constexpr int kStack = 32;
-  std::pair<float, int> stack_best[kStack];
-  std::vector<std::pair<float, int>> heap_best;
-  std::pair<float, int>* best = stack_best;
-  if (k > kStack) {
-    heap_best.resize(static_cast<std::size_t>(k));
-    best = heap_best.data();
-  }
+  // The k best so far, sorted, in out's first `held` slots, shifted by hand (the vector's insert
+  // and pop_back cost more than the search); trimmed to `held` at the end.
+  out.resize(static_cast<std::size_t>(k));
+  std::pair<float, int>* best = out.data();
   int held = 0;
   // Pruning bound: r2 until k points are held, then the k-th best distance.
   float bound = r2;
@@ -206,7 +200,7 @@ void GridIndex::knearest(const Eigen::Vector3f& p, float r2, int k,
     }
     return false;
   });
-  out.assign(best, best + held);
+  out.resize(static_cast<std::size_t>(held));
 }
 
 void GridIndex::neighbour_cells(int cell, std::vector<int>& out) const {
