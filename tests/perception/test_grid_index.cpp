@@ -71,7 +71,7 @@ TEST(PerceptionGridIndex, DenseAndHashedTablesFindEveryNeighbourAndAgree) {
       if (d2 <= cell * cell) all.emplace_back(d2, static_cast<int>(i));
     }
     std::sort(all.begin(), all.end());
-    for (int k : {1, 3, 8}) {
+    for (int k : {1, 3, 8, 40}) {  // 40: more than any query here holds, so all of them
       std::vector<std::pair<float, int>> want_k(all.begin(),
                                                 all.begin() + std::min<std::size_t>(k, all.size()));
       std::vector<std::pair<float, int>> got;
