@@ -443,6 +443,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
     k.last_score = score;
     k.turning = was_dynamic && box_keeps_moving(k.observed, decision_);
+    if (k.v.head<2>().norm() >= decision_.turn_recent_speed) k.t_fast = t;
     if (m.evidence == Evidence::Moving) {
       k.t_last_moving = t;
       ++k.hits;
@@ -601,8 +602,14 @@ ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
   // A track that has lived long enough for its velocity to settle and now stands still stopped —
   // unless its points still show motion or its box still moves (a walker turning round passes
   // through v = 0: the filter lags the box).
+  // A walker that was moving fast a moment ago and whose points still move is turning round
+  // (decision.turn_recent_window).
+  const bool walker_turning = decision_.turn_recent_window > 0.0 && k.last_score > 0.0 &&
+                              t - k.t_fast <= decision_.turn_recent_window + kFrameTimeSlack &&
+                              upright_compact(box_of(k), decision_.kin_range_upright_height,
+                                              decision_.kin_range_upright_footprint);
   if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed &&
-      k.last_score < decision_.evidence_on && !k.turning)
+      k.last_score < decision_.evidence_on && !k.turning && !walker_turning)
     return ObjectLabel::Uncertain;
   return ObjectLabel::Dynamic;
 }

@@ -955,6 +955,53 @@ TEST(Dynobs, AWalkerTurningRoundStaysDynamicWhileItsFilterCatchesUp) {
   EXPECT_EQ(frames_not_dynamic_after_2s(false, 0.2), standing);
 }
 
+/// Frames after t = 2 s in which a track is not reported dynamic, when its box of `size` moves
+/// along x at `speed` for 2 s and then turns round at once, its points passing the motion test all
+/// the way (frame score +1, below evidence_on). Its x extent swings by 0.3 m every other frame
+/// pair, as a walker's legs do, so its ends do not both follow the box over turn_window (0.2 s).
+int frames_stopped_after_a_turn(double turn_recent_window, const Eigen::Vector3d& size,
+                                double speed) {
+  DecisionConfig dc;
+  dc.turn_recent_window = turn_recent_window;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int not_dynamic = 0;
+  for (int k = 0; k <= 35; ++k) {
+    const double t = 0.1 * k;
+    const double x = speed * (t <= 2.0 + 1e-9 ? t : 4.0 - t);
+    std::vector<TrackMeasurement> m(1);
+    m[0].box.center = Eigen::Vector3d(x, 5.0, 0.5 * size.z());
+    m[0].box.size = size + Eigen::Vector3d((k / 2) % 2 == 0 ? 0.0 : 0.3, 0.0, 0.0);
+    m[0].centroid = m[0].box.center;
+    m[0].points = 150;
+    m[0].judged = 0.0;  // no kinematic evidence: the point score and the stop rule decide
+    m[0].score = 1.0;
+    m[0].evidence = Evidence::Moving;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
+    const std::vector<Track> tracks = tracker.tracks(t);
+    EXPECT_EQ(tracks.size(), 1u) << t;
+    if (t > 2.0 + 1e-9 && (tracks.empty() || tracks[0].label != ObjectLabel::Dynamic))
+      ++not_dynamic;
+  }
+  return not_dynamic;
+}
+
+TEST(Dynobs, AWalkerWhosePointsStillMoveIsTurningNotStopped) {
+  const Eigen::Vector3d walker(0.5, 0.4, 1.7);
+  // Without the rule the filter's pass through v = 0 reports the walker stopped.
+  EXPECT_GT(frames_stopped_after_a_turn(0.0, walker, 1.0), 0);
+  EXPECT_EQ(frames_stopped_after_a_turn(0.5, walker, 1.0), 0);
+  // Not for a walker-sized track that never moved fast (a static object once reported) ...
+  const int slow = frames_stopped_after_a_turn(0.0, walker, 0.2);
+  EXPECT_GT(slow, 0);
+  EXPECT_EQ(frames_stopped_after_a_turn(0.5, walker, 0.2), slow);
+  // ... nor for a box that is not walker-sized (a low sliver of a face).
+  const Eigen::Vector3d sliver(0.6, 0.05, 0.5);
+  const int sliver_stopped = frames_stopped_after_a_turn(0.0, sliver, 1.0);
+  EXPECT_GT(sliver_stopped, 0);
+  EXPECT_EQ(frames_stopped_after_a_turn(0.5, sliver, 1.0), sliver_stopped);
+}
+
 TEST(Dynobs, EndsFollowABoxThatMovesNotOneThatShrinksAtOneEnd) {
   Obb before;
   before.center = Eigen::Vector3d(1.0, 0.0, 0.5);

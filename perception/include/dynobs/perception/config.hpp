@@ -469,6 +469,23 @@ struct DecisionConfig {
   /// turn_window 0 disables it.
   double turn_window = 0.2;
   double turn_speed = 0.3;
+  /// ... and a walker-sized track (upright_compact with kin_range_upright_height and
+  /// kin_range_upright_footprint) whose filtered horizontal speed reached turn_recent_speed (m/s)
+  /// within the last turn_recent_window (s) is not stopped either while its last frame still
+  /// scored for motion (score > 0). A walker turning round reverses at once; its box rarely
+  /// passes the turn_window test (its ends swing with the legs: table2_pedestrians seed 5, a
+  /// walker seen by 174-193 points, was reported stopped for three frames), but its points go on
+  /// passing Algorithm 2. The speed memory keeps it to tracks that were really moving: without it
+  /// a static walker-sized object once reported stayed reported (flown at 3 m: static_only 5 -> 10
+  /// false frames; at 2 m/s fast_low_static 0 -> 5), and without the walker-size gate a thin
+  /// sliver of a box did (static_only seeds 4-5). Set on seeds 1-5: pedestrians 93.48 -> 93.94 %,
+  /// crowd +0.04, the rest unchanged (window 1.0 s and speed 0.4 m/s the same; 0.3 s: +0.37;
+  /// 0.6 m/s: crowd unchanged). Seeds 6-10: pedestrians +0.08; seeds 11-15: pedestrians +0.24,
+  /// terrain +0.11, crowd +0.08; avia preset pedestrians +0.45, terrain +0.08; 2 m/s pedestrians
+  /// +0.20, crowd +0.17; flown at 3 m pedestrians +0.14; nothing lower and no new false report.
+  /// turn_recent_window 0 disables it.
+  double turn_recent_speed = 0.5;
+  double turn_recent_window = 0.5;
   /// m: Algorithm 2's validity check 1 (in the FOV at t - δ) also needs the point this much inside
   /// the maximum range then: a wall coming into range is sparse there, and its first returns have
   /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m, and

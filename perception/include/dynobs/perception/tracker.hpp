@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,9 @@ struct KalmanTrack {
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
+  /// object-decision mode: last time its filtered horizontal speed reached
+  /// decision.turn_recent_speed
+  double t_fast = -std::numeric_limits<double>::infinity();
   /// object-decision mode: its last cluster reached the range limit
   bool last_range_limit = false;
   /// object-decision mode: velocity of the ghost (decision.ghost_life) this track took at its
