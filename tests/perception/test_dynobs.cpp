@@ -913,26 +913,20 @@ TEST(Dynobs, KinematicWindowCountsFramesDespiteFrameTimeJitter) {
   EXPECT_EQ(first_dynamic_frame([](int k) { return k == 3 ? 3e-5 : 0.0; }), exact);
 }
 
-/// Frames after t = 2 s in which a track is not reported dynamic. Its box moves along x at 1 m/s
-/// for 2 s with motion evidence (reported from the second frame), then, with no more point
-/// evidence, either turns round and walks back at 1 m/s, or jumps back 0.6 m and stands there (a
-/// track left on a static box by the object it was fused with).
-int frames_not_dynamic_after_2s(bool turns, double turn_window) {
-  DecisionConfig dc;
-  dc.turn_window = turn_window;
+/// Frames after t = 2 s, in a 3.5 s run at 10 Hz, in which the one track fed `frame(k, t)` (a box
+/// with no kinematic evidence: only its frame score and the stop rule decide) is not reported
+/// dynamic.
+template <typename Frame>
+int frames_not_dynamic_after_2s(const DecisionConfig& dc, Frame&& frame) {
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   int not_dynamic = 0;
   for (int k = 0; k <= 35; ++k) {
     const double t = 0.1 * k;
-    const double x = t <= 2.0 + 1e-9 ? t : turns ? 4.0 - t : 1.4;
-    std::vector<TrackMeasurement> m(1);
-    m[0].box.center = Eigen::Vector3d(x, 5.0, 0.85);
-    m[0].box.size = Eigen::Vector3d(0.5, 0.4, 1.7);
+    std::vector<TrackMeasurement> m(1, frame(k, t));
     m[0].centroid = m[0].box.center;
     m[0].points = 150;
-    m[0].judged = 0.0;  // no kinematic evidence: only the stop rule decides after t = 2
-    m[0].score = t <= 2.0 + 1e-9 ? 1.0 : 0.0;
-    m[0].evidence = t <= 2.0 + 1e-9 ? Evidence::Moving : Evidence::Unknown;
+    m[0].judged = 0.0;
+    m[0].evidence = m[0].score > 0.0 ? Evidence::Moving : Evidence::Unknown;
     tracker.predict(t);
     tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
     const std::vector<Track> tracks = tracker.tracks(t);
@@ -941,6 +935,30 @@ int frames_not_dynamic_after_2s(bool turns, double turn_window) {
       ++not_dynamic;
   }
   return not_dynamic;
+}
+
+/// A box of `size` standing on the ground at x along the line y = 5, with frame score `score`.
+TrackMeasurement box_at(double x, const Eigen::Vector3d& size, double score) {
+  TrackMeasurement m;
+  m.box.center = Eigen::Vector3d(x, 5.0, 0.5 * size.z());
+  m.box.size = size;
+  m.score = score;
+  return m;
+}
+
+/// Its box moves along x at 1 m/s for 2 s with motion evidence (reported from the second frame),
+/// then, with no more point evidence, either turns round and walks back at 1 m/s, or jumps back
+/// 0.6 m and stands there (a track left on a static box by the object it was fused with).
+int frames_not_dynamic_after_2s(bool turns, double turn_window) {
+  DecisionConfig dc;
+  dc.turn_window = turn_window;
+  return frames_not_dynamic_after_2s(dc, [&](int, double t) {
+    const bool before = t <= 2.0 + 1e-9;
+    return box_at(before  ? t
+                  : turns ? 4.0 - t
+                          : 1.4,
+                  Eigen::Vector3d(0.5, 0.4, 1.7), before ? 1.0 : 0.0);
+  });
 }
 
 TEST(Dynobs, AWalkerTurningRoundStaysDynamicWhileItsFilterCatchesUp) {
@@ -955,35 +973,19 @@ TEST(Dynobs, AWalkerTurningRoundStaysDynamicWhileItsFilterCatchesUp) {
   EXPECT_EQ(frames_not_dynamic_after_2s(false, 0.2), standing);
 }
 
-/// Frames after t = 2 s in which a track is not reported dynamic, when its box of `size` moves
-/// along x at `speed` for 2 s and then turns round at once, its points passing the motion test all
-/// the way (frame score +1, below evidence_on). Its x extent swings by 0.3 m every other frame
-/// pair, as a walker's legs do, so its ends do not both follow the box over turn_window (0.2 s).
+/// The same, when its box of `size` moves along x at `speed` for 2 s and then turns round at once,
+/// its points passing the motion test all the way (frame score +1, below evidence_on). Its x extent
+/// swings by 0.3 m every other frame pair, as a walker's legs do, so its ends do not both follow
+/// the box over turn_window (0.2 s).
 int frames_stopped_after_a_turn(double turn_recent_window, const Eigen::Vector3d& size,
                                 double speed) {
   DecisionConfig dc;
   dc.turn_recent_window = turn_recent_window;
-  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
-  int not_dynamic = 0;
-  for (int k = 0; k <= 35; ++k) {
-    const double t = 0.1 * k;
-    const double x = speed * (t <= 2.0 + 1e-9 ? t : 4.0 - t);
-    std::vector<TrackMeasurement> m(1);
-    m[0].box.center = Eigen::Vector3d(x, 5.0, 0.5 * size.z());
-    m[0].box.size = size + Eigen::Vector3d((k / 2) % 2 == 0 ? 0.0 : 0.3, 0.0, 0.0);
-    m[0].centroid = m[0].box.center;
-    m[0].points = 150;
-    m[0].judged = 0.0;  // no kinematic evidence: the point score and the stop rule decide
-    m[0].score = 1.0;
-    m[0].evidence = Evidence::Moving;
-    tracker.predict(t);
-    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
-    const std::vector<Track> tracks = tracker.tracks(t);
-    EXPECT_EQ(tracks.size(), 1u) << t;
-    if (t > 2.0 + 1e-9 && (tracks.empty() || tracks[0].label != ObjectLabel::Dynamic))
-      ++not_dynamic;
-  }
-  return not_dynamic;
+  return frames_not_dynamic_after_2s(dc, [&](int k, double t) {
+    TrackMeasurement m = box_at(speed * (t <= 2.0 + 1e-9 ? t : 4.0 - t), size, 1.0);
+    m.box.size.x() += (k / 2) % 2 == 0 ? 0.0 : 0.3;
+    return m;
+  });
 }
 
 TEST(Dynobs, AWalkerWhosePointsStillMoveIsTurningNotStopped) {
