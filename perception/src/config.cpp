@@ -202,6 +202,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.turn_speed", c.decision.turn_speed, 0.01, 100.0);
   real(t, "decision.turn_recent_speed", c.decision.turn_recent_speed, 0.0, 100.0);
   real(t, "decision.turn_recent_window", c.decision.turn_recent_window, 0.0, 100.0);
+  real(t, "decision.startup_age", c.decision.startup_age, 0.0, 100.0);
+  real(t, "decision.startup_min_depth", c.decision.startup_min_depth, 0.0, 100.0);
   real(t, "decision.static_lifetime", c.decision.static_lifetime, 0.0, 1000.0);
   t.boolean("decision.labels_from_objects", c.decision.labels_from_objects);
   t.boolean("decision.horizontal_velocity", c.decision.horizontal_velocity);

@@ -115,6 +115,17 @@ std::shared_ptr<const ReferenceCloud> MotionHistory::reference(double t) const {
   return best;
 }
 
+std::shared_ptr<const ReferenceCloud> MotionHistory::startup_reference(double t,
+                                                                       double min_age) const {
+  std::shared_ptr<const ReferenceCloud> best;
+  const double lo = config_.delta * config_.delta_min_factor;
+  for (const auto& c : clouds_) {
+    const double age = t - c->time();
+    if (age >= min_age - 1e-9 && age < lo - 1e-9) best = c;
+  }
+  return best;
+}
+
 bool in_fov(const Eigen::Vector3f& s, const MotionConfig& config) {
   // Single precision throughout: this runs for every cluster point (angles to ~1e-6 rad).
   const float range = s.norm();

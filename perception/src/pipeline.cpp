@@ -314,7 +314,11 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
 
 void Pipeline::classify_motion(double t, const std::vector<int>& track_of, FrameResult& out) {
   const std::size_t m = out.cloud.size();
-  const std::shared_ptr<const ReferenceCloud> ref = history_.reference(t);
+  std::shared_ptr<const ReferenceCloud> ref = history_.reference(t);
+  // A run's first frames (decision.startup_age): walker-sized bodies against a younger cloud.
+  const DecisionConfig& dc = config_.decision;
+  const bool startup = !ref && dynobs() && dc.startup_age > 0.0 &&
+                       (ref = history_.startup_reference(t, dc.startup_age)) != nullptr;
   out.has_reference = ref != nullptr;
   out.point_evidence.assign(m, 0);
   const std::vector<KalmanTrack>& filters = tracker_.filters();
@@ -328,6 +332,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
     motion.max_range =
         std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
     motion.line_distance = config_.decision.line_distance;
+    // The distance threshold of δ, l_NN δ, whatever the younger cloud's age δ'.
+    if (startup) motion.l_nn *= config_.motion.delta / (t - ref->time());
   }
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
     Cluster& cl = out.clusters[c];
@@ -341,7 +347,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
                  Eigen::Vector3d::Constant(2.0 * k.v.norm() * config_.motion.delta);
       own_ptr = &own;
     }
-    if (ref) {
+    if (ref && (!startup || upright_body(cl.box, dc.kin_range_upright_height,
+                                         dc.kin_range_upright_footprint, dc.startup_min_depth))) {
       const ClusterMotion cm =
           classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr, motion, config_.method, state);
       cl.dyn = cm.dyn;

@@ -107,6 +107,30 @@ TEST(Dynobs, ARunsFirstFramesDoNotHoldBackAnApproachingWalker) {
   EXPECT_EQ(first_detection_approaching(cuboid, 0.3), first_detection_approaching(cuboid, 0.0));
 }
 
+/// First frame at which the dynobs method reports `mover` (as in first_detection_approaching)
+/// with decision.startup_age `age`.
+int first_detection_at_startup(const synth::Box& mover, double age) {
+  SideOnCase c = side_on(false);
+  c.scene.boxes.back() = mover;
+  c.mover = mover;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.decision.startup_age = age;
+  return first_detection(c, cfg, 8);
+}
+
+TEST(Dynobs, AWalkerInViewFromTheStartIsJudgedBeforeTheReferenceIsOldEnough) {
+  // At the second frame no cloud is δ old yet; the first one, 0.1 s old, judges a walker-sized
+  // body with the distance threshold of δ ...
+  const synth::Box walker = synth::person({6.0, 0.0}, {-1.2, 0.0}, 1);
+  EXPECT_EQ(first_detection_at_startup(walker, 0.1), 1);
+  EXPECT_GT(first_detection_at_startup(walker, 0.0), 1);
+  // ... but not a thin pole moving the same way (too shallow for startup_min_depth).
+  synth::Box pole = walker;
+  pole.size = Eigen::Vector3d(0.1, 0.1, 1.7);
+  EXPECT_EQ(first_detection_at_startup(pole, 0.1), first_detection_at_startup(pole, 0.0));
+}
+
 TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperIsNot) {
   const SideOnCase c = side_on(true);
   const int dyn = first_detection(c, Method::Dynobs, 10);

@@ -59,6 +59,9 @@ class MotionHistory {
   void add(double time, const Pose& pose, std::vector<Eigen::Vector3f> points);
   /// The cloud closest to t - δ whose age δ' = t - time lies in [f_min δ, f_max δ], or nullptr.
   std::shared_ptr<const ReferenceCloud> reference(double t) const;
+  /// The newest cloud whose age lies in [min_age, f_min δ): the only kind a run's first frames
+  /// have (decision.startup_age), or nullptr.
+  std::shared_ptr<const ReferenceCloud> startup_reference(double t, double min_age) const;
   /// Number of stored clouds.
   std::size_t size() const { return clouds_.size(); }
   /// Drops everything.
