@@ -161,6 +161,7 @@ ParamTable table(PipelineConfig& c) {
   integer(t, "decision.plane_only_release_moved", c.decision.plane_only_release_moved, 0, 1e9);
   integer(t, "decision.plane_only_release_free", c.decision.plane_only_release_free, 0, 1e9);
   real(t, "decision.young_free_age", c.decision.young_free_age, 0.0, 100.0);
+  t.boolean("decision.range_silence", c.decision.range_silence);
   real(t, "decision.evidence_on", c.decision.evidence_on, -1000.0, 1000.0);
   real(t, "decision.evidence_off", c.decision.evidence_off, -1000.0, 1000.0);
   real(t, "decision.evidence_min", c.decision.evidence_min, -1000.0, 0.0);

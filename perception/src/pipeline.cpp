@@ -88,7 +88,7 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   const std::vector<int> track_of = associate(t, out);  // the one association step
   out.timings.obb = ms_since(tick);
   classify_motion(t, track_of, out);  // §3.2, Algorithm 2 (dynobs: + free-space evidence)
-  decide(t, track_of, out);           // cluster labels: Is_consistent (paper) or evidence (dynobs)
+  decide(t, sensor, track_of, out);   // cluster labels: Is_consistent (paper) or evidence (dynobs)
   remember(t, sensor, poses, out);
   out.timings.motion = ms_since(tick);
   track(t, sensor, track_of, out);  // §3.3 Kalman tracks
@@ -371,7 +371,8 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
   }
 }
 
-void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& out) {
+void Pipeline::decide(double t, const Pose& sensor, const std::vector<int>& track_of,
+                      FrameResult& out) {
   const std::size_t n = out.clusters.size();
   if (dynobs()) {
     // Frame score per cluster; the label is the object decision, made in track().
@@ -386,8 +387,12 @@ void Pipeline::decide(double t, const std::vector<int>& track_of, FrameResult& o
       Cluster& cl = out.clusters[c];
       const TestCounts counts{static_cast<int>(cl.indices.size()), cl.total, cl.dyn, cl.free_tested,
                               cl.free};
-      const bool walker = young && upright_compact(cl.box, d.kin_range_upright_height,
-                                                   d.kin_range_upright_footprint);
+      // ... nor does it at the range limit, where a walker's background is beyond range
+      // (decision.range_silence).
+      const bool silent =
+          young || (d.range_silence && reaches_range_limit(out.cloud, cl.indices, sensor.p));
+      const bool walker = silent && upright_compact(cl.box, d.kin_range_upright_height,
+                                                    d.kin_range_upright_footprint);
       cl.score = frame_score(counts, config_.free_space.enabled, d, !walker);
       cl.evidence = cl.score >= d.spawn_score    ? Evidence::Moving
                     : cl.score <= -d.spawn_score ? Evidence::Static

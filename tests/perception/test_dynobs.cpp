@@ -230,6 +230,33 @@ TEST(Dynobs, FreeSpaceSeesAMoverAgainstOpenSpaceAsNoReturn) {
   EXPECT_TRUE(without < 0 || without > with) << "without the no-return claims: frame " << without;
 }
 
+/// A walker coming into range head-on (from 14.5 m at 1.3 m/s, the sensor flying towards it at
+/// 1 m/s), with ground and nothing else within range: the first frame of its dynamic report with
+/// decision.range_silence `silence`.
+int first_detection_coming_into_range(bool silence) {
+  SideOnCase c = side_on(false);
+  c.mover = synth::person({14.5, 0.3}, {-1.3, 0.0}, 1);
+  c.mover.label = 1;
+  c.scene.boxes = {c.mover};
+  c.path.v = Eigen::Vector3d(1.0, 0.0, 0.0);
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.decision.range_silence = silence;
+  // The point tests alone: the box's translation (kinematic evidence) reports it too.
+  cfg.decision.kin_score = 0.0;
+  cfg.decision.kin_early_span = 0.0;
+  return first_detection(c, cfg, 20);
+}
+
+TEST(Dynobs, FreeSpaceSilenceAtTheRangeLimitDoesNotHoldBackAWalker) {
+  // Its background lies beyond range: the free-space test finds nothing free on it whether it
+  // moves or not, and must not halve what Algorithm 2 found.
+  const int with = first_detection_coming_into_range(true);
+  const int without = first_detection_coming_into_range(false);
+  EXPECT_GE(with, 1);
+  EXPECT_LT(with, without);
+}
+
 /// Free points and dynamic reports over 40 frames of a static scene of boxes, some coming into
 /// range, flown towards at 2 m/s while turning, under the rosette; the sensor returns up to 12 m,
 /// the pipeline is told `max_range` (motion.max_range).

@@ -301,6 +301,18 @@ struct DecisionConfig {
   /// crossing +0.32, pedestrians +0.26; avia preset, 2 m/s and 3 m up to +0.81 (crossing at
   /// 2 m/s); nothing lower and no new false report. 0 disables it.
   double young_free_age = 0.3;
+  /// ... and, when range_silence is set, while the walker-sized cluster reaches within
+  /// free_only_band (m) of motion.max_range: its background lies beyond range, so the test finds
+  /// nothing free on it whether it moves or not. A walker coming into range head-on (table2_
+  /// pedestrians seed 2, 3.3 s) passed Algorithm 2 on 25 of 25 points with 0 of 28 free, scored
+  /// the clamp's +1.0 instead of +2.0 and was reported a frame late. Set on seeds 1-5:
+  /// pedestrians 94.19 -> 94.39 %, crowd +0.35, cuboids3 +0.07, crossing_stop_go +0.06, the rest
+  /// unchanged; for every cluster at the range limit cuboids3 gained 0.44 but terrain lost 0.64
+  /// (terrace faces). Seeds 6-10: pedestrians +0.16, crowd +0.14, cuboids3 +0.07; seeds 11-15
+  /// cuboids3 +0.22, crowd +0.12, pedestrians +0.08; avia preset crowd +0.49, terrain +0.22; 2 m/s
+  /// crowd +0.44, pedestrians +0.34, cuboids3 +0.28, cuboids_fast_slow +0.27; flown at 3 m
+  /// cuboids3 +0.41, crowd +0.10; nothing lower and no new false report.
+  bool range_silence = true;
   /// A frame lowers a track younger than free_only_age (s) by at most free_only_clamp when
   /// Algorithm 2 could judge none of the cluster's points (out of range or view at t - δ) and the
   /// cluster reaches within free_only_band (m) of motion.max_range. There an object's background

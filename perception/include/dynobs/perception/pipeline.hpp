@@ -92,7 +92,7 @@ class Pipeline {
   std::vector<int> associate(double t, FrameResult& out);
   void absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of);
   void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
-  void decide(double t, const std::vector<int>& track_of, FrameResult& out);
+  void decide(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
   void track(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
   /// dynobs: whether a cluster point lies within decision.free_only_band of motion.max_range.
   bool reaches_range_limit(const std::vector<Eigen::Vector3f>& cloud,
