@@ -205,6 +205,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.turn_recent_window", c.decision.turn_recent_window, 0.0, 100.0);
   real(t, "decision.startup_age", c.decision.startup_age, 0.0, 100.0);
   real(t, "decision.startup_min_depth", c.decision.startup_min_depth, 0.0, 100.0);
+  integer(t, "decision.startup_min_points", c.decision.startup_min_points, 0, 1e9);
   real(t, "decision.static_lifetime", c.decision.static_lifetime, 0.0, 1000.0);
   t.boolean("decision.labels_from_objects", c.decision.labels_from_objects);
   t.boolean("decision.horizontal_velocity", c.decision.horizontal_velocity);

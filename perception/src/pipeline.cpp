@@ -347,8 +347,13 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
                  Eigen::Vector3d::Constant(2.0 * k.v.norm() * config_.motion.delta);
       own_ptr = &own;
     }
-    if (ref && (!startup || upright_body(cl.box, dc.kin_range_upright_height,
-                                         dc.kin_range_upright_footprint, dc.startup_min_depth))) {
+    // At startup: a walker-sized body, or any body of startup_min_points, startup_min_depth deep.
+    const bool startup_body =
+        upright_body(cl.box, dc.kin_range_upright_height, dc.kin_range_upright_footprint,
+                     dc.startup_min_depth) ||
+        (static_cast<int>(cl.indices.size()) >= dc.startup_min_points &&
+         upright_body(cl.box, 0.0, std::numeric_limits<double>::infinity(), dc.startup_min_depth));
+    if (ref && (!startup || startup_body)) {
       const ClusterMotion cm =
           classify_cluster(*ref, t, out.cloud, cl.indices, own_ptr, motion, config_.method, state);
       cl.dyn = cm.dyn;

@@ -119,16 +119,27 @@ int first_detection_at_startup(const synth::Box& mover, double age) {
   return first_detection(c, cfg, 8);
 }
 
-TEST(Dynobs, AWalkerInViewFromTheStartIsJudgedBeforeTheReferenceIsOldEnough) {
+TEST(Dynobs, ABodyInViewFromTheStartIsJudgedBeforeTheReferenceIsOldEnough) {
   // At the second frame no cloud is δ old yet; the first one, 0.1 s old, judges a walker-sized
   // body with the distance threshold of δ ...
   const synth::Box walker = synth::person({6.0, 0.0}, {-1.2, 0.0}, 1);
   EXPECT_EQ(first_detection_at_startup(walker, 0.1), 1);
   EXPECT_GT(first_detection_at_startup(walker, 0.0), 1);
-  // ... but not a thin pole moving the same way (too shallow for startup_min_depth).
+  // ... and so is a cuboid of many points ...
+  synth::Box cuboid = walker;
+  cuboid.size = Eigen::Vector3d(0.6, 1.5, 1.4);
+  cuboid.center.z() = 0.7;
+  EXPECT_GE(first_detection_at_startup(cuboid, 0.1), 1);
+  EXPECT_LT(first_detection_at_startup(cuboid, 0.1), first_detection_at_startup(cuboid, 0.0));
+  // ... but not a thin pole moving the same way (too shallow for startup_min_depth) ...
   synth::Box pole = walker;
   pole.size = Eigen::Vector3d(0.1, 0.1, 1.7);
   EXPECT_EQ(first_detection_at_startup(pole, 0.1), first_detection_at_startup(pole, 0.0));
+  // ... nor a low box of a few points (under startup_min_points, not walker-sized).
+  synth::Box low = walker;
+  low.size = Eigen::Vector3d(0.3, 0.3, 0.3);
+  low.center.z() = 0.15;
+  EXPECT_EQ(first_detection_at_startup(low, 0.1), first_detection_at_startup(low, 0.0));
 }
 
 TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperIsNot) {

@@ -499,22 +499,27 @@ struct DecisionConfig {
   double turn_recent_speed = 0.5;
   double turn_recent_window = 0.5;
   /// s: a run's first frames, before any cloud is old enough to be Algorithm 2's reference
-  /// (motion.delta_min_factor δ), judge a walker-sized body against the newest cloud at least
-  /// startup_age old, with the distance threshold of δ (d > l_NN δ, not l_NN δ': the same 6 cm,
-  /// so only faster motion passes). A walker in view from the first frame was reported at the
-  /// third (0.3 s) and missed at the second in every seed of table2_pedestrians. The body:
-  /// upright_body with kin_range_upright_height, kin_range_upright_footprint and at least
-  /// startup_min_depth (m) deep. Without the depth gate a thin pole seen by the AVIA rosette
-  /// passed 13 of its 32 points against the 0.1 s cloud (4 of 32 at 0.2 s) and was reported at
-  /// once (tilted_static_avia seed 3), and flown at 3 m a static box's changed history made two
-  /// false frames in static_only; without the walker gate the cuboid scenes gained too
-  /// (table2_cuboids3 +0.29) but so did those false frames. Set on seeds 1-5: pedestrians 93.94 ->
-  /// 94.19 %, terrain +0.63, crossing_stop_go +0.32, crowd +0.06, the rest unchanged. Seeds
-  /// 6-10: pedestrians +0.23, crossing +0.32, terrain +0.33, crowd +0.26; seeds 11-15: terrain
-  /// +0.48, crossing +0.32, pedestrians +0.25; avia preset, 2 m/s and 3 m up to +0.95 (terrain at
-  /// 2 m/s); nothing lower and no new false report. 0 disables it.
+  /// (motion.delta_min_factor δ), judge a body against the newest cloud at least startup_age old,
+  /// with the distance threshold of δ (d > l_NN δ, not l_NN δ': the same 6 cm, so only faster
+  /// motion passes). A walker in view from the first frame was reported at the third (0.3 s) and
+  /// missed at the second in every seed of table2_pedestrians, and so was table2_cuboids3's
+  /// widest cuboid in every seed. The body: at least startup_min_depth (m) deep (upright_body),
+  /// and walker-sized (kin_range_upright_height, kin_range_upright_footprint) or of at least
+  /// startup_min_points points. Without the depth a thin pole seen by the AVIA rosette passed 13
+  /// of its 32 points against the 0.1 s cloud (4 of 32 at 0.2 s) and was reported at once
+  /// (tilted_static_avia seed 3); without the size, flown at 3 m, a 20-point fragment of a static
+  /// box passed 9 of 19 and its head start made two false frames in static_only 1.3 s later (30
+  /// and 50 points gave the same figures; the point floor alone, for walkers too, cost crowd 0.07
+  /// at 2 m/s). Set on seeds 1-5 for walker-sized bodies first: pedestrians 93.94 -> 94.19 %,
+  /// terrain +0.63, crossing_stop_go +0.32, crowd +0.06, the rest unchanged (seeds 6-10:
+  /// pedestrians +0.23, crossing +0.32, terrain +0.33, crowd +0.26); then, with
+  /// decision.range_silence, the other bodies of startup_min_points: cuboids3 91.39 -> 91.68 %,
+  /// terrain +0.57 (seeds 6-10: cuboids3 89.71 -> 90.00 %, terrain +0.52; seeds 11-15 cuboids3
+  /// +0.36, terrain +0.70; 2 m/s cuboids_fast_slow +2.70; flown at 3 m cuboids3 +0.57, terrain
+  /// +0.76). Nothing lower anywhere and no new false report. 0 disables it.
   double startup_age = 0.1;
   double startup_min_depth = 0.2;
+  int startup_min_points = 30;
   /// m: Algorithm 2's validity check 1 (in the FOV at t - δ) also needs the point this much inside
   /// the maximum range then: a wall coming into range is sparse there, and its first returns have
   /// no neighbours in the reference (its plane test passed 12 of 24 points of a wall at 12 m, and
