@@ -191,6 +191,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.lost_gate_growth", c.decision.lost_gate_growth, 0.0, 100.0);
+  real(t, "decision.walker_lost_life", c.decision.walker_lost_life, 0.0, 1e6);
   real(t, "decision.ghost_life", c.decision.ghost_life, 0.0, 1000.0);
   real(t, "decision.ghost_gate_growth", c.decision.ghost_gate_growth, 0.0, 100.0);
   real(t, "decision.ghost_span", c.decision.ghost_span, 0.0, 100.0);

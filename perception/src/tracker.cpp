@@ -510,7 +510,9 @@ void Tracker::reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& fil
                                           decision_.kin_range_upright_footprint))
       continue;
     tracks.push_back(f);
-    gates.push_back(config_.gate + decision_.lost_gate_growth * lost);
+    // ... growing until t_d only (decision.walker_lost_life).
+    gates.push_back(config_.gate + decision_.lost_gate_growth *
+                                       std::min(lost, config_.t_d - decision_.report_lost));
   }
   if (tracks.empty()) return;
   std::vector<Eigen::Index> clusters;
@@ -582,7 +584,7 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
                                                    : decision_.static_lifetime;
   if (decide_ && decision_.ghost_life > 0.0) {
     for (const KalmanTrack& k : filters_)
-      if (t - k.t_last_update > config_.t_d && k.dynamic && k.last_range_limit)
+      if (t - k.t_last_update > lost_life(k) && k.dynamic && k.last_range_limit)
         ghosts_.push_back({k.p, k.v, t});
     ghosts_.erase(std::remove_if(ghosts_.begin(), ghosts_.end(),
                                  [&](const Ghost& g) { return t - g.t > decision_.ghost_life; }),
@@ -590,11 +592,19 @@ std::vector<int> Tracker::update(double t, const std::vector<TrackMeasurement>& 
   }
   filters_.erase(std::remove_if(filters_.begin(), filters_.end(),
                                 [&](const KalmanTrack& k) {
-                                  return t - k.t_last_update > config_.t_d ||
+                                  return t - k.t_last_update > lost_life(k) ||
                                          t - k.t_last_moving > static_life;
                                 }),
                  filters_.end());
   return result;
+}
+
+double Tracker::lost_life(const KalmanTrack& k) const {
+  if (!decide_ || !(decision_.walker_lost_life > config_.t_d) || !k.dynamic ||
+      !upright_compact(box_of(k), decision_.kin_range_upright_height,
+                       decision_.kin_range_upright_footprint))
+    return config_.t_d;
+  return decision_.walker_lost_life;
 }
 
 ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {

@@ -427,6 +427,57 @@ bool keeps_identity_after_turn(const Eigen::Vector3d& size, double growth, int* 
   return ids[0] == id;
 }
 
+/// A walker walks along x at 1 m/s, reported dynamic, then is hidden for `hidden` s and comes out
+/// `offset` from where its track predicts, with no evidence of its own in that frame. Returns
+/// whether it comes out under its old track id and reported dynamic, with
+/// decision.walker_lost_life `life`.
+bool reported_on_coming_out(double life, double hidden, const Eigen::Vector3d& offset) {
+  DecisionConfig dc;
+  dc.walker_lost_life = life;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  const Eigen::Vector3d size(0.5, 0.4, 1.7), sensor(0.0, -6.0, 1.5);
+  auto walker_at = [&](double x, double score) {
+    TrackMeasurement m;
+    m.box.center = Eigen::Vector3d(x, 0.0, 0.85);
+    m.box.size = size;
+    m.centroid = m.box.center;
+    m.evidence = score > 0.0 ? Evidence::Moving : Evidence::Unknown;
+    m.score = score;
+    m.points = 100;
+    m.judged = 1.0;
+    return m;
+  };
+  int id = -1;
+  for (int k = 0; k <= 9; ++k) {
+    tracker.predict(0.1 * k);
+    id = tracker.update(0.1 * k, {walker_at(0.1 * k, 2.0)}, sensor)[0];
+  }
+  const int hidden_frames = static_cast<int>(std::lround(hidden / 0.1));
+  for (int k = 10; k < 10 + hidden_frames; ++k) {
+    tracker.predict(0.1 * k);
+    tracker.update(0.1 * k, {}, sensor);
+  }
+  const double t = 0.1 * (10 + hidden_frames);
+  tracker.predict(t);
+  TrackMeasurement out = walker_at(t, 0.0);
+  out.box.center += offset;
+  out.centroid = out.box.center;
+  const int got = tracker.update(t, {out}, sensor)[0];
+  for (const Track& tr : tracker.tracks(t))
+    if (tr.id == got) return got == id && tr.label == ObjectLabel::Dynamic;
+  return false;
+}
+
+TEST(Dynobs, AWalkerHiddenLongerThanTdKeepsItsTrack) {
+  // Hidden 1.5 s, longer than tracker.t_d (1 s): with walker_lost_life 2 s its track is still
+  // there and takes it back at once; with the old lifetime it starts over.
+  EXPECT_TRUE(reported_on_coming_out(2.0, 1.5, Eigen::Vector3d(0.3, 0.2, 0.0)));
+  EXPECT_FALSE(reported_on_coming_out(1.0, 1.5, Eigen::Vector3d(0.3, 0.2, 0.0)));
+  // The gate stops growing at t_d: 1 m + 0.3 m/s x 0.9 s = 1.27 m, however long it was hidden.
+  EXPECT_TRUE(reported_on_coming_out(2.0, 1.9, Eigen::Vector3d(0.0, 1.2, 0.0)));
+  EXPECT_FALSE(reported_on_coming_out(2.0, 1.9, Eigen::Vector3d(0.0, 1.4, 0.0)));
+}
+
 TEST(Dynobs, LostWalkerReachesFartherTheLongerItIsHidden) {
   // A walker-sized track lost for 0.9 s reaches 1 m + 0.3 m/s x (0.9 - 0.1) s = 1.24 m: it keeps
   // its identity (and its dynamic state) when the walker comes out 1.1 m off its prediction; with

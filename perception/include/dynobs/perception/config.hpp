@@ -546,6 +546,16 @@ struct DecisionConfig {
   /// +0.53, cuboids3 +0.51; avia preset pedestrians +0.34; seeds 11-15, 2 m/s and flown at 3 m
   /// unchanged; no new false report anywhere. 0 disables it.
   double lost_gate_growth = 0.3;
+  /// s: such a track (dynamic, walker-sized) is deleted only when lost for this long, not
+  /// tracker.t_d; its grown gate stops growing at t_d. A walker hidden behind a box for 1.0-1.5 s
+  /// came out after its track was deleted and was missed while a new track gathered evidence
+  /// (table2_pedestrians seeds 1, 3, 4). With the gate growing on, a walker's track lost for
+  /// 1.9 s took the cluster of a wall at the range limit (seed 10: 4 false frames). Set on seeds
+  /// 1-5: pedestrians 94.39 -> 94.86 %, the rest unchanged (2.5 and 3 s the same; 1.5 s: +0.23).
+  /// Seeds 6-10: pedestrians +0.23; seeds 11-15: crowd +0.57, pedestrians +0.16; avia preset
+  /// pedestrians +0.20; flown at 3 m pedestrians +0.31; 2 m/s unchanged; nothing lower and no
+  /// new false report. A value at most tracker.t_d disables it.
+  double walker_lost_life = 2.0;
   /// s: a dynamic track deleted (tracker.t_d) after it was last seen reaching the range limit is
   /// remembered this long as a ghost moving on at its last velocity. An object that goes out of
   /// range comes back at the range limit, where neither point test judges it, and often receding,

@@ -155,6 +155,9 @@ class Tracker {
   /// tracks within their grown gates; d holds the centre distances (filters x measurements).
   void reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& filter_of) const;
   ObjectLabel decided_label(const KalmanTrack& k, double t) const;
+  /// How long the track may stay lost before deletion: tracker.t_d, or for a dynamic
+  /// walker-sized track decision.walker_lost_life.
+  double lost_life(const KalmanTrack& k) const;
   TrackerConfig config_;
   Model model_;
   bool decide_ = false;
