@@ -394,8 +394,8 @@ void Pipeline::decide(double t, const Pose& sensor, const std::vector<int>& trac
                               cl.free};
       // ... nor does it at the range limit, where a walker's background is beyond range
       // (decision.range_silence).
-      const bool silent =
-          young || (d.range_silence && reaches_range_limit(out.cloud, cl.indices, sensor.p));
+      cl.range_limit = reaches_range_limit(out.cloud, cl.indices, sensor.p);
+      const bool silent = young || (d.range_silence && cl.range_limit);
       const bool walker = silent && upright_compact(cl.box, d.kin_range_upright_height,
                                                     d.kin_range_upright_footprint);
       cl.score = frame_score(counts, config_.free_space.enabled, d, !walker);
@@ -452,8 +452,7 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].evidence = out.clusters[c].evidence;
     meas[c].score = out.clusters[c].score;
     meas[c].points = static_cast<int>(out.clusters[c].indices.size());
-    if (dynobs())
-      meas[c].range_limit = reaches_range_limit(out.cloud, out.clusters[c].indices, sensor.p);
+    meas[c].range_limit = out.clusters[c].range_limit;  // set by decide() (dynobs method)
     meas[c].judged = out.clusters[c].indices.empty()
                          ? 0.0
                          : static_cast<double>(out.clusters[c].total) /

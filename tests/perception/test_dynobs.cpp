@@ -80,16 +80,23 @@ TEST(Dynobs, WalkerSeenSideOnIsDetectedWithinThreeFramesAndThePaperIsNot) {
   EXPECT_TRUE(paper < 0 || paper > 3) << "paper detected it at frame " << paper;
 }
 
-/// First frame at which the dynobs method reports `mover` (walking towards the static sensor at
-/// 0.8 m/s, in front of a wall) with decision.young_free_age `young`.
-int first_detection_approaching(const synth::Box& mover, double young) {
+/// First frame (of 8) at which the dynobs method with `decision` reports `mover`, which takes the
+/// side-on walker's place in front of the wall, seen by the static sensor.
+int first_detection_of(const synth::Box& mover, const DecisionConfig& decision) {
   SideOnCase c = side_on(false);
   c.scene.boxes.back() = mover;
   c.mover = mover;
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
-  cfg.decision.young_free_age = young;
+  cfg.decision = decision;
   return first_detection(c, cfg, 8);
+}
+
+/// ... with decision.young_free_age `young` (`mover` walking towards the sensor at 0.8 m/s).
+int first_detection_approaching(const synth::Box& mover, double young) {
+  DecisionConfig d;
+  d.young_free_age = young;
+  return first_detection_of(mover, d);
 }
 
 TEST(Dynobs, ARunsFirstFramesDoNotHoldBackAnApproachingWalker) {
@@ -107,16 +114,11 @@ TEST(Dynobs, ARunsFirstFramesDoNotHoldBackAnApproachingWalker) {
   EXPECT_EQ(first_detection_approaching(cuboid, 0.3), first_detection_approaching(cuboid, 0.0));
 }
 
-/// First frame at which the dynobs method reports `mover` (as in first_detection_approaching)
-/// with decision.startup_age `age`.
+/// ... with decision.startup_age `age`.
 int first_detection_at_startup(const synth::Box& mover, double age) {
-  SideOnCase c = side_on(false);
-  c.scene.boxes.back() = mover;
-  c.mover = mover;
-  PipelineConfig cfg;
-  cfg.method = Method::Dynobs;
-  cfg.decision.startup_age = age;
-  return first_detection(c, cfg, 8);
+  DecisionConfig d;
+  d.startup_age = age;
+  return first_detection_of(mover, d);
 }
 
 TEST(Dynobs, ABodyInViewFromTheStartIsJudgedBeforeTheReferenceIsOldEnough) {

@@ -31,7 +31,9 @@ struct Cluster {
   int free_tested = 0;                    ///< dynobs method: points the free-space test could judge
   Evidence evidence = Evidence::Unknown;  ///< dynobs method: this frame's motion evidence
   double score = 0.0;  ///< dynobs method: this frame's motion score (decision.hpp)
-  int track_id = -1;   ///< track this cluster updated or started (-1: none)
+  /// dynobs method: reaches within decision.free_only_band of motion.max_range
+  bool range_limit = false;
+  int track_id = -1;  ///< track this cluster updated or started (-1: none)
 };
 
 /// Raw per-point output of the motion tests (bits), before any cluster or object decision.
