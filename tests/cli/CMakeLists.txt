@@ -6,7 +6,7 @@ if(NOT TARGET dynobs)
 endif()
 include(GNUInstallDirs)
 add_executable(dynobs_cli_tests test_cli.cpp)
-target_link_libraries(dynobs_cli_tests PRIVATE dynobs_test_support GTest::gtest_main)
+target_link_libraries(dynobs_cli_tests PRIVATE dynobs_test_support dynobs_io GTest::gtest_main)
 target_compile_definitions(
   dynobs_cli_tests PRIVATE DYNOBS_BIN="$<TARGET_FILE:dynobs>" DYNOBS_SOURCE_DIR="${DYNOBS_SOURCE_DIR}"
                            DYNOBS_DRAW_MODULE_FILE="$<TARGET_FILE:dynobs_draw>"

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "dynobs/io/pcd.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -193,6 +194,27 @@ TEST(Cli, PerceiveAndScoreARecording) {
   EXPECT_TRUE(fs::exists(out / "labels/000010.pcd"));
   for (const char* s : {"filtered", "ground", "clusters", "dynamic"})
     EXPECT_TRUE(fs::exists(out / "stages" / (std::string("000010_") + s + ".pcd"))) << s;
+  // The raw point tests are kept beside the object-level labels. By frame 10 Algorithm 2 judges
+  // points of the walkers and some pass; the paper's method has no free-space test, dynobs does.
+  const auto test_bits = [](const fs::path& file) {
+    const dynobs::io::PcdCloud stage = dynobs::io::read_pcd_cloud(file.string());
+    std::array<int, 4> bits{};
+    const dynobs::io::PcdField* tests = stage.find("tests");
+    if (tests == nullptr) return bits;
+    for (double v : tests->values)
+      for (std::size_t b = 0; b < 4; ++b) bits[b] += (static_cast<int>(v) >> b) & 1;
+    return bits;
+  };
+  const std::array<int, 4> paper_bits = test_bits(out / "stages/000010_dynamic.pcd");
+  EXPECT_GT(paper_bits[0], 0);
+  EXPECT_GT(paper_bits[1], 0);
+  EXPECT_EQ(paper_bits[2] + paper_bits[3], 0);
+  ASSERT_EQ(sh("perceive " + recording().string() + " --quiet --method dynobs --out " +
+               (out / "dynobs.csv").string() + " --dump-stages " + (out / "dynobs_stages").string())
+                .code,
+            0);
+  const std::array<int, 4> dynobs_bits = test_bits(out / "dynobs_stages/000010_dynamic.pcd");
+  for (std::size_t b = 0; b < 4; ++b) EXPECT_GT(dynobs_bits[b], 0) << "bit " << b;
   const auto s = sh("score --gt " + (recording() / "gt.csv").string() + " --tracks " +
                     (out / "tracks.csv").string() + " --json " + (out / "m.json").string());
   ASSERT_EQ(s.code, 0) << s.out;

@@ -36,7 +36,9 @@ Action setup(CLI::App& app) {
                  "label 0 ground, 1 static, 2 dynamic, 3 uncertain, 4 noise")
       ->type_name("DIR");
   app.add_option("--dump-stages", f->perceive.stages_dir,
-                 "each stage's cloud per frame: _filtered, _ground, _clusters, _dynamic .pcd")
+                 "each stage's cloud per frame: _filtered, _ground, _clusters, _dynamic .pcd; "
+                 "_dynamic holds the label and the raw point tests (tests: 1 Algorithm 2 judged, "
+                 "2 moved; 4 free-space judged, 8 free)")
       ->type_name("DIR");
   app.add_option("--params", f->params_file,
                  "perception parameters (e.g. dbscan: {eps: 0.3}); see --list-params")

@@ -85,16 +85,19 @@ io::TimeFieldSpec parse_time_field(const std::string& text) {
 }
 
 void write_stage_clouds(const std::string& dir, const FrameResult& r) {
-  std::vector<std::int32_t> ground, cluster, label;
+  std::vector<std::int32_t> ground, cluster, label, tests;
   for (std::size_t i = 0; i < r.cloud.size(); ++i) {
     ground.push_back(r.point_label[i] == PointLabel::Ground ? 1 : 0);
     cluster.push_back(r.cluster_id[i]);
     label.push_back(static_cast<std::int32_t>(r.point_label[i]));
+    // The raw point tests (PointEvidence bits), before any cluster or object decision.
+    tests.push_back(i < r.point_evidence.size() ? r.point_evidence[i] : 0);
   }
   io::write_pcd_labels(stage_file(dir, r.index, "filtered"), r.cloud, {});
   io::write_pcd_labels(stage_file(dir, r.index, "ground"), r.cloud, {{"ground", ground}});
   io::write_pcd_labels(stage_file(dir, r.index, "clusters"), r.cloud, {{"cluster", cluster}});
-  io::write_pcd_labels(stage_file(dir, r.index, "dynamic"), r.cloud, {{"label", label}});
+  io::write_pcd_labels(stage_file(dir, r.index, "dynamic"), r.cloud,
+                       {{"label", label}, {"tests", tests}});
 }
 
 PerceiveResult perceive_recording(const PerceiveOptions& o) {

@@ -58,7 +58,9 @@ struct PerceiveResult {
 /// (PerceiveResult::warnings, and stderr when `notes`). Errors name the file.
 PerceiveResult perceive_recording(const PerceiveOptions& options);
 
-/// Writes DIR/NNNNNN_{filtered,ground,clusters,dynamic}.pcd: the cloud after each stage.
+/// Writes DIR/NNNNNN_{filtered,ground,clusters,dynamic}.pcd: the cloud after each stage. The
+/// _dynamic file holds each point's label and, as field `tests`, its raw point tests
+/// (PointEvidence bits), which the dynobs method's labels (from object decisions) no longer show.
 void write_stage_clouds(const std::string& dir, const FrameResult& result);
 
 }  // namespace dynobs::app
