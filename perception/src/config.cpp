@@ -212,6 +212,7 @@ ParamTable table(PipelineConfig& c) {
   t.boolean("decision.horizontal_velocity", c.decision.horizontal_velocity);
   t.boolean("decision.centroid_velocity", c.decision.centroid_velocity);
   t.boolean("decision.line_distance", c.decision.line_distance);
+  real(t, "decision.collinear_search_radius", c.decision.collinear_search_radius, 0.0, 100.0);
   t.boolean("decision.center_correction", c.decision.center_correction);
   return t;
 }

@@ -13,10 +13,11 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-/// Local-plane distance given the sorted neighbours (see plane_distance).
+/// Local-plane distance given the sorted neighbours (see plane_distance); `widen`: collinear
+/// neighbours may be searched for again within config.collinear_search_radius.
 float plane_distance_of(const ReferenceCloud& ref, const Eigen::Vector3f& p,
                         const std::vector<std::pair<float, int>>& nn, const MotionConfig& config,
-                        float static_shortcut) {
+                        float static_shortcut, bool widen = true) {
   if (nn.empty()) return kInf;
   const float d_nn = std::sqrt(nn.front().first);
   if (nn.size() < 3 || d_nn <= static_shortcut) return d_nn;
@@ -33,6 +34,14 @@ float plane_distance_of(const ReferenceCloud& ref, const Eigen::Vector3f& p,
   const Eigen::Vector3d lambda = es.eigenvalues();  // ascending
   if (!(lambda(2) > 1e-12)) return d_nn;
   if (lambda(1) < config.degenerate_ratio * lambda(2)) {
+    if (widen && config.collinear_search_radius > config.search_radius) {
+      // One stroke of the pattern: the surface may still be found from more of the reference.
+      thread_local std::vector<std::pair<float, int>> wide;
+      const float r = static_cast<float>(config.collinear_search_radius);
+      ref.grid().knearest(p, r * r, config.k_neighbors, wide);
+      if (wide.size() > nn.size())
+        return plane_distance_of(ref, p, wide, config, static_shortcut, false);
+    }
     if (!config.line_distance) return d_nn;
     // Collinear neighbours (a thin pole, a terrace edge): the distance to their line.
     const Eigen::Vector3d u = es.eigenvectors().col(2);

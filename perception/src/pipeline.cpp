@@ -332,6 +332,7 @@ void Pipeline::classify_motion(double t, const std::vector<int>& track_of, Frame
     motion.max_range =
         std::max(motion.min_range + 1e-3, motion.max_range - config_.decision.range_margin);
     motion.line_distance = config_.decision.line_distance;
+    motion.collinear_search_radius = config_.decision.collinear_search_radius;
     // The distance threshold of δ, l_NN δ, whatever the younger cloud's age δ'.
     if (startup) motion.l_nn *= config_.motion.delta / (t - ref->time());
   }

@@ -68,6 +68,35 @@ TEST(PerceptionMotion, LineDistanceKeepsASparselySampledPoleStillAndSeesItMove) 
   cfg.line_distance = true;
   EXPECT_NEAR(plane_distance(ref, still, cfg), 0.0, 1e-4);
   EXPECT_NEAR(plane_distance(ref, moved, cfg), 0.15, 1e-4);
+  // Searched again within 0.6 m the pole is still a line: the same answers.
+  cfg.collinear_search_radius = 0.6;
+  EXPECT_NEAR(plane_distance(ref, still, cfg, 0.06f), 0.0, 1e-4);
+  EXPECT_NEAR(plane_distance(ref, moved, cfg, 0.06f), 0.15, 1e-4);
+}
+
+TEST(PerceptionMotion, AFaceSampledByOneStrokeNearThePointIsFoundFromTheNextStroke) {
+  // A face x = 9 m sampled, as a rosette samples it at range, by two horizontal strokes 0.55 m
+  // apart with a return every 0.15 m. A new return on the face 0.2 m above the lower stroke has
+  // only that stroke within the 0.3 m search radius: the line distance calls it moved.
+  std::vector<Eigen::Vector3f> face;
+  for (int i = 0; i <= 8; ++i) {
+    face.emplace_back(9.0f, 0.15f * static_cast<float>(i), 1.0f);
+    face.emplace_back(9.0f, 0.15f * static_cast<float>(i), 1.55f);
+  }
+  MotionConfig cfg;
+  cfg.line_distance = true;
+  const ReferenceCloud ref(0.0, origin_pose(0.0), face, cfg);
+  const Eigen::Vector3f on_face(9.0f, 0.55f, 1.2f);
+  const Eigen::Vector3f off_face(9.15f, 0.55f, 1.2f);  // the face 0.15 m farther
+  const float threshold = 0.06f;
+  EXPECT_NEAR(plane_distance(ref, on_face, cfg, threshold), 0.2, 1e-3);
+  // Searched again within 0.6 m, the upper stroke fixes the plane: still. A return 0.15 m behind
+  // the face is still seen to move (its 8 nearest within 0.6 m are the lower stroke's: the line).
+  cfg.collinear_search_radius = 0.6;
+  EXPECT_NEAR(plane_distance(ref, on_face, cfg, threshold), 0.0, 1e-3);
+  EXPECT_GT(plane_distance(ref, off_face, cfg, threshold), 0.14f);
+  // Off by default in MotionConfig (the paper's method); the dynobs method sets it.
+  EXPECT_EQ(MotionConfig().collinear_search_radius, 0.0);
 }
 
 TEST(PerceptionMotion, StaticWallResampledIsStaticButNearestPointBaselineFlagsIt) {

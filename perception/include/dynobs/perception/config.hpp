@@ -165,10 +165,13 @@ struct MotionConfig {
   double degenerate_ratio =
       0.05;  ///< middle/largest eigenvalue below this: collinear, use point distance
   bool line_distance =
-      false;                ///< ... or the distance to their line (set by decision.line_distance)
-  bool check_fov = true;    ///< validity check 1: inside the FOV at t - δ
-  double fov_h_deg = 70.4;  ///< horizontal FOV (AVIA), ellipse half-angle fov_h/2
-  double fov_v_deg = 77.2;  ///< vertical FOV (AVIA), ellipse half-angle fov_v/2
+      false;  ///< ... or the distance to their line (set by decision.line_distance)
+  /// m: collinear neighbours are first searched for again within this radius, and a plane fitted
+  /// to those if there are more of them (0: never; set by decision.collinear_search_radius).
+  double collinear_search_radius = 0.0;
+  bool check_fov = true;            ///< validity check 1: inside the FOV at t - δ
+  double fov_h_deg = 70.4;          ///< horizontal FOV (AVIA), ellipse half-angle fov_h/2
+  double fov_v_deg = 77.2;          ///< vertical FOV (AVIA), ellipse half-angle fov_v/2
   double fov_margin_deg = 2.0;      ///< shrink the FOV ellipse by this (sparse rosette rim)
   double min_range = 0.2;           ///< m
   double max_range = 12.0;          ///< m
@@ -619,6 +622,23 @@ struct DecisionConfig {
   /// static_only 10 -> 9, but cuboids3 76.8 -> 75.9 %. Only-vertical lines gave the same cuboid
   /// cost as all lines without the terrain gain (first measurement).
   bool line_distance = true;
+  /// m: Algorithm 2 on collinear neighbours first searches again within this radius (the 27 grid
+  /// cells of motion.search_radius around the point, so radii beyond twice search_radius see no
+  /// more) and fits the plane to those neighbours if there are more of them; only if they are
+  /// collinear too does line_distance apply. At range one stroke of the pattern crosses a face in
+  /// 0.3 m: a point of the next stroke lies 0.1-0.25 m off that line, on the face, and passed
+  /// Algorithm 2 though the face had not moved. Flown at 3 m, the face of a 2 m box 9 m ahead did
+  /// so for 20-28 of its 100 points frame after frame, and was reported dynamic (fast_low_static:
+  /// 22 false frames over seeds 1-5), as were terrain steps. Set on seeds 1-5 flown at 3 m
+  /// (drone.altitude=3): fast_low_static 22 -> 2 false frames, static_only 5 -> 2, terrain 86.2
+  /// -> 94.6 %, table2_cuboid +3.5, cuboids3 +2.0, pedestrians +0.2, crossing +0.3 (0.45 m: terrain
+  /// 91.9 %). Its cost is what the false passes had been lending to moving faces: at the default 1
+  /// m/s and 2 m, seeds 1-5, table2_cuboid 92.53 -> 90.91 % (seed 1: 8 false frames; the cuboid's
+  /// track holds a sliver of the static box it hides behind, where the false passes had earlier
+  /// turned the box's own track uncertain and so kept it from that sliver), terrain -0.20; flown at
+  /// 2 m/s, table2_cuboid -1.7 (one frame later in 4 of 5 seeds). The README's "Results" gives
+  /// seeds 6-10 and the other conditions. 0 disables it.
+  double collinear_search_radius = 0.6;
   /// The tracker's centre correction (tracker.center_correction, the paper's c~ = c - (s_k - s_c)/2
   /// read away from the sensor) for the dynobs method. Off: its boxes are upright and stand on the
   /// local ground (obb.upright), so a short box is already extended down to the ground, and the

@@ -90,7 +90,9 @@ bool is_occluded(const ReferenceCloud& ref, const Eigen::Vector3f& p_world, cons
 /// by D = -(A,B,C)·centroid and (A,B,C) = eigenvector of the smallest eigenvalue of the centred
 /// neighbours' scatter matrix, so d = |n·(p - centroid)|. Falls back to the nearest-point distance
 /// with fewer than 3 neighbours or collinear ones (config.line_distance: the distance to their
-/// line, at most the nearest-point distance), and returns +inf with no neighbour at all.
+/// line, at most the nearest-point distance), and returns +inf with no neighbour at all. Collinear
+/// neighbours are first searched for again within config.collinear_search_radius, if that is
+/// larger than search_radius, and the plane fitted to those if there are more.
 /// If the nearest point is within `static_shortcut` (= l_NN δ) that distance is returned directly:
 /// a reference point that close already bounds p's motion below the threshold.
 float plane_distance(const ReferenceCloud& ref, const Eigen::Vector3f& p_world,
