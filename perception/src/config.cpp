@@ -178,6 +178,7 @@ ParamTable table(PipelineConfig& c) {
   integer(t, "decision.kin_range_min_points", c.decision.kin_range_min_points, 0, 1e9);
   integer(t, "decision.kin_range_upright_min_points", c.decision.kin_range_upright_min_points, 0,
           1e9);
+  integer(t, "decision.kin_walker_min_points", c.decision.kin_walker_min_points, 0, 1e9);
   real(t, "decision.kin_range_upright_height", c.decision.kin_range_upright_height, 0.0, 100.0);
   real(t, "decision.kin_range_upright_footprint", c.decision.kin_range_upright_footprint, 0.0,
        100.0);

@@ -399,8 +399,11 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
                                          decision_.kin_range_upright_footprint);
     // A walker-sized box's displacement needs to stand out from the drift by less
     // (decision.kin_range_upright_tolerance): a walker coming into range grows as well as moves.
+    // Away from the range limit, with kin_walker_min_points: a walker going the drone's way.
+    const int walker_min = decision_.kin_walker_min_points;
     const bool walker_drifts_apart =
-        upright && m.range_limit && decision_.kin_range_tolerance > 0.0 &&
+        upright && (m.range_limit || (walker_min > 0 && m.points >= walker_min)) &&
+        decision_.kin_range_tolerance > 0.0 &&
         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_upright_tolerance);
     const bool range_cut =
         (drifts_apart && m.points >= decision_.kin_range_min_points) || walker_drifts_apart;

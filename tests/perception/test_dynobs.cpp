@@ -144,6 +144,36 @@ TEST(Dynobs, ABodyInViewFromTheStartIsJudgedBeforeTheReferenceIsOldEnough) {
   EXPECT_EQ(first_detection_at_startup(low, 0.1), first_detection_at_startup(low, 0.0));
 }
 
+/// First frame (of 14) at which dynobs with decision.kin_walker_min_points `min_points` reports a
+/// walker at (x, y) going the sensor's way at 1.5 m/s, the sensor flying along x at 2 m/s.
+int first_detection_going_along(int min_points, double x, double y) {
+  SideOnCase c;
+  c.mover = synth::person({x, y}, {1.5, 0.0}, 1);
+  c.scene.boxes.push_back(c.mover);
+  c.path.p0 = Eigen::Vector3d(0.0, 0.0, 2.0);
+  c.path.v = Eigen::Vector3d(2.0, 0.0, 0.0);
+  c.scan.points_per_frame = 12000;
+  c.scan.range_noise = 0.02;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.decision.kin_walker_min_points = min_points;
+  return first_detection(c, cfg, 14);
+}
+
+TEST(Dynobs, AWalkerGoingTheSensorsWayIsReportedFromItsBoxAlone) {
+  // 8 m ahead and 5.5 m aside, near the edge of the view: neither point test reports it (its new
+  // surface lies behind its old one, and Algorithm 2 judges too few of its points for the
+  // kinematic evidence of decision.kin_judged), but its box translates rigidly, which the sensor's
+  // own motion does not explain.
+  const int kinematic = first_detection_going_along(10, 8.0, -5.5);
+  EXPECT_GE(kinematic, 1);
+  EXPECT_LE(kinematic, 4);
+  const int without = first_detection_going_along(0, 8.0, -5.5);
+  EXPECT_TRUE(without < 0 || without > kinematic) << kinematic << " vs " << without;
+  // Nearer the middle of the view (7 m ahead, 4.5 m aside) it is reported a frame earlier too.
+  EXPECT_LT(first_detection_going_along(10, 7.0, -4.5), first_detection_going_along(0, 7.0, -4.5));
+}
+
 TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperIsNot) {
   const SideOnCase c = side_on(true);
   const int dyn = first_detection(c, Method::Dynobs, 10);
@@ -229,6 +259,9 @@ int first_detection_in_open_space(int radius) {
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
   cfg.free_space.empty_radius = radius;
+  // The post's box alone would report it as soon (decision.kin_walker_min_points): off, so that
+  // the free-space claims are what is tested.
+  cfg.decision.kin_walker_min_points = 0;
   return first_detection(c, cfg, 12);
 }
 
@@ -1067,6 +1100,9 @@ TrackMeasurement box_at(double x, const Eigen::Vector3d& size, double score) {
 int frames_not_dynamic_after_2s(bool turns, double turn_window) {
   DecisionConfig dc;
   dc.turn_window = turn_window;
+  // Its box's rigid translation alone would keep it dynamic too (decision.kin_walker_min_points:
+  // no point of it is judged): off, so that the turn rule is what is tested.
+  dc.kin_walker_min_points = 0;
   return frames_not_dynamic_after_2s(dc, [&](int, double t) {
     const bool before = t <= 2.0 + 1e-9;
     return box_at(before  ? t

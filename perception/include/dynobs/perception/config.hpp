@@ -402,6 +402,19 @@ struct DecisionConfig {
   /// 11-15 crossing +0.3; avia preset crossing +0.6; 2 m/s crossing_stop_go +2.4; flown at 3 m
   /// crossing +0.3; nothing lower and no new false report. 0 disables it.
   int kin_range_upright_min_points = 5;
+  /// ... and away from the range limit too, for such a walker-sized box of at least
+  /// kin_walker_min_points points whose displacement the drone's drift does not explain
+  /// (kin_range_upright_tolerance): a walker going the drone's way is judged by neither point test
+  /// (its new surface lies behind its old one, occluded from the old viewpoint and from every past
+  /// ray), though its box translates rigidly. Flown at 2 m/s a walker 9 m ahead receding at 1.5
+  /// m/s was seen in 11 frames of 10-64 points, Algorithm 2 judging 2-8 of them (all moved), and
+  /// was never reported (table2_pedestrians seed 3). Set on seeds 1-5: table2_cuboid +0.20,
+  /// terrain +0.22, crowd +0.04, the rest unchanged (5 points, the range limit's floor: cuboid
+  /// +0.40 and terrain +0.33, but table2_cuboids3 -0.36, a 7-point sliver split off a cuboid
+  /// reported beside it; 20 points: no change). Seeds 6-10: crowd +0.40; seeds 11-15: terrain
+  /// +0.43, crowd +0.08; avia preset: crowd +0.04; at 2 m/s: pedestrians +1.21, terrain +0.75;
+  /// flown at 3 m unchanged; nothing lower and no new false report. 0 disables it.
+  int kin_walker_min_points = 10;
   double kin_range_upright_height = 1.2;
   double kin_range_upright_footprint = 0.8;
   /// Such a walker-sized box at the range limit whose kinematic evidence holds, and that Algorithm
