@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include "dynobs/perception/pipeline.hpp"
 
 #include <algorithm>
@@ -240,20 +238,6 @@ std::vector<int> Pipeline::associate(double t, FrameResult& out) {
     }
     std::vector<int> track_of = tracker_.associate(meas);
     if (config_.split.absorb_margin >= 0.0) absorb_fragments(t, out, track_of);
-    if (std::getenv("DBGA")) {
-      const double t0 = std::atof(std::getenv("DBGA")), x = std::atof(std::getenv("DBGX")), y = std::atof(std::getenv("DBGY"));
-      if (t >= t0 - 1e-6 && t <= t0 + 1.0) {
-        for (std::size_t c = 0; c < out.clusters.size(); ++c) {
-          const Cluster& cl = out.clusters[c];
-          if (std::hypot(cl.box.center.x() - x, cl.box.center.y() - y) > 2.0) continue;
-          std::fprintf(stderr, "A t=%.2f c=(%.2f,%.2f,%.2f) s=(%.2f,%.2f,%.2f) n=%zu track=%d\n", t, cl.box.center.x(), cl.box.center.y(), cl.box.center.z(), cl.box.size.x(), cl.box.size.y(), cl.box.size.z(), cl.indices.size(), track_of[c] >= 0 ? tracker_.filters()[track_of[c]].id : -1);
-        }
-        for (const KalmanTrack& k : tracker_.filters()) {
-          if (std::hypot(k.p.x() - x, k.p.y() - y) > 2.0) continue;
-          std::fprintf(stderr, "K t=%.2f id=%d p=(%.2f,%.2f) v=(%.2f,%.2f) dyn=%d ev=%.2f lost=%.2f\n", t, k.id, k.p.x(), k.p.y(), k.v.x(), k.v.y(), (int)k.dynamic, k.evidence, t - k.t_last_update);
-        }
-      }
-    }
     return track_of;
   }
   // The paper: each cluster's nearest predicted track within the gate (its "tracking cluster" for
@@ -478,13 +462,6 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
   const std::vector<int> ids =
       dynobs() ? tracker_.update(t, meas, track_of, sensor.p) : tracker_.update(t, meas, sensor.p);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) out.clusters[c].track_id = ids[c];
-  if (std::getenv("DBGA")) {
-    const double t0 = std::atof(std::getenv("DBGA")), x = std::atof(std::getenv("DBGX")), y = std::atof(std::getenv("DBGY"));
-    if (t >= t0 - 1e-6 && t <= t0 + 1.0)
-      for (const Cluster& cl : out.clusters)
-        if (std::hypot(cl.box.center.x() - x, cl.box.center.y() - y) <= 2.0)
-          std::fprintf(stderr, "S t=%.2f track=%d n=%zu dyn=%d/%d free=%d/%d score=%.2f rl=%d ref=%d\n", t, cl.track_id, cl.indices.size(), cl.dyn, cl.total, cl.free, cl.free_tested, cl.score, (int)reaches_range_limit(out.cloud, cl.indices, sensor.p), (int)out.has_reference);
-  }
   out.tracks = tracker_.tracks(t);
   if (!dynobs()) return;
   // Object decisions: a cluster is what its track is reported as.
