@@ -214,6 +214,49 @@ FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, i
   return n;
 }
 
+/// Algorithm 2's passes (above the ground) on a static 1 x 1 x 2 m box that comes into range ahead
+/// of a sensor flown at 3 m and 2.5 m/s, and the dynamic reports, with
+/// decision.collinear_search_radius `radius`. The sensor casts 3000 points a frame: a face a
+/// quarter as far away under a 12k pattern is sampled as sparsely, one stroke at a time.
+std::pair<long, int> static_box_passes(double radius) {
+  synth::Scene scene;
+  synth::Box box;
+  box.center = Eigen::Vector3d(14.0, 1.5, 1.0);
+  box.size = Eigen::Vector3d(1.0, 1.0, 2.0);
+  scene.boxes.push_back(box);
+  synth::SensorPath path;
+  path.p0 = Eigen::Vector3d(0.0, 0.0, 3.0);
+  path.v = Eigen::Vector3d(2.5, 0.0, 0.0);
+  synth::ScanConfig sc;
+  sc.range_noise = 0.02;
+  sc.points_per_frame = 3000;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.decision.collinear_search_radius = radius;
+  Pipeline p(cfg);
+  const int frames = 16;
+  const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
+  long passes = 0;
+  int reported = 0;
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
+    for (std::size_t i = 0; i < r.cloud.size(); ++i)
+      passes += (r.point_evidence[i] & kPlaneMoved) != 0 && r.cloud[i].z() > 0.2f;
+    for (const Track& t : r.tracks) reported += t.label == ObjectLabel::Dynamic;
+  }
+  return {passes, reported};
+}
+
+TEST(Dynobs, AStaticFaceSampledStrokeByStrokeIsNotReported) {
+  // Read against one stroke's line, the next stroke's returns on the face pass Algorithm 2, and
+  // the box is reported; found again from the next stroke (0.6 m) they do not, most of them.
+  const auto [line_passes, line_reported] = static_box_passes(0.0);
+  const auto [passes, reported] = static_box_passes(0.6);
+  EXPECT_GT(line_reported, 0);
+  EXPECT_EQ(reported, 0);
+  EXPECT_LT(passes, line_passes * 3 / 4) << passes << " vs " << line_passes;
+}
+
 TEST(Dynobs, FreeSpaceIsQuietOnStaticStructureUnderTheRosette) {
   synth::SensorPath path;
   path.p0 = Eigen::Vector3d(-3.0, 0.5, 1.6);
