@@ -186,8 +186,29 @@ TEST(Dynobs, CuboidFaceSlidingAlongItselfIsDetectedWithinThreeFramesAndThePaperI
 /// Runs the dynobs pipeline over a static scene and counts free-space points on static structure.
 struct FreeCount {
   long free = 0, tested = 0, dynamic_points = 0, points = 0;
+  long plane_moved = 0;  ///< points above the ground (z > 0.2 m) that passed Algorithm 2
   int dynamic_tracks = 0;
 };
+
+/// The dynobs pipeline `cfg` over `frames` frames of `scene` cast with `sc` along `path`.
+FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, int frames,
+                     const synth::ScanConfig& sc, const PipelineConfig& cfg) {
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
+  FreeCount n;
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
+    for (std::size_t i = 0; i < r.cloud.size(); ++i) {
+      n.free += (r.point_evidence[i] & kFreeMoved) != 0;
+      n.tested += (r.point_evidence[i] & kFreeTested) != 0;
+      n.plane_moved += (r.point_evidence[i] & kPlaneMoved) != 0 && r.cloud[i].z() > 0.2f;
+      n.dynamic_points += r.point_label[i] == PointLabel::Dynamic;
+      ++n.points;
+    }
+    for (const Track& t : r.tracks) n.dynamic_tracks += t.label == ObjectLabel::Dynamic;
+  }
+  return n;
+}
 
 /// `max_range` is the pipeline's motion.max_range; the synthetic sensor returns up to 12 m.
 FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, int frames,
@@ -198,27 +219,13 @@ FreeCount run_static(const synth::Scene& scene, const synth::SensorPath& path, i
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
   cfg.motion.max_range = max_range;
-  Pipeline p(cfg);
-  const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
-  FreeCount n;
-  for (int k = 0; k < frames; ++k) {
-    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
-    for (std::size_t i = 0; i < r.cloud.size(); ++i) {
-      n.free += (r.point_evidence[i] & kFreeMoved) != 0;
-      n.tested += (r.point_evidence[i] & kFreeTested) != 0;
-      n.dynamic_points += r.point_label[i] == PointLabel::Dynamic;
-      ++n.points;
-    }
-    for (const Track& t : r.tracks) n.dynamic_tracks += t.label == ObjectLabel::Dynamic;
-  }
-  return n;
+  return run_static(scene, path, frames, sc, cfg);
 }
 
-/// Algorithm 2's passes (above the ground) on a static 1 x 1 x 2 m box that comes into range ahead
-/// of a sensor flown at 3 m and 2.5 m/s, and the dynamic reports, with
+/// A static 1 x 1 x 2 m box coming into range ahead of a sensor flown at 3 m and 2.5 m/s, with
 /// decision.collinear_search_radius `radius`. The sensor casts 3000 points a frame: a face a
 /// quarter as far away under a 12k pattern is sampled as sparsely, one stroke at a time.
-std::pair<long, int> static_box_passes(double radius) {
+FreeCount static_box_flown_past(double radius) {
   synth::Scene scene;
   synth::Box box;
   box.center = Eigen::Vector3d(14.0, 1.5, 1.0);
@@ -233,28 +240,18 @@ std::pair<long, int> static_box_passes(double radius) {
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
   cfg.decision.collinear_search_radius = radius;
-  Pipeline p(cfg);
-  const int frames = 16;
-  const Trajectory poses = synth::trajectory(path, 0.0, frames * sc.frame_period + 0.05);
-  long passes = 0;
-  int reported = 0;
-  for (int k = 0; k < frames; ++k) {
-    const FrameResult r = p.process(synth::cast_frame(scene, path, sc, k), poses);
-    for (std::size_t i = 0; i < r.cloud.size(); ++i)
-      passes += (r.point_evidence[i] & kPlaneMoved) != 0 && r.cloud[i].z() > 0.2f;
-    for (const Track& t : r.tracks) reported += t.label == ObjectLabel::Dynamic;
-  }
-  return {passes, reported};
+  return run_static(scene, path, 16, sc, cfg);
 }
 
 TEST(Dynobs, AStaticFaceSampledStrokeByStrokeIsNotReported) {
   // Read against one stroke's line, the next stroke's returns on the face pass Algorithm 2, and
   // the box is reported; found again from the next stroke (0.6 m) they do not, most of them.
-  const auto [line_passes, line_reported] = static_box_passes(0.0);
-  const auto [passes, reported] = static_box_passes(0.6);
-  EXPECT_GT(line_reported, 0);
-  EXPECT_EQ(reported, 0);
-  EXPECT_LT(passes, line_passes * 3 / 4) << passes << " vs " << line_passes;
+  const FreeCount line = static_box_flown_past(0.0);
+  const FreeCount wide = static_box_flown_past(0.6);
+  EXPECT_GT(line.dynamic_tracks, 0);
+  EXPECT_EQ(wide.dynamic_tracks, 0);
+  EXPECT_LT(wide.plane_moved, line.plane_moved * 3 / 4)
+      << wide.plane_moved << " vs " << line.plane_moved;
 }
 
 TEST(Dynobs, FreeSpaceIsQuietOnStaticStructureUnderTheRosette) {
