@@ -8,42 +8,35 @@ namespace dynobs {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr float kPi = 3.14159265358979323846f;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-/// atan(z) for |z| <= 1 (odd minimax polynomial, |error| < 1e-5 rad). Deterministic and cheap; the
-/// same mapping builds and queries an image, so its small warp cancels out.
-[[gnu::always_inline]] inline float atan_unit(float z) {
-  const float z2 = z * z;
-  return z *
-         (0.99997726f +
-          z2 * (-0.33262347f +
-                z2 * (0.19354346f + z2 * (-0.11643287f + z2 * (0.05265332f - z2 * 0.01172120f)))));
-}
-
-[[gnu::always_inline]] inline float fast_atan2(float y, float x) {
-  const float ax = std::abs(x), ay = std::abs(y);
-  if (!(ax > 0.0f) && !(ay > 0.0f)) return 0.0f;
-  float a = ax >= ay ? atan_unit(ay / ax) : 0.5f * kPi - atan_unit(ax / ay);
-  if (x < 0.0f) a = kPi - a;
-  return y < 0.0f ? -a : a;
-}
 
 }  // namespace
 
-// Inlined into the image build and the test (perf: a call per point and image was 2.2 % of
-// bench_perception's samples); the arithmetic is the same.
+// Inlined into the test of single points (perf: a call per point and image was 2.2 % of
+// bench_perception's samples); batches go through direction_cells.
 [[gnu::always_inline]] inline int DepthImage::cell_of(const Eigen::Vector3f& s,
                                                       float& range) const {
   range = s.norm();
-  if (!(range > 1e-3f)) return -1;
-  const float az = fast_atan2(s.y(), s.x());
-  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y()));
-  const float fx = (az - az0_) * inv_cell_, fy = (el - el0_) * inv_cell_;
-  if (!(fx >= 0.0f && fy >= 0.0f)) return -1;
-  const int x = static_cast<int>(fx), y = static_cast<int>(fy);
-  if (x >= width_ || y >= height_) return -1;
-  return y * width_ + x;
+  return direction_cell(s.x(), s.y(), s.z(), range, grid_);
+}
+
+void DepthImage::project(const std::vector<Eigen::Vector3f>& points, const int* idx,
+                         std::size_t n, Projection& out) const {
+  out.x.resize(n);
+  out.y.resize(n);
+  out.z.resize(n);
+  out.range.resize(n);
+  out.cell.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f s =
+        rt_ * (points[idx ? static_cast<std::size_t>(idx[k]) : k] - origin_);
+    out.x[k] = s.x();
+    out.y[k] = s.y();
+    out.z[k] = s.z();
+    out.range[k] = s.norm();
+  }
+  direction_cells(out.x.data(), out.y.data(), out.z.data(), out.range.data(), n, grid_,
+                  out.cell.data());
 }
 
 DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::Vector3f>& points,
@@ -54,13 +47,14 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   rt_ = pose.q.toRotationMatrix().transpose().cast<float>();
   origin_ = pose.p.cast<float>();
   const double cell = config.cell_deg * kDeg;
-  inv_cell_ = static_cast<float>(1.0 / cell);
+  const float inv_cell = static_cast<float>(1.0 / cell);
   cell_rad_ = static_cast<float>(cell);
   // One spare cell on every side, so the rim cells of the field of view have four neighbours.
   width_ = static_cast<int>(std::ceil(std::min(fov_h_deg, 360.0) * kDeg / cell)) + 2;
   height_ = static_cast<int>(std::ceil(std::min(fov_v_deg, 180.0) * kDeg / cell)) + 2;
-  az0_ = static_cast<float>(-0.5 * std::min(fov_h_deg, 360.0) * kDeg - cell);
-  el0_ = static_cast<float>(-0.5 * std::min(fov_v_deg, 180.0) * kDeg - cell);
+  grid_ = CellGrid{static_cast<float>(-0.5 * std::min(fov_h_deg, 360.0) * kDeg - cell),
+                   static_cast<float>(-0.5 * std::min(fov_v_deg, 180.0) * kDeg - cell), inv_cell,
+                   width_, height_};
   margin_ = static_cast<float>(config.margin);
   margin_per_m_ = static_cast<float>(config.margin_per_m);
   az_half_ = static_cast<float>(0.5 * std::min(fov_h_deg, 360.0) * kDeg);
@@ -69,25 +63,27 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   empty_limit_ = static_cast<float>(std::max(0.0, max_range - config.empty_range_margin));
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   nearest_.assign(cells, kInf);
-  for (const Eigen::Vector3f& p : points) {
-    float range = 0.0f;
-    const int c = cell_of(rt_ * (p - origin_), range);
-    if (c >= 0) nearest_[c] = std::min(nearest_[c], range);
+  thread_local Projection proj;  // reused: no allocation per frame
+  project(points, nullptr, points.size(), proj);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int c = proj.cell[k];
+    if (c >= 0) nearest_[c] = std::min(nearest_[c], proj.range[k]);
   }
+  // Which of the four sides of each cell's 3x3 block hold a return, from the cells that do (no
+  // branch per neighbour: the loops vectorise).
+  thread_local std::vector<std::uint8_t> has;
+  has.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) has[c] = nearest_[c] < kInf ? 1 : 0;
   sides_.assign(cells, 0);
   for (int y = 1; y + 1 < height_; ++y) {
+    const std::uint8_t* a = &has[static_cast<std::size_t>(y - 1) * width_];
+    const std::uint8_t* b = &has[static_cast<std::size_t>(y) * width_];
+    const std::uint8_t* d = &has[static_cast<std::size_t>(y + 1) * width_];
+    std::uint8_t* out = &sides_[static_cast<std::size_t>(y) * width_];
     for (int x = 1; x + 1 < width_; ++x) {
-      std::uint8_t sides = 0;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!(nearest_[(y + dy) * width_ + x + dx] < kInf)) continue;
-          if (dx < 0) sides |= 1;
-          if (dx > 0) sides |= 2;
-          if (dy < 0) sides |= 4;
-          if (dy > 0) sides |= 8;
-        }
-      }
-      sides_[y * width_ + x] = sides;
+      const int left = a[x - 1] | b[x - 1] | d[x - 1], right = a[x + 1] | b[x + 1] | d[x + 1];
+      const int below = a[x - 1] | a[x] | a[x + 1], above = d[x - 1] | d[x] | d[x + 1];
+      out[x] = static_cast<std::uint8_t>(left | right << 1 | below << 2 | above << 3);
     }
   }
   // Square-neighbourhood minima, one ring at a time: the (2r+1)^2 minimum is the 3x3 minimum of
@@ -99,12 +95,10 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
     for (int y = 0; y < height_; ++y) {
       const float* in = &src[static_cast<std::size_t>(y) * width_];
       float* out = &row[static_cast<std::size_t>(y) * width_];
-      for (int x = 0; x < width_; ++x) {
-        float m = in[x];
-        if (x > 0) m = std::min(m, in[x - 1]);
-        if (x + 1 < width_) m = std::min(m, in[x + 1]);
-        out[x] = m;
-      }
+      // width_ >= 2 (a spare cell each side of the field of view); the ends have one neighbour.
+      out[0] = std::min(in[0], in[1]);
+      for (int x = 1; x + 1 < width_; ++x) out[x] = std::min(in[x], std::min(in[x - 1], in[x + 1]));
+      out[width_ - 1] = std::min(in[width_ - 1], in[width_ - 2]);
     }
     std::vector<float>& block = block_min_[r - 1];
     block.resize(cells);
@@ -122,6 +116,17 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
 RayTest DepthImage::test(const Eigen::Vector3f& p_world) const {
   float range = 0.0f;
   const int c = cell_of(rt_ * (p_world - origin_), range);
+  return judge(c, range);
+}
+
+void DepthImage::test(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+                      RayTest* out) const {
+  thread_local Projection proj;
+  project(points, idx.data(), idx.size(), proj);
+  for (std::size_t k = 0; k < idx.size(); ++k) out[k] = judge(proj.cell[k], proj.range[k]);
+}
+
+RayTest DepthImage::judge(int c, float range) const {
   if (c < 0) return RayTest::Unseen;
   const float margin = margin_ + margin_per_m_ * range;
   if (nearest_[c] < range - margin) return RayTest::Occluded;
@@ -140,8 +145,8 @@ bool DepthImage::empty(const Eigen::Vector3f& p_world) const {
   float range = 0.0f;
   const int c = cell_of(s, range);
   if (c < 0 || !(range < empty_limit_)) return false;
-  const float az = fast_atan2(s.y(), s.x()) / az_half_;
-  const float el = fast_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y())) / el_half_;
+  const float az = direction_atan2(s.y(), s.x()) / az_half_;
+  const float el = direction_atan2(s.z(), std::sqrt(s.x() * s.x() + s.y() * s.y())) / el_half_;
   if (az * az + el * el > 1.0f) return false;
   return !(block_min_[empty_radius_ - 1][c] < kInf);
 }
@@ -172,10 +177,16 @@ FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& ima
   FreeSpaceCounts counts;
   const bool empty_claims = config.empty_radius > 0 && !images.empty() &&
                             images.size() >= static_cast<std::size_t>(config.empty_images);
-  for (int i : idx) {
+  // Image by image, each projecting the cluster's points in one batch (direction_cells).
+  const std::size_t n = idx.size();
+  thread_local std::vector<RayTest> tests;
+  tests.resize(images.size() * n);
+  for (std::size_t k = 0; k < images.size(); ++k) images[k]->test(points, idx, tests.data() + k * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const int i = idx[j];
     bool seen = false, free = false, judged = false;
-    for (const DepthImage* im : images) {
-      const RayTest r = im->test(points[i]);
+    for (std::size_t k = 0; k < images.size(); ++k) {
+      const RayTest r = tests[k * n + j];
       seen |= r == RayTest::Seen || r == RayTest::Free;
       free |= r == RayTest::Free;
       judged |= r != RayTest::Unseen;

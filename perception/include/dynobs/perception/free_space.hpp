@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dynobs/perception/config.hpp"
+#include "dynobs/perception/direction_cells.hpp"
 #include "dynobs/perception/types.hpp"
 
 namespace dynobs {
@@ -52,18 +53,31 @@ class DepthImage {
   /// point at the silhouette of an object whose side was not sampled is Unseen, not Free) and the
   /// nearest of them farther than |p| + margin + margin_per_m |p|.
   RayTest test(const Eigen::Vector3f& p_world) const;
+  /// test() of points[idx[k]] into out[k], k < idx.size(): the same results, the projection done
+  /// in one batch (direction_cells).
+  void test(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
+            RayTest* out) const;
   /// No return within config.empty_radius cells of p's direction, which lies inside the ellipse
   /// inscribed in the field of view, at a range below max_range - config.empty_range_margin: the
   /// rays around p went out of range without meeting anything where p now is.
   bool empty(const Eigen::Vector3f& p_world) const;
 
  private:
+  /// Sensor-frame coordinates, ranges and cells of a batch of points.
+  struct Projection {
+    std::vector<float> x, y, z, range;
+    std::vector<int> cell;
+  };
   int cell_of(const Eigen::Vector3f& s, float& range) const;
+  void project(const std::vector<Eigen::Vector3f>& points, const int* idx, std::size_t n,
+               Projection& out) const;
+  RayTest judge(int cell, float range) const;
   double time_;
   Eigen::Matrix3f rt_;  // R^T: world -> sensor
   Eigen::Vector3f origin_;
   int width_ = 0, height_ = 0;
-  float az0_ = 0, el0_ = 0, inv_cell_ = 1, cell_rad_ = 1;
+  CellGrid grid_;
+  float cell_rad_ = 1;
   float margin_ = 0, margin_per_m_ = 0, parallax_ = 0;
   float az_half_ = 1, el_half_ = 1, empty_limit_ = 0;  // rad, rad, m
   int empty_radius_ = 0;
