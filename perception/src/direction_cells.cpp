@@ -59,8 +59,7 @@ void direction_cells(const float* x, const float* y, const float* z, const float
     const __m128 vx = _mm_loadu_ps(x + i), vy = _mm_loadu_ps(y + i), vz = _mm_loadu_ps(z + i);
     const __m128 vr = _mm_loadu_ps(range + i);
     const __m128 az = atan2_4(vy, vx);
-    const __m128 el =
-        atan2_4(vz, _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy))));
+    const __m128 el = atan2_4(vz, _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy))));
     const __m128 fx = _mm_mul_ps(_mm_sub_ps(az, az0), inv);
     const __m128 fy = _mm_mul_ps(_mm_sub_ps(el, el0), inv);
     __m128 ok = _mm_cmpgt_ps(vr, min_range);

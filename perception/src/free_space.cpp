@@ -20,16 +20,15 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
   return direction_cell(s.x(), s.y(), s.z(), range, grid_);
 }
 
-void DepthImage::project(const std::vector<Eigen::Vector3f>& points, const int* idx,
-                         std::size_t n, Projection& out) const {
+void DepthImage::project(const std::vector<Eigen::Vector3f>& points, const int* idx, std::size_t n,
+                         Projection& out) const {
   out.x.resize(n);
   out.y.resize(n);
   out.z.resize(n);
   out.range.resize(n);
   out.cell.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3f s =
-        rt_ * (points[idx ? static_cast<std::size_t>(idx[k]) : k] - origin_);
+    const Eigen::Vector3f s = rt_ * (points[idx ? static_cast<std::size_t>(idx[k]) : k] - origin_);
     out.x[k] = s.x();
     out.y[k] = s.y();
     out.z[k] = s.z();
@@ -181,7 +180,8 @@ FreeSpaceCounts FreeSpaceHistory::test(const std::vector<const DepthImage*>& ima
   const std::size_t n = idx.size();
   thread_local std::vector<RayTest> tests;
   tests.resize(images.size() * n);
-  for (std::size_t k = 0; k < images.size(); ++k) images[k]->test(points, idx, tests.data() + k * n);
+  for (std::size_t k = 0; k < images.size(); ++k)
+    images[k]->test(points, idx, tests.data() + k * n);
   for (std::size_t j = 0; j < n; ++j) {
     const int i = idx[j];
     bool seen = false, free = false, judged = false;

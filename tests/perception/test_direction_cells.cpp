@@ -46,8 +46,8 @@ Directions awkward_directions() {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), r(0.1f, 20.0f);
   for (int i = 0; i < 4000; ++i) {
     const float a = u(rng), b = u(rng), c = u(rng), s = r(rng);
-    d.add(s * a, s * b, s * c);                                // anywhere
-    d.add(s, s * 0.7f * b, s * 0.8f * c);                      // mostly in view
+    d.add(s * a, s * b, s * c);            // anywhere
+    d.add(s, s * 0.7f * b, s * 0.8f * c);  // mostly in view
   }
   const float z = 0.0f, nz = -0.0f, big = 1e30f, tiny = 1e-4f;
   for (float a : {z, nz, 1.0f, -1.0f, tiny, big})
