@@ -152,6 +152,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.frame_clamp", c.decision.frame_clamp, 0.0, 1000.0);
   real(t, "decision.negative_clamp", c.decision.negative_clamp, 0.0, 1000.0);
   real(t, "decision.stationary_speed", c.decision.stationary_speed, 0.0, 100.0);
+  real(t, "decision.stationary_window", c.decision.stationary_window, 0.0, 10.0);
   real(t, "decision.plane_only_clamp", c.decision.plane_only_clamp, 0.0, 1000.0);
   real(t, "decision.free_only_clamp", c.decision.free_only_clamp, 0.0, 1000.0);
   real(t, "decision.free_only_age", c.decision.free_only_age, 0.0, 1000.0);

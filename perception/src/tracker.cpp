@@ -375,8 +375,20 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     // 0.1 ms early opened the window one frame late (table2_cuboid: one more miss per seed).
     const bool window = span >= 0.6 * decision_.kin_window - kFrameTimeSlack;
     const Eigen::Vector3d moved = m.box.center - first.box.center;
-    const bool stationary =
-        span >= 0.2 - kFrameTimeSlack && moved.head<2>().norm() < decision_.stationary_speed * span;
+    // Stillness over the kinematic window, or over the shorter decision.stationary_window.
+    const Observation* still_from = &first;
+    if (decision_.stationary_window > 0.0) {
+      for (const Observation& o : k.observed) {
+        if (t - o.t <= decision_.stationary_window + kFrameTimeSlack) {
+          still_from = &o;
+          break;
+        }
+      }
+    }
+    const double still_span = t - still_from->t;
+    const bool stationary = still_span >= 0.2 - kFrameTimeSlack &&
+                            (m.box.center - still_from->box.center).head<2>().norm() <
+                                decision_.stationary_speed * still_span;
     // A part of a settled static object (decision.inside_static_margin) that shows no motion.
     if (inside_static && score < 0.0) score = -decision_.frame_clamp;
     if (!stationary && !beside_mover && !inside_static)

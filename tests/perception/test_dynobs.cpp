@@ -716,6 +716,9 @@ int frames_reported_dynamic(const DecisionConfig& dc, int from, std::size_t watc
 int fused_box_frames_dynamic(double gap_y, double margin) {
   DecisionConfig dc;
   dc.beside_mover_margin = margin;
+  // The box stands still from frame 6, so decision.stationary_window would release it after 0.2 s
+  // whatever the mover does: off, so that this rule is what is tested.
+  dc.stationary_window = 0.0;
   return frames_reported_dynamic(dc, 6, 0, [&](int k, double) {
     const bool fused = k <= 5;
     return std::vector<TrackMeasurement>{
@@ -1193,6 +1196,41 @@ TEST(Dynobs, AWalkerWhosePointsStillMoveIsTurningNotStopped) {
   const int sliver_stopped = frames_stopped_after_a_turn(0.0, sliver, 1.0);
   EXPECT_GT(sliver_stopped, 0);
   EXPECT_EQ(frames_stopped_after_a_turn(0.5, sliver, 1.0), sliver_stopped);
+}
+
+/// A walker's box moves along x at 1.2 m/s for 2 s, its points showing motion (frame score +1),
+/// then stops where it is, its points showing none (frame score -2): the frames of the 1.5 s after
+/// the stop in which it is still reported dynamic.
+int frames_dynamic_after_stopping(double stationary_window) {
+  DecisionConfig dc;
+  dc.stationary_window = stationary_window;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  int dynamic = 0;
+  for (int k = 0; k <= 35; ++k) {
+    const double t = 0.1 * k;
+    const bool before = t <= 2.0 + 1e-9;
+    std::vector<TrackMeasurement> m(
+        1, box_at(1.2 * (before ? t : 2.0), Eigen::Vector3d(0.5, 0.4, 1.7), before ? 1.0 : -2.0));
+    m[0].centroid = m[0].box.center;
+    m[0].points = 150;
+    m[0].judged = 1.0;
+    m[0].evidence = before ? Evidence::Moving : Evidence::Static;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
+    for (const Track& tr : tracker.tracks(t))
+      if (t > 2.0 + 1e-9 && tr.label == ObjectLabel::Dynamic) ++dynamic;
+  }
+  return dynamic;
+}
+
+TEST(Dynobs, AWalkerWhoStopsIsLetGoOnceItsBoxStandsStill) {
+  // Over the 0.5 s kinematic window the box still moved, so its "no motion" counts for little
+  // (decision.negative_clamp) and its evidence drains slowly; over the last 0.2 s it stood still,
+  // so the frame counts in full (decision.stationary_window).
+  const int window = frames_dynamic_after_stopping(0.0);
+  const int recent = frames_dynamic_after_stopping(0.2);
+  EXPECT_LT(recent, window);
+  EXPECT_LE(recent, 3);  // let go within 0.3 s of the stop
 }
 
 TEST(Dynobs, EndsFollowABoxThatMovesNotOneThatShrinksAtOneEnd) {

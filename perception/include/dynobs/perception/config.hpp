@@ -243,6 +243,19 @@ struct DecisionConfig {
   /// to -frame_clamp): a pillar passed at 2 m/s, falsely moving in two frames, is dropped at once.
   double negative_clamp = 0.5;
   double stationary_speed = 0.3;  ///< m/s
+  /// s: ... judged over the last stationary_window instead, when set (at least 0.2 s of it): a
+  /// walker who stops had moved within the kinematic window for 0.3-0.5 s more, so its negative
+  /// scores stayed clamped and its evidence drained at negative_clamp a frame (crossing_stop_go:
+  /// reported dynamic for 5 frames at each stop). The same holds for a static object reported by
+  /// a false pass: once its box stands still for 0.2 s it is dropped. Set on seeds 1-5:
+  /// table2_cuboid 91.11 -> 92.12 %, terrain +0.73, crossing_stop_go +0.32, the rest unchanged
+  /// (0.25 s the same; 0.3 s: smaller gains; 0.15 s, which never spans 0.2 s, cost crossing 1.8).
+  /// Seeds 6-10: terrain +1.28, cuboid +0.61, crossing +0.32; seeds 11-15: terrain +1.34, cuboid
+  /// +0.61, crossing +0.26, crowd +0.11; avia preset: static_only 8 -> 2 false report frames,
+  /// terrain +1.04, crossing +0.71, pedestrians +0.49; 2 m/s: static_only 6 -> 4, crossing +2.42,
+  /// pedestrians +0.30; flown at 3 m: cuboids3 +0.41, crossing +0.48, terrain +0.27, cuboid -0.21
+  /// (one frame of seed 3). No new false report anywhere. 0: the kinematic window.
+  double stationary_window = 0.2;
   /// m: ... and count in full too for a dynamic track whose cluster scores -frame_clamp while its
   /// box overlaps in x and y, or lies within beside_mover_margin of, the cluster of another dynamic
   /// track that scores above 0 this frame: the motion is the neighbour's, and this track holds the
