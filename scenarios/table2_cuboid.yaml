@@ -20,7 +20,8 @@ scoring:
   min_visible_points: 5
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
-# dynobs 0.85 -> 0.83 with decision.collinear_search_radius: in this seed the cuboid's track holds a
-# sliver of the static box it hides behind for 4 frames (README, the parameter's paragraph).
+# dynobs 0.85 -> 0.83 with decision.collinear_search_radius (in this seed the cuboid's track holds a
+# sliver of the static box it hides behind for 4 frames), then 0.83 -> 0.88 with
+# decision.stationary_window, which lets that sliver's track go sooner (dynobs reaches 0.901).
 regression:
-  {duration: 10, seed: 1, mota_min: 0.53, min_matches: 48, dynobs: {mota_min: 0.83, min_matches: 70}}
+  {duration: 10, seed: 1, mota_min: 0.53, min_matches: 48, dynobs: {mota_min: 0.88, min_matches: 70}}
