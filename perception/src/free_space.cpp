@@ -49,18 +49,18 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   const float inv_cell = static_cast<float>(1.0 / cell);
   cell_rad_ = static_cast<float>(cell);
   // One spare cell on every side, so the rim cells of the field of view have four neighbours.
-  width_ = static_cast<int>(std::ceil(std::min(fov_h_deg, 360.0) * kDeg / cell)) + 2;
-  height_ = static_cast<int>(std::ceil(std::min(fov_v_deg, 180.0) * kDeg / cell)) + 2;
+  const int width = static_cast<int>(std::ceil(std::min(fov_h_deg, 360.0) * kDeg / cell)) + 2;
+  const int height = static_cast<int>(std::ceil(std::min(fov_v_deg, 180.0) * kDeg / cell)) + 2;
   grid_ = CellGrid{static_cast<float>(-0.5 * std::min(fov_h_deg, 360.0) * kDeg - cell),
                    static_cast<float>(-0.5 * std::min(fov_v_deg, 180.0) * kDeg - cell), inv_cell,
-                   width_, height_};
+                   width, height};
   margin_ = static_cast<float>(config.margin);
   margin_per_m_ = static_cast<float>(config.margin_per_m);
   az_half_ = static_cast<float>(0.5 * std::min(fov_h_deg, 360.0) * kDeg);
   el_half_ = static_cast<float>(0.5 * std::min(fov_v_deg, 180.0) * kDeg);
   empty_radius_ = std::clamp(config.empty_radius, 0, kMaxRadius);
   empty_limit_ = static_cast<float>(std::max(0.0, max_range - config.empty_range_margin));
-  const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   nearest_.assign(cells, kInf);
   thread_local Projection proj;  // reused: no allocation per frame
   project(points, nullptr, points.size(), proj);
@@ -74,12 +74,12 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   has.resize(cells);
   for (std::size_t c = 0; c < cells; ++c) has[c] = nearest_[c] < kInf ? 1 : 0;
   sides_.assign(cells, 0);
-  for (int y = 1; y + 1 < height_; ++y) {
-    const std::uint8_t* a = &has[static_cast<std::size_t>(y - 1) * width_];
-    const std::uint8_t* b = &has[static_cast<std::size_t>(y) * width_];
-    const std::uint8_t* d = &has[static_cast<std::size_t>(y + 1) * width_];
-    std::uint8_t* out = &sides_[static_cast<std::size_t>(y) * width_];
-    for (int x = 1; x + 1 < width_; ++x) {
+  for (int y = 1; y + 1 < height; ++y) {
+    const std::uint8_t* a = &has[static_cast<std::size_t>(y - 1) * width];
+    const std::uint8_t* b = &has[static_cast<std::size_t>(y) * width];
+    const std::uint8_t* d = &has[static_cast<std::size_t>(y + 1) * width];
+    std::uint8_t* out = &sides_[static_cast<std::size_t>(y) * width];
+    for (int x = 1; x + 1 < width; ++x) {
       const int left = a[x - 1] | b[x - 1] | d[x - 1], right = a[x + 1] | b[x + 1] | d[x + 1];
       const int below = a[x - 1] | a[x] | a[x + 1], above = d[x - 1] | d[x] | d[x + 1];
       out[x] = static_cast<std::uint8_t>(left | right << 1 | below << 2 | above << 3);
@@ -91,22 +91,22 @@ DepthImage::DepthImage(double time, const Pose& pose, const std::vector<Eigen::V
   const std::vector<float>* prev = &nearest_;
   for (int r = 1; r <= kMaxRadius; ++r) {
     const std::vector<float>& src = *prev;
-    for (int y = 0; y < height_; ++y) {
-      const float* in = &src[static_cast<std::size_t>(y) * width_];
-      float* out = &row[static_cast<std::size_t>(y) * width_];
-      // width_ >= 2 (a spare cell each side of the field of view); the ends have one neighbour.
+    for (int y = 0; y < height; ++y) {
+      const float* in = &src[static_cast<std::size_t>(y) * width];
+      float* out = &row[static_cast<std::size_t>(y) * width];
+      // width >= 2 (a spare cell each side of the field of view); the ends have one neighbour.
       out[0] = std::min(in[0], in[1]);
-      for (int x = 1; x + 1 < width_; ++x) out[x] = std::min(in[x], std::min(in[x - 1], in[x + 1]));
-      out[width_ - 1] = std::min(in[width_ - 1], in[width_ - 2]);
+      for (int x = 1; x + 1 < width; ++x) out[x] = std::min(in[x], std::min(in[x - 1], in[x + 1]));
+      out[width - 1] = std::min(in[width - 1], in[width - 2]);
     }
     std::vector<float>& block = block_min_[r - 1];
     block.resize(cells);
-    for (int y = 0; y < height_; ++y) {
-      const float* up = &row[static_cast<std::size_t>(std::max(0, y - 1)) * width_];
-      const float* mid = &row[static_cast<std::size_t>(y) * width_];
-      const float* dn = &row[static_cast<std::size_t>(std::min(height_ - 1, y + 1)) * width_];
-      float* out = &block[static_cast<std::size_t>(y) * width_];
-      for (int x = 0; x < width_; ++x) out[x] = std::min(mid[x], std::min(up[x], dn[x]));
+    for (int y = 0; y < height; ++y) {
+      const float* up = &row[static_cast<std::size_t>(std::max(0, y - 1)) * width];
+      const float* mid = &row[static_cast<std::size_t>(y) * width];
+      const float* dn = &row[static_cast<std::size_t>(std::min(height - 1, y + 1)) * width];
+      float* out = &block[static_cast<std::size_t>(y) * width];
+      for (int x = 0; x < width; ++x) out[x] = std::min(mid[x], std::min(up[x], dn[x]));
     }
     prev = &block;
   }

@@ -75,8 +75,7 @@ class DepthImage {
   double time_;
   Eigen::Matrix3f rt_;  // R^T: world -> sensor
   Eigen::Vector3f origin_;
-  int width_ = 0, height_ = 0;
-  CellGrid grid_;
+  CellGrid grid_;  // the image's cells: width x height, row-major
   float cell_rad_ = 1;
   float margin_ = 0, margin_per_m_ = 0, parallax_ = 0;
   float az_half_ = 1, el_half_ = 1, empty_limit_ = 0;  // rad, rad, m
