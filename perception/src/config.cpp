@@ -190,6 +190,11 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.kin_early_span", c.decision.kin_early_span, 0.0, 100.0);
   real(t, "decision.kin_early_displacement", c.decision.kin_early_displacement, 0.0, 100.0);
   real(t, "decision.kin_range_top_tolerance", c.decision.kin_range_top_tolerance, 0.0, 100.0);
+  t.boolean("decision.kin_entry", c.decision.kin_entry);
+  real(t, "decision.kin_entry_trailing", c.decision.kin_entry_trailing, -100.0, 0.5);
+  real(t, "decision.kin_entry_max_height", c.decision.kin_entry_max_height, 0.0, 100.0);
+  real(t, "decision.kin_entry_min_depth", c.decision.kin_entry_min_depth, 0.0, 100.0);
+  integer(t, "decision.kin_entry_min_points", c.decision.kin_entry_min_points, 0, 1e9);
   real(t, "decision.stop_speed", c.decision.stop_speed, 0.0, 100.0);
   real(t, "decision.report_lost", c.decision.report_lost, 0.0, 1000.0);
   real(t, "decision.lost_gate_growth", c.decision.lost_gate_growth, 0.0, 100.0);

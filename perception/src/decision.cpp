@@ -123,13 +123,16 @@ bool upright_body(const Obb& box, double min_height, double max_footprint, doubl
   return depth >= min_depth;
 }
 
-bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config) {
+bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config,
+                       double trailing) {
   Eigen::Vector3d d = now.center - before.center;
   d.z() = 0.0;
   const double dist = d.norm();
-  if (!(dist >= config.kin_displacement) || !ends_follow(before, now)) return false;
+  if (!(dist >= config.kin_displacement) || !(dist > 0.0)) return false;
   const Eigen::Vector3d u = d / dist;
   const Eigen::Vector2d a = extent_along(before, u), b = extent_along(now, u);
+  // The ends along the motion (ends_follow for trailing = 0.5).
+  if (!(b(0) - a(0) >= trailing * dist && b(1) - a(1) >= 0.5 * dist)) return false;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   const Eigen::Vector2d za = extent_along(before, up), zb = extent_along(now, up);
   return std::abs((b(1) - b(0)) - (a(1) - a(0))) <= config.kin_size_tolerance &&

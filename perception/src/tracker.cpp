@@ -38,6 +38,31 @@ bool box_keeps_moving(const std::deque<Observation>& observed, const DecisionCon
   return true;
 }
 
+/// decision.kin_entry: the box now, walker-sized at the range limit, against each older box of
+/// the window at least kin_early_span old, oldest first, allowing the trailing end to lag.
+bool entry_translation(const std::deque<Observation>& observed, const TrackMeasurement& m,
+                       const Eigen::Vector3d& sensor, double t, const DecisionConfig& d) {
+  const double any = std::numeric_limits<double>::infinity();
+  if (!d.kin_entry || !(d.kin_early_span > 0.0) || m.points < d.kin_entry_min_points ||
+      upright_compact(m.box, d.kin_entry_max_height, any) ||
+      !upright_body(m.box, 0.0, any, d.kin_entry_min_depth))
+    return false;
+  for (std::size_t i = 0; i + 1 < observed.size(); ++i) {
+    const Observation& o = observed[i];
+    const double span = t - o.t;
+    if (span < d.kin_early_span - kFrameTimeSlack) break;
+    if (!upright_compact(o.box, d.kin_range_upright_height, d.kin_range_upright_footprint) ||
+        upright_compact(o.box, d.kin_entry_max_height, any) ||
+        !beyond_sensor_drift(m.box.center - o.box.center, sensor - o.sensor,
+                             d.kin_range_upright_tolerance))
+      continue;
+    DecisionConfig rate = d;
+    rate.kin_displacement = d.kin_early_displacement * span / d.kin_early_span;
+    if (rigid_translation(o.box, m.box, rate, d.kin_entry_trailing)) return true;
+  }
+  return false;
+}
+
 /// The centroid filter of decision.centroid_velocity: constant velocity per axis, state (c, v),
 /// one 2x2 covariance for the three axes (isotropic noise keeps them alike and independent).
 void predict_centroid(KalmanTrack& k, double dt, double accel_noise) {
@@ -447,6 +472,11 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       if (rigid_translation(before, m.box, early))
         score = std::max(score, decision_.kin_range_upright_score);
     }
+    // A walker coming into range grows at its leading end as it moves (decision.kin_entry).
+    if (walker_drifts_apart && m.range_limit && !judged &&
+        decision_.kin_range_upright_score > 0.0 && score < decision_.kin_range_upright_score &&
+        entry_translation(k.observed, m, sensor, t, decision_))
+      score = decision_.kin_range_upright_score;
     // A track that took a ghost at its start: one look, after ghost_span, at whether its box
     // follows the ghost's velocity (decision.ghost_life).
     if (k.ghost_v.head<2>().norm() > 0.0 && span >= decision_.ghost_span - kFrameTimeSlack) {

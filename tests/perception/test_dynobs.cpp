@@ -807,6 +807,7 @@ TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
   const Eigen::Vector3d crossing(0.0, 1.0, 0.0);
   DecisionConfig fast, slow;
   slow.kin_range_upright_score = 0.0;
+  fast.kin_entry = false;  // the window's own rule (decision.kin_entry: the next test)
   // The kinematic window opens 0.3 s after the track's birth: one frame of it reports the walker
   // whose box keeps moving ...
   EXPECT_EQ(range_limit_walker_first_report(fast, crossing), 3);
@@ -817,6 +818,57 @@ TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {
   const int wobbling = range_limit_walker_first_report(slow, crossing, 0.12);
   EXPECT_GT(wobbling, 3);
   EXPECT_EQ(range_limit_walker_first_report(fast, crossing, 0.12), wobbling);
+}
+
+/// The first frame at which a box at the range limit, judged by neither point test, is reported
+/// dynamic while the drone flies along x at 1 m/s (-1: never within 1.5 s). The box grows along y
+/// from 0.1 m to 0.5 m long at its leading end (0.17 m a frame) while its trailing end moves by
+/// `trailing` m a frame, then moves whole by `after` m a frame; `depth` and `height` are its other
+/// sides.
+int growing_box_first_report(const DecisionConfig& dc, double trailing, double after = 0.1,
+                             double depth = 0.3, double height = 1.6, int points = 8) {
+  return first_dynamic_frame(dc, [&](int k, double) {
+    double lo = 8.5, hi = 8.6;
+    for (int j = 0; j < k; ++j) {
+      const bool growing = hi - lo < 0.5;
+      lo += growing ? trailing : after;
+      hi = growing ? std::min(hi + 0.17, lo + 0.5) : hi + after;
+    }
+    return unjudged_box(Eigen::Vector3d(8.0, 0.5 * (lo + hi), 0.5 * height),
+                        Eigen::Vector3d(depth, hi - lo, height), points, true);
+  });
+}
+
+TEST(Dynobs, AWalkerComingIntoRangeIsReportedWhileItsBoxStillGrows) {
+  DecisionConfig on, off, no_lag;
+  off.kin_entry = false;
+  no_lag.kin_entry_trailing = 0.0;
+  // A walker coming into range is a sliver first and grows at its leading end as it walks (its
+  // trailing end moves at 0.4 m/s, its centre at 1 m/s): the window's rigid-translation test
+  // waits until the growth has left the window; the window's later boxes report it at once.
+  const int late = growing_box_first_report(off, 0.04);
+  EXPECT_GT(late, 4);
+  EXPECT_EQ(growing_box_first_report(on, 0.04), 2);
+  // A static pole growing into range keeps its trailing end where it is: not reported, unless
+  // the trailing end's share is 0 (flown at 3 m, 15 false frames in static_only) ...
+  EXPECT_EQ(growing_box_first_report(on, 0.0, 0.0), -1);
+  EXPECT_EQ(growing_box_first_report(no_lag, 0.0, 0.0), 2);
+  // ... nor is the face of a wall (0.08 m deep), a slab taller than a walker, or a box of fewer
+  // than kin_entry_min_points points.
+  // (each of which the rule would report at once without its own bound).
+  DecisionConfig any_depth, any_height, any_points;
+  any_depth.kin_entry_min_depth = 0.0;
+  any_height.kin_entry_max_height = 3.0;
+  any_points.kin_entry_min_points = 5;
+  EXPECT_EQ(growing_box_first_report(any_depth, 0.04, 0.1, 0.08), 2);
+  EXPECT_EQ(growing_box_first_report(any_height, 0.04, 0.1, 0.3, 2.5), 2);
+  EXPECT_EQ(growing_box_first_report(any_points, 0.04, 0.1, 0.3, 1.6, 5), 2);
+  EXPECT_EQ(growing_box_first_report(on, 0.04, 0.1, 0.08),
+            growing_box_first_report(off, 0.04, 0.1, 0.08));
+  EXPECT_EQ(growing_box_first_report(on, 0.04, 0.1, 0.3, 2.5),
+            growing_box_first_report(off, 0.04, 0.1, 0.3, 2.5));
+  EXPECT_EQ(growing_box_first_report(on, 0.04, 0.1, 0.3, 1.6, 5),
+            growing_box_first_report(off, 0.04, 0.1, 0.3, 1.6, 5));
 }
 
 TEST(Dynobs, RangeLimitTallBoxIsReportedAtItsFirstKinematicFrame) {

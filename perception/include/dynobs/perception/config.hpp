@@ -491,6 +491,32 @@ struct DecisionConfig {
   /// avia preset crowd +0.04; 3 m crossing_stop_go +0.2; 2 m/s unchanged; nothing lower, no new
   /// false report. 0 disables it.
   double kin_range_top_tolerance = 0.1;
+  /// A walker coming into range is a sliver at first (6-13 points, 0.1-0.2 m wide) and grows at
+  /// its leading end as it walks, so its box fails the rigid-translation test against the
+  /// window's first box for three to five frames: its trailing end lags, its length grows
+  /// (table2_pedestrians seed 4, a walker crossing 12 m away: 6, 13, 29, 32 points, missed five
+  /// frames). With kin_entry, a walker-sized box at the range limit (kin_range_upright_*) that
+  /// Algorithm 2 does not judge and that no rule above reported is also compared with each older
+  /// box of the window, oldest first, at least kin_early_span old: walker-sized too, moved
+  /// beyond the drift (kin_range_upright_tolerance) by kin_early_displacement per kin_early_span,
+  /// its leading end by half of that and its trailing end by kin_entry_trailing of it, length and
+  /// height within kin_size_tolerance. One such frame scores kin_range_upright_score. The box
+  /// must be lower than kin_entry_max_height (m) then and now (a 2.5 m static slab at the range
+  /// limit in static_only, every seed), at least kin_entry_min_depth (m) deep now (the face of a
+  /// wall, 0.08 m, in table2_cuboid seed 3) and of at least kin_entry_min_points points (a
+  /// 5-point box of a static face at 2 m/s, table2_cuboids3 seed 4). Set on seeds 1-5:
+  /// crowd 91.85 -> 92.32 %, crossing_stop_go 90.16 -> 90.55 %, pedestrians 94.86 -> 95.14 %,
+  /// the rest unchanged. A trailing share of 0 gained more there (+0.59, +0.52, +0.40) but,
+  /// flown at 3 m (untuned), reported static poles growing into range from the top: static_only
+  /// 2 -> 17 false frames; their trailing end stays put, a walker's moves. Seeds 6-10: crowd
+  /// +0.54, crossing +0.45; seeds 11-15: pedestrians +0.84, crowd +0.48, crossing +0.45; avia
+  /// preset, 2 m/s and 3 m: up to +0.99 (pedestrians at 2 m/s), nothing lower and no new false
+  /// report. See perception/TUNING.md.
+  bool kin_entry = true;
+  double kin_entry_trailing = 0.25;
+  double kin_entry_max_height = 2.2;
+  double kin_entry_min_depth = 0.15;
+  int kin_entry_min_points = 6;
   /// A track older than stop_age (s) whose filtered horizontal speed is below stop_speed (m/s) is
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;

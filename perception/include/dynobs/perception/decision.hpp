@@ -32,8 +32,11 @@ double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig
 
 /// Kinematic evidence: `now` is `before` moved rigidly — its centre moved horizontally by at least
 /// kin_displacement, both of its ends along that direction moved by at least half of it, and its
-/// length along the motion and its height changed by at most kin_size_tolerance.
-bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config);
+/// length along the motion and its height changed by at most kin_size_tolerance. `trailing` sets
+/// the trailing end's share instead of a half (a box growing at its leading end as it moves:
+/// DecisionConfig::entry_trailing).
+bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config,
+                       double trailing = 0.5);
 
 /// Both ends of `now` along the horizontal displacement of its centre from `before` moved by at
 /// least half of that displacement (the box moved, it did not just grow or shrink at one end).
