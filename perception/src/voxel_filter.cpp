@@ -16,21 +16,14 @@ std::vector<std::size_t> voxel_center_filter(const std::vector<Eigen::Vector3f>&
   std::vector<float> best_d2;
   best.reserve(points.size() / 2 + 1);
   best_d2.reserve(points.size() / 2 + 1);
-  // A scan's consecutive returns mostly fall in the same voxel: the last one's id skips the table.
-  std::uint64_t last_key = ~0ull;
-  int last_id = -1;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
     const Eigen::Vector3i c = voxel_coord(p, inv);
     const Eigen::Vector3f centre = (c.cast<float>() + Eigen::Vector3f::Constant(0.5f)) * size;
     const float d2 = (p - centre).squaredNorm();
-    const std::uint64_t key = voxel_key(c);
     bool inserted = false;
-    const int id =
-        key == last_key ? last_id : map.insert(key, static_cast<int>(best.size()), inserted);
-    last_key = key;
-    last_id = id;
+    const int id = map.insert(voxel_key(c), static_cast<int>(best.size()), inserted);
     if (inserted) {
       best.push_back(i);
       best_d2.push_back(d2);
