@@ -34,7 +34,7 @@ double frame_score(const TestCounts& counts, bool use_free, const DecisionConfig
 /// kin_displacement, both of its ends along that direction moved by at least half of it, and its
 /// length along the motion and its height changed by at most kin_size_tolerance. `trailing` sets
 /// the trailing end's share instead of a half (a box growing at its leading end as it moves:
-/// DecisionConfig::entry_trailing).
+/// DecisionConfig::kin_entry_trailing).
 bool rigid_translation(const Obb& before, const Obb& now, const DecisionConfig& config,
                        double trailing = 0.5);
 
