@@ -124,6 +124,9 @@ ParamTable table(PipelineConfig& c) {
   real(t, "split.absorb_fraction", c.split.absorb_fraction, 0.0, 1.0);
   real(t, "split.absorb_whole_height", c.split.absorb_whole_height, 0.0, 100.0);
   real(t, "split.absorb_whole_depth", c.split.absorb_whole_depth, 0.0, 100.0);
+  real(t, "split.gather_margin", c.split.gather_margin, -1.0, 10.0);
+  real(t, "split.gather_max_age", c.split.gather_max_age, 0.0, 100.0);
+  integer(t, "split.gather_min_points", c.split.gather_min_points, 1, 1e9);
   t.boolean("split.heads", c.split.heads);
   real(t, "split.head_layer", c.split.head_layer, 0.01, 10.0);
   real(t, "split.head_eps", c.split.head_eps, 0.01, 10.0);

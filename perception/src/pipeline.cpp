@@ -10,6 +10,7 @@
 #include "dynobs/perception/association.hpp"
 #include "dynobs/perception/dbscan.hpp"
 #include "dynobs/perception/decision.hpp"
+#include "dynobs/perception/gather.hpp"
 #include "dynobs/perception/head_split.hpp"
 #include "dynobs/perception/obb.hpp"
 #include "dynobs/perception/split.hpp"
@@ -238,6 +239,8 @@ std::vector<int> Pipeline::associate(double t, FrameResult& out) {
     }
     std::vector<int> track_of = tracker_.associate(meas);
     if (config_.split.absorb_margin >= 0.0) absorb_fragments(t, out, track_of);
+    if (config_.split.enabled && config_.split.gather_margin >= 0.0)
+      gather_sparse(t, out, track_of);
     return track_of;
   }
   // The paper: each cluster's nearest predicted track within the gate (its "tracking cluster" for
@@ -250,6 +253,49 @@ std::vector<int> Pipeline::associate(double t, FrameResult& out) {
       d(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)) =
           (filters[f].p - out.clusters[c].box.center).norm();
   return nearest_within(d, config_.tracker.gate);
+}
+
+void Pipeline::gather_sparse(double t, FrameResult& out, std::vector<int>& track_of) {
+  // A track reported dynamic that no cluster was assigned to: DBSCAN's noise points in its box.
+  const std::vector<KalmanTrack>& filters = tracker_.filters();
+  std::vector<bool> has_cluster(filters.size(), false);
+  for (int f : track_of)
+    if (f >= 0) has_cluster[static_cast<std::size_t>(f)] = true;
+  std::vector<SplitBox> boxes;
+  std::vector<int> filter_of_box;
+  for (std::size_t f = 0; f < filters.size(); ++f) {
+    const KalmanTrack& k = filters[f];
+    if (!k.dynamic || has_cluster[f] || k.observed.empty() ||
+        t - k.t_last_fitted > config_.split.gather_max_age + kFrameTimeSlack)
+      continue;
+    SplitBox b{k.observed.back().box, true};
+    b.box.center += k.v * (t - k.observed.back().t);
+    boxes.push_back(b);
+    filter_of_box.push_back(static_cast<int>(f));
+  }
+  if (boxes.empty()) return;
+  std::vector<int> noise;
+  for (std::size_t i = 0; i < out.cloud.size(); ++i)
+    if (out.cluster_id[i] < 0 && out.point_label[i] != PointLabel::Ground)
+      noise.push_back(static_cast<int>(i));
+  std::vector<std::vector<int>> parts(out.clusters.size());
+  for (std::size_t c = 0; c < out.clusters.size(); ++c) parts[c] = out.clusters[c].indices;
+  std::vector<int> from;
+  if (gather_by_boxes(out.cloud, noise, boxes, config_.split, parts, from) == 0) return;
+  const std::size_t first = out.clusters.size();
+  out.clusters.resize(parts.size());
+  for (std::size_t g = 0; g < from.size(); ++g) {
+    Cluster& cl = out.clusters[first + g];
+    cl.indices = std::move(parts[first + g]);
+    cl.gathered = true;
+    // The track's own box, moved to now, not one fitted to a few points; its centre stands for
+    // the centroid.
+    cl.box = boxes[static_cast<std::size_t>(from[g])].box;
+    cl.centroid = cl.box.center;
+    for (int i : cl.indices)
+      out.cluster_id[static_cast<std::size_t>(i)] = static_cast<int>(first + g);
+    track_of.push_back(filter_of_box[static_cast<std::size_t>(from[g])]);
+  }
 }
 
 void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of) {
@@ -279,7 +325,7 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
       if (!k.dynamic || cluster_of_track[f] < 0 || k.observed.empty()) continue;
       if (cl_whole && whole(out.clusters[static_cast<std::size_t>(cluster_of_track[f])])) continue;
       Obb box = k.observed.back().box;  // its last observed box, moved to now
-      box.center += k.v * (t - k.t_last_update);
+      box.center += k.v * (t - k.observed.back().t);
       int inside = 0;
       for (int i : cl.indices)
         inside += contains(box, out.cloud[i].cast<double>(), config_.split.absorb_margin);
@@ -454,6 +500,7 @@ void Pipeline::track(double t, const Pose& sensor, const std::vector<int>& track
     meas[c].score = out.clusters[c].score;
     meas[c].points = static_cast<int>(out.clusters[c].indices.size());
     meas[c].range_limit = out.clusters[c].range_limit;  // set by decide() (dynobs method)
+    meas[c].gathered = out.clusters[c].gathered;
     meas[c].judged = out.clusters[c].indices.empty()
                          ? 0.0
                          : static_cast<double>(out.clusters[c].total) /

@@ -170,7 +170,7 @@ std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
     // between do not take part.
     if (!k.dynamic && !settled(k, t)) continue;
     SplitBox b{k.observed.back().box, k.dynamic};
-    b.box.center += k.v * (t - k.t_last_update);
+    b.box.center += k.v * (t - k.observed.back().t);
     out.push_back(b);
   }
   return out;
@@ -245,7 +245,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
   k.R = m.box.axes;
   k.size = m.box.size;
   k.label = m.label;
-  k.t_state = k.t_birth = k.t_last_update = k.t_last_moving = t;
+  k.t_state = k.t_birth = k.t_last_update = k.t_last_fitted = k.t_last_moving = t;
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
@@ -386,6 +386,24 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   k.label = m.label;
   if (decide_) correct_centroid(k, m.centroid, t, config_);
   k.t_last_update = t;
+  if (decide_ && m.gathered) {
+    // A moving track's sparse points (split.gather_*): the box is the track's own, moved to now.
+    // It joins no kinematic window, gives no kinematic evidence and cannot drain the evidence
+    // faster than negative_clamp a frame; its points' own tests count, but the last frame score
+    // (the stop rule's) stays the last fitted box's.
+    const double score = std::max(m.score, -decision_.negative_clamp);
+    k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
+    if (m.evidence == Evidence::Moving) {
+      k.t_last_moving = t;
+      ++k.hits;
+    }
+    if (k.evidence >= decision_.evidence_on) k.dynamic = true;
+    if (k.evidence < decision_.evidence_off) k.dynamic = false;
+    k.lost = false;
+    k.last_range_limit = m.range_limit;
+    return;
+  }
+  if (decide_) k.t_last_fitted = t;
   if (decide_) {
     // Kinematic evidence against the oldest observation within the window.
     k.observed.push_back({t, m.box, sensor});

@@ -4,7 +4,10 @@
 // association on a crossing, and ground that is not one plane.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "dynobs/perception/association.hpp"
 #include "dynobs/perception/decision.hpp"
@@ -541,6 +544,97 @@ bool reported_on_coming_out(double life, double hidden, const Eigen::Vector3d& o
   for (const Track& tr : tracker.tracks(t))
     if (tr.id == got) return got == id && tr.label == ObjectLabel::Dynamic;
   return false;
+}
+
+/// The side-on walker, reported, is then hidden but for one return in each of the height bands
+/// `bands` (world z ranges) from frame 10 on; and, with `stray`, 3 returns of it are also moved 2 m
+/// away; `max_age` is split.gather_max_age. Returns, per frame from 10 to 14, whether a dynamic
+/// track lies within 0.6 m of the walker and holds at least two dynamic points, as a string of 'D'
+/// and '.'.
+std::string sparse_walker_frames(double gather_margin, const std::vector<Eigen::Vector2d>& bands,
+                                 bool stray = false, double max_age = 0.2) {
+  const SideOnCase c = side_on(false);
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.split.gather_margin = gather_margin;
+  cfg.split.gather_max_age = max_age;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(c.path, 0.0, 1.55);
+  std::string out;
+  for (int k = 0; k < 15; ++k) {
+    Scan scan = synth::cast_frame(c.scene, c.path, c.scan, k);
+    if (k >= 10) {
+      Scan thin = scan;
+      thin.points.clear();
+      thin.time.clear();
+      thin.label.clear();
+      thin.line.clear();
+      // Per band, the return nearest the walker's middle (y); the strays are its first returns
+      // above 0.5 m that no band kept.
+      const double mid_y = c.mover.center_at(scan.stamp + 0.05).y();
+      std::vector<int> chosen(bands.size(), -1);
+      for (std::size_t i = 0; i < scan.points.size(); ++i) {
+        if (scan.label[i] != c.mover.label) continue;
+        const double z = scan.points[i].z() + c.path.p0.z();
+        for (std::size_t b = 0; b < bands.size(); ++b) {
+          if (z < bands[b](0) || z >= bands[b](1)) continue;
+          const int& j = chosen[b];
+          if (j < 0 || std::abs(scan.points[i].y() - mid_y) <
+                           std::abs(scan.points[static_cast<std::size_t>(j)].y() - mid_y))
+            chosen[b] = static_cast<int>(i);
+        }
+      }
+      int strays = 0;
+      for (std::size_t i = 0; i < scan.points.size(); ++i) {
+        Eigen::Vector3f q = scan.points[i];
+        if (scan.label[i] == c.mover.label) {
+          const bool keep =
+              std::find(chosen.begin(), chosen.end(), static_cast<int>(i)) != chosen.end();
+          if (!keep && stray && strays < 3 && q.z() + c.path.p0.z() > 0.5) {
+            q.x() += 2.0f;
+            ++strays;
+          } else if (!keep) {
+            continue;
+          }
+        }
+        thin.points.push_back(q);
+        thin.time.push_back(scan.time[i]);
+        thin.label.push_back(scan.label[i]);
+        thin.line.push_back(scan.line[i]);
+      }
+      scan = thin;
+    }
+    const FrameResult r = p.process(scan, poses);
+    if (k < 10) continue;
+    const Eigen::Vector3d truth = c.mover.center_at(r.time);
+    bool reported = false;
+    for (const Track& t : r.tracks) {
+      if (t.label != ObjectLabel::Dynamic || (t.box.center - truth).head<2>().norm() >= 0.6)
+        continue;
+      int dynamic_points = 0;
+      for (const Cluster& cl : r.clusters)
+        if (cl.track_id == t.id)
+          for (int i : cl.indices) dynamic_points += r.point_label[i] == PointLabel::Dynamic;
+      reported = reported || dynamic_points >= 2;
+    }
+    out += reported ? 'D' : '.';
+  }
+  return out;
+}
+
+TEST(Dynobs, AMoversSparsePointsKeepItsTrackReported) {
+  // Three returns a frame, 0.4-0.6 m apart: DBSCAN (minPts 5) leaves them as noise. The walker's
+  // track, reported, takes them (split.gather_*) for gather_max_age (0.2 s) after its last fitted
+  // box, with their points labelled dynamic; without, it has no cluster and is lost.
+  const std::vector<Eigen::Vector2d> three = {{0.3, 0.6}, {0.9, 1.2}, {1.4, 1.7}};
+  EXPECT_EQ(sparse_walker_frames(0.2, three), "DD...");
+  EXPECT_EQ(sparse_walker_frames(-1.0, three), ".....");
+  EXPECT_EQ(sparse_walker_frames(0.2, three, false, 0.4), "DDDD.");
+  // One return is too few (gather_min_points 2), two are enough.
+  EXPECT_EQ(sparse_walker_frames(0.2, {{0.9, 1.2}}), ".....");
+  EXPECT_EQ(sparse_walker_frames(0.2, {{0.3, 0.6}, {1.4, 1.7}}), "DD...");
+  // Three of its returns moved 2 m off the track's box are not taken.
+  EXPECT_EQ(sparse_walker_frames(0.2, {}, true), ".....");
 }
 
 TEST(Dynobs, AWalkerHiddenLongerThanTdKeepsItsTrack) {

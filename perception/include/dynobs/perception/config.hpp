@@ -137,6 +137,32 @@ struct SplitConfig {
   int head_min_points = 4;
   double head_min_height = 1.0;
   double head_max_extent = 3.0;
+  /// Sparse points of a moving track (gather.hpp; 2026-12-25, eleventh session): a track reported
+  /// dynamic that no cluster was assigned to, whose last fitted box is at most gather_max_age (s)
+  /// old, takes DBSCAN's noise points inside that box, moved to now and grown by gather_margin
+  /// (m), when at least gather_min_points of them lie there and no cluster does. Its box is the
+  /// track's own (a box fitted to 2-4 points is not the object's); the tracker adds no kinematic
+  /// evidence, window entry or stop-rule score for it (tracker.cpp). A walker coming out from
+  /// behind an occluder, or seen for a frame through a gap, returns a handful of points that
+  /// DBSCAN (minPts 5) leaves as noise: 7 of the 44 pedestrian misses of seeds 1-5 were such
+  /// frames right after the walker's track was reported. Seeds 1-5: pedestrians 95.14 -> 95.71 %,
+  /// cuboids3 91.68 -> 93.07, terrain +0.50, crowd +0.39, crossing_stop_go +0.06. Seeds 6-10:
+  /// cuboids3 +1.09, crowd +0.59, pedestrians +0.33, crossing_stop_go -0.13 (seed 10: a walker
+  /// reported while GT counts it under 5 returns, and a one-frame false report carried 2 frames);
+  /// seeds 11-15: cuboids3 +1.02, pedestrians +0.42, terrain +0.21, crowd -0.05 (seed 15, an
+  /// identity swap in a crossing). Untuned conditions, seeds 1-5: avia cuboids3 +0.80,
+  /// cuboids_fast_slow +0.47; 2 m/s terrain +2.86, cuboids3 +1.40; flown at 3 m crossing +0.55,
+  /// crowd +0.52; nothing else lower, no new false report in the static scenes. Not kept: a box
+  /// fitted to the gathered points (table2_cuboid at 3 m -2.08: the tiny box became the track's
+  /// last box and its fragments split off); gathering before association into any moving box
+  /// without a cluster (a walker's own cluster just outside its lagging box became a second
+  /// track: crowd seed 5 -1.3); the gathered frame's score as the stop rule's last score (a
+  /// slowing walker was let go, terrain seed 8 -0.8); gather_min_points 3 (pedestrians +0.36,
+  /// cuboids3 +0.80 only) or 1 (the same as 2); margins 0.1-0.5 and ages 0.1-1.0 s within 0.1.
+  /// < 0 disables.
+  double gather_margin = 0.2;
+  double gather_max_age = 0.2;
+  int gather_min_points = 2;
 };
 
 /// §3.2, Algorithm 2: point-motion dynamic/static classification and the validity checks.

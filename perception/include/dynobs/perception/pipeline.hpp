@@ -34,6 +34,9 @@ struct Cluster {
   /// dynobs method: reaches within decision.free_only_band of motion.max_range
   bool range_limit = false;
   int track_id = -1;  ///< track this cluster updated or started (-1: none)
+  /// dynobs method: sparse points a moving track's box gathered (gather.hpp, split.gather_*); the
+  /// box is that track's last observed box moved to now, not fitted to the few points.
+  bool gathered = false;
 };
 
 /// Raw per-point output of the motion tests (bits), before any cluster or object decision.
@@ -92,6 +95,7 @@ class Pipeline {
   void split_clusters(double t, FrameResult& out);
   void fit_boxes(FrameResult& out);
   std::vector<int> associate(double t, FrameResult& out);
+  void gather_sparse(double t, FrameResult& out, std::vector<int>& track_of);
   void absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of);
   void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
   void decide(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);

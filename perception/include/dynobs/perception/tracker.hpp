@@ -36,6 +36,9 @@ struct TrackMeasurement {
   int points = 0;  ///< object-decision mode: the cluster's point count
   /// Object-decision mode: the cluster reaches within decision.free_only_band of the maximum range.
   bool range_limit = false;
+  /// Object-decision mode: sparse points gathered by the track's own box (split.gather_*); the box
+  /// is that track's, moved to now.
+  bool gathered = false;
 };
 
 /// Object-decision mode: a track's observed box at time t, seen from the sensor position `sensor`.
@@ -59,6 +62,7 @@ struct KalmanTrack {
   double t_state = 0.0;  ///< time of the state
   double t_birth = 0.0;
   double t_last_update = 0.0;
+  double t_last_fitted = 0.0;  ///< object-decision mode: last update by a fitted (not gathered) box
   double t_last_moving = 0.0;  ///< last time it was matched to a dynamic/uncertain cluster
   bool lost = false;
   double t_last_dynamic = -1e300;  ///< last time it was matched to a Dynamic cluster
