@@ -261,15 +261,15 @@ void Pipeline::gather_sparse(double t, FrameResult& out, std::vector<int>& track
   std::vector<bool> has_cluster(filters.size(), false);
   for (int f : track_of)
     if (f >= 0) has_cluster[static_cast<std::size_t>(f)] = true;
-  std::vector<SplitBox> boxes;
+  std::vector<Obb> boxes;
   std::vector<int> filter_of_box;
   for (std::size_t f = 0; f < filters.size(); ++f) {
     const KalmanTrack& k = filters[f];
     if (!k.dynamic || has_cluster[f] || k.observed.empty() ||
         t - k.t_last_fitted > config_.split.gather_max_age + kFrameTimeSlack)
       continue;
-    SplitBox b{k.observed.back().box, true};
-    b.box.center += k.v * (t - k.observed.back().t);
+    Obb b = k.observed.back().box;  // its last observed box, moved to now
+    b.center += k.v * (t - k.observed.back().t);
     boxes.push_back(b);
     filter_of_box.push_back(static_cast<int>(f));
   }
@@ -278,22 +278,25 @@ void Pipeline::gather_sparse(double t, FrameResult& out, std::vector<int>& track
   for (std::size_t i = 0; i < out.cloud.size(); ++i)
     if (out.cluster_id[i] < 0 && out.point_label[i] != PointLabel::Ground)
       noise.push_back(static_cast<int>(i));
-  std::vector<std::vector<int>> parts(out.clusters.size());
-  for (std::size_t c = 0; c < out.clusters.size(); ++c) parts[c] = out.clusters[c].indices;
+  // The clusters' index lists are lent to the gathering, not copied.
+  std::vector<std::vector<int>> existing(out.clusters.size()), gathered;
+  for (std::size_t c = 0; c < out.clusters.size(); ++c)
+    existing[c] = std::move(out.clusters[c].indices);
   std::vector<int> from;
-  if (gather_by_boxes(out.cloud, noise, boxes, config_.split, parts, from) == 0) return;
-  const std::size_t first = out.clusters.size();
-  out.clusters.resize(parts.size());
-  for (std::size_t g = 0; g < from.size(); ++g) {
-    Cluster& cl = out.clusters[first + g];
-    cl.indices = std::move(parts[first + g]);
+  gather_by_boxes(out.cloud, noise, boxes, existing, config_.split, gathered, from);
+  for (std::size_t c = 0; c < existing.size(); ++c)
+    out.clusters[c].indices = std::move(existing[c]);
+  for (std::size_t g = 0; g < gathered.size(); ++g) {
+    const int id = static_cast<int>(out.clusters.size());
+    Cluster cl;
+    cl.indices = std::move(gathered[g]);
     cl.gathered = true;
     // The track's own box, moved to now, not one fitted to a few points; its centre stands for
     // the centroid.
-    cl.box = boxes[static_cast<std::size_t>(from[g])].box;
+    cl.box = boxes[static_cast<std::size_t>(from[g])];
     cl.centroid = cl.box.center;
-    for (int i : cl.indices)
-      out.cluster_id[static_cast<std::size_t>(i)] = static_cast<int>(first + g);
+    for (int i : cl.indices) out.cluster_id[static_cast<std::size_t>(i)] = id;
+    out.clusters.push_back(std::move(cl));
     track_of.push_back(filter_of_box[static_cast<std::size_t>(from[g])]);
   }
 }

@@ -8,18 +8,18 @@
 #include <vector>
 
 #include "dynobs/perception/config.hpp"
-#include "dynobs/perception/split.hpp"
+#include "dynobs/perception/types.hpp"
 
 namespace dynobs {
 
-/// For each moving box (SplitBox::moving) that holds none of the existing clusters' points (grown
-/// by config.gather_margin), the noise points inside it (indices into `points`, DBSCAN's
-/// unclustered non-ground points) become a new cluster when there are at least
-/// config.gather_min_points of them. A point joins the first box that holds it. New clusters are
-/// appended, so the existing ones keep their order, and `from` receives, per added cluster, the
-/// index of its box; returns how many were added.
+/// For each box (a moving track's, moved to now) that holds none of the points of `clusters`
+/// (grown by config.gather_margin), the noise points inside it (indices into `points`, DBSCAN's
+/// unclustered non-ground points) become a cluster of `gathered` when there are at least
+/// config.gather_min_points of them; `from` receives, per gathered cluster, the index of its box.
+/// A point joins the first box that holds it. Returns how many clusters were gathered.
 int gather_by_boxes(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& noise,
-                    const std::vector<SplitBox>& boxes, const SplitConfig& config,
-                    std::vector<std::vector<int>>& clusters, std::vector<int>& from);
+                    const std::vector<Obb>& boxes, const std::vector<std::vector<int>>& clusters,
+                    const SplitConfig& config, std::vector<std::vector<int>>& gathered,
+                    std::vector<int>& from);
 
 }  // namespace dynobs
