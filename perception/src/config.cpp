@@ -124,6 +124,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "split.absorb_fraction", c.split.absorb_fraction, 0.0, 1.0);
   real(t, "split.absorb_whole_height", c.split.absorb_whole_height, 0.0, 100.0);
   real(t, "split.absorb_whole_depth", c.split.absorb_whole_depth, 0.0, 100.0);
+  real(t, "split.movers_speed", c.split.movers_speed, 0.0, 100.0);
+  real(t, "split.movers_min_speed", c.split.movers_min_speed, 0.0, 100.0);
   real(t, "split.gather_margin", c.split.gather_margin, -1.0, 10.0);
   real(t, "split.gather_max_age", c.split.gather_max_age, 0.0, 100.0);
   integer(t, "split.gather_min_points", c.split.gather_min_points, 1, 1e9);
@@ -183,6 +185,7 @@ ParamTable table(PipelineConfig& c) {
   integer(t, "decision.kin_range_upright_min_points", c.decision.kin_range_upright_min_points, 0,
           1e9);
   integer(t, "decision.kin_walker_min_points", c.decision.kin_walker_min_points, 0, 1e9);
+  t.boolean("decision.kin_walker_drift", c.decision.kin_walker_drift);
   real(t, "decision.kin_range_upright_height", c.decision.kin_range_upright_height, 0.0, 100.0);
   real(t, "decision.kin_range_upright_footprint", c.decision.kin_range_upright_footprint, 0.0,
        100.0);

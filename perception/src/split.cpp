@@ -15,6 +15,15 @@ double scaled_distance(const Obb& b, const Eigen::Vector3d& p, double margin) {
   return s;
 }
 
+/// split.movers_*: two moving tracks going different ways (their horizontal velocities
+/// movers_speed apart, each at least movers_min_speed) are two objects.
+bool movers_apart_enough(const SplitBox& a, const SplitBox& b, const SplitConfig& config) {
+  if (!(config.movers_speed > 0.0) || !a.moving || !b.moving) return false;
+  const Eigen::Vector2d va = a.velocity.head<2>(), vb = b.velocity.head<2>();
+  return (va - vb).norm() >= config.movers_speed && va.norm() >= config.movers_min_speed &&
+         vb.norm() >= config.movers_min_speed;
+}
+
 }  // namespace
 
 int split_by_boxes(const std::vector<Eigen::Vector3f>& points,
@@ -64,12 +73,16 @@ int split_by_boxes(const std::vector<Eigen::Vector3f>& points,
       }
       if (owner[k] >= 0) ++count[owner[k]];
     }
-    bool moving_holds = false, static_holds = false;
+    bool moving_holds = false, static_holds = false, movers_apart = false;
     for (std::size_t n = 0; n < near.size(); ++n) {
       if (count[n] < config.min_points) continue;
       (split_boxes[near[n]].moving ? moving_holds : static_holds) = true;
+      for (std::size_t o = 0; o < n; ++o)
+        if (count[o] >= config.min_points &&
+            movers_apart_enough(split_boxes[near[n]], split_boxes[near[o]], config))
+          movers_apart = true;
     }
-    if (!(moving_holds && static_holds)) continue;
+    if (!(moving_holds && static_holds) && !movers_apart) continue;
     // Small shares go to the nearest box that holds a large share; the outside points go to the
     // nearest moving one (they are its object's part ahead of its last box).
     for (std::size_t k = 0; k < idx.size(); ++k) {

@@ -169,7 +169,7 @@ std::vector<SplitBox> Tracker::last_boxes(double t, double max_age) const {
     // Moving: reported dynamic. Static: never showed motion, for long enough to be sure. Tracks in
     // between do not take part.
     if (!k.dynamic && !settled(k, t)) continue;
-    SplitBox b{k.observed.back().box, k.dynamic};
+    SplitBox b{k.observed.back().box, k.dynamic, k.v};
     b.box.center += k.v * (t - k.observed.back().t);
     out.push_back(b);
   }
@@ -456,10 +456,14 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     // (decision.kin_range_upright_tolerance): a walker coming into range grows as well as moves.
     // Away from the range limit, with kin_walker_min_points: a walker going the drone's way.
     const int walker_min = decision_.kin_walker_min_points;
+    // Away from the range limit there is no cut to drift with the drone unless
+    // decision.kin_walker_drift asks for the drift test there too (a walker going at the drone's
+    // speed moves exactly as the drift would).
     const bool walker_drifts_apart =
         upright && (m.range_limit || (walker_min > 0 && m.points >= walker_min)) &&
         decision_.kin_range_tolerance > 0.0 &&
-        beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_upright_tolerance);
+        ((!m.range_limit && !decision_.kin_walker_drift) ||
+         beyond_sensor_drift(moved, sensor - first.sensor, decision_.kin_range_upright_tolerance));
     const bool range_cut =
         (drifts_apart && m.points >= decision_.kin_range_min_points) || walker_drifts_apart;
     // A tall box of kin_range_min_points whose displacement the drift does not explain

@@ -837,6 +837,61 @@ TEST(Dynobs, ABoxsTrackLetsGoOnceTheMoverBesideItHasItsOwn) {
   EXPECT_EQ(fused_box_frames_dynamic(3.0, 0.2), protected_frames);
 }
 
+/// A cuboid (1.0 x 0.8 x 1.0 m) going +x at 1 m/s and a walker going -x at `walker_speed`, side
+/// by side across the line of sight 0.1 m apart (DBSCAN joins them while they pass), seen by a
+/// static sensor; split.movers_speed `movers`. Returns, per frame from 12 to 27, whether a dynamic
+/// track lies within 0.6 m of the walker (D) or not (.).
+std::string passing_walker_frames(double movers) {
+  const double walker_speed = 1.0;
+  SideOnCase c;
+  synth::Box wall;
+  wall.center = Eigen::Vector3d(11.0, 0.0, 1.5);
+  wall.size = Eigen::Vector3d(0.2, 14.0, 3.0);
+  c.scene.boxes.push_back(wall);
+  synth::Box cuboid;
+  cuboid.center = Eigen::Vector3d(4.0, -0.45, 0.5);
+  cuboid.size = Eigen::Vector3d(1.0, 0.8, 1.0);
+  cuboid.velocity = Eigen::Vector3d(1.0, 0.0, 0.0);
+  cuboid.label = 2;
+  c.scene.boxes.push_back(cuboid);
+  c.mover = synth::person({4.0 + 4.0 * walker_speed, 0.25}, {-walker_speed, 0.0}, 1);
+  c.scene.boxes.push_back(c.mover);
+  c.path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
+  c.scan.points_per_frame = 12000;
+  c.scan.range_noise = 0.02;
+  PipelineConfig cfg;
+  cfg.method = Method::Dynobs;
+  cfg.split.movers_speed = movers;
+  Pipeline p(cfg);
+  const Trajectory poses = synth::trajectory(c.path, 0.0, 28 * c.scan.frame_period + 0.05);
+  std::string out;
+  for (int k = 0; k < 28; ++k) {
+    const FrameResult r = p.process(synth::cast_frame(c.scene, c.path, c.scan, k), poses);
+    if (k < 12) continue;
+    const Eigen::Vector3d truth = c.mover.center_at(r.time);
+    bool reported = false;
+    for (const Track& t : r.tracks)
+      reported = reported ||
+                 (t.label == ObjectLabel::Dynamic && (t.box.center - truth).head<2>().norm() < 0.6);
+    out += reported ? 'D' : '.';
+  }
+  return out;
+}
+
+TEST(Dynobs, AWalkerPassingAMovingCuboidKeepsItsTrack) {
+  // The two tracks, reported, go 2 m/s apart: the cluster DBSCAN makes of both is split by their
+  // boxes (split.movers_speed), and the walker stays reported while they pass.
+  const std::string split = passing_walker_frames(1.2);
+  EXPECT_EQ(split, std::string(16, 'D')) << split << " / " << passing_walker_frames(0.0);
+  // Without the rule the cuboid's track takes the joint cluster and the walker is lost for 5
+  // of the 16 frames.
+  const std::string joint = passing_walker_frames(0.0);
+  EXPECT_EQ(joint, "DDD...DDDD..DDDD");
+  // Tracks closer in velocity than split.movers_speed are kept joint, like two tracks on one
+  // object: with the bound above their 2 m/s, as without the rule.
+  EXPECT_EQ(passing_walker_frames(2.5), joint);
+}
+
 TEST(Dynobs, RangeLimitKinematicsSeparateAMoverFromTheDronesDrift) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
   // A cuboid keeping pace 1.5 m/s ahead of the 1 m/s drone, and a walker crossing at 1 m/s ...
@@ -895,6 +950,32 @@ int range_limit_walker_first_report(const DecisionConfig& dc, const Eigen::Vecto
     m.judged = judged;
     return m;
   });
+}
+
+TEST(Dynobs, AWalkerKeepingPaceWithTheDroneIsReportedFromItsBoxAlone) {
+  // A walker-sized box of 12 points, 6 m out and nowhere near the range limit, that neither
+  // point test judges, going the drone's way at its 1 m/s: its box moves exactly as the range
+  // sphere's cut of a static surface would drift, but there is no cut to drift here
+  // (decision.kin_walker_drift off) ...
+  DecisionConfig dc;
+  auto paced = [&](const Eigen::Vector3d& v) {
+    return first_dynamic_frame(dc, [&](int, double t) {
+      return unjudged_box(Eigen::Vector3d(4.0, 4.5, 0.85) + t * v, Eigen::Vector3d(0.5, 0.3, 1.6),
+                          12, false);
+    });
+  };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const int off = paced(x);
+  EXPECT_GE(off, 1);
+  EXPECT_LE(off, 5);
+  // ... while with the drift test there too it is never reported ...
+  dc.kin_walker_drift = true;
+  EXPECT_EQ(paced(x), -1);
+  // ... though a walker crossing the drone's way is, either way.
+  EXPECT_GE(paced(Eigen::Vector3d::UnitY()), 1);
+  dc.kin_walker_drift = false;
+  // A box standing still is not reported: away from the range limit nothing drifts.
+  EXPECT_EQ(paced(Eigen::Vector3d::Zero()), -1);
 }
 
 TEST(Dynobs, RangeLimitWalkerIsReportedAtItsFirstKinematicFrame) {

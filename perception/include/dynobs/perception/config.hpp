@@ -116,6 +116,20 @@ struct SplitConfig {
   /// 6-10 -0.5); a floor of 0.15 m cost pedestrians 0.4 on seeds 6-10. 0 disables it.
   double absorb_whole_height = 1.6;
   double absorb_whole_depth = 0.1;
+  /// Two moving objects fused are split too (split_by_boxes): when two tracks reported dynamic,
+  /// each of whose last boxes holds min_points of the cluster, go at least movers_speed (m/s)
+  /// apart horizontally and each at least movers_min_speed (m/s). Two tracks on one object (a
+  /// cuboid's faces) share its velocity, within the filters' noise; a walker passing a cuboid or
+  /// another walker does not. terrain seed 4: a walker beside the cuboid going the other way was
+  /// missed for 11 frames while the cuboid's track took their joint cluster (17 of terrain's 55
+  /// walker misses over seeds 1-10 were within 1.5 m of the cuboid). Set on seeds 1-5: terrain
+  /// 95.13 -> 96.61 %, crossing_stop_go 90.61 -> 92.43 %, crowd 92.71 -> 93.95 %, the rest
+  /// unchanged (1.0 the same but crowd +0.08; 0.8 and 0.5 split a cuboid's two tracks,
+  /// table2_cuboid -1.0 and -5.5; 1.5 smaller gains). movers_min_speed keeps out a track reported
+  /// dynamic on a static box that a mover passed through (table2_cuboids3 seed 13, -2.5 without it;
+  /// 0.3 the same on seeds 1-5). 0 disables it.
+  double movers_speed = 1.2;
+  double movers_min_speed = 0.5;
   /// Clusters no track box explains are split by their upper parts (head_split.hpp): two walkers
   /// DBSCAN joined still have two heads. A cluster at least head_min_height (m) tall and at most
   /// head_max_extent (m) wide whose points within head_layer (m) of its top form pieces of at least
@@ -454,6 +468,13 @@ struct DecisionConfig {
   /// +0.43, crowd +0.08; avia preset: crowd +0.04; at 2 m/s: pedestrians +1.21, terrain +0.75;
   /// flown at 3 m unchanged; nothing lower and no new false report. 0 disables it.
   int kin_walker_min_points = 10;
+  /// ... and, with kin_walker_drift, that displacement must also stand out from the drift away
+  /// from the range limit. Without a range cut a static object's box does not drift with the
+  /// drone, and a walker going the drone's way at its speed moves exactly as a cut would: flown
+  /// at 1.5 m/s (seeds 1-5), a walker of table2_pedestrians seed 3 walking beside the drone's path
+  /// was missed for 18 frames. Off: pedestrians at 1.5 m/s 88.6 -> 90.1 %; seeds 1-15, the avia
+  /// preset, 2 m/s and 3 m byte-identical (perception/TUNING.md). true is the old behaviour.
+  bool kin_walker_drift = false;
   double kin_range_upright_height = 1.2;
   double kin_range_upright_footprint = 0.8;
   /// Such a walker-sized box at the range limit whose kinematic evidence holds, and that Algorithm

@@ -16,6 +16,7 @@ namespace dynobs {
 struct SplitBox {
   Obb box;              ///< last observed box moved to now
   bool moving = false;  ///< the track has shown motion (its object may have grown ahead of it)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< the track's filtered velocity
 };
 
 /// Splits each cluster (point indices into `points`) that holds at least min_points inside a
