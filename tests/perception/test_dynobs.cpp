@@ -843,11 +843,8 @@ TEST(Dynobs, ABoxsTrackLetsGoOnceTheMoverBesideItHasItsOwn) {
 /// track lies within 0.6 m of the walker (D) or not (.).
 std::string passing_walker_frames(double movers) {
   const double walker_speed = 1.0;
-  SideOnCase c;
-  synth::Box wall;
-  wall.center = Eigen::Vector3d(11.0, 0.0, 1.5);
-  wall.size = Eigen::Vector3d(0.2, 14.0, 3.0);
-  c.scene.boxes.push_back(wall);
+  SideOnCase c = side_on(false);  // its wall 9 m ahead, sensor and scan; its walker replaced
+  c.scene.boxes.pop_back();
   synth::Box cuboid;
   cuboid.center = Eigen::Vector3d(4.0, -0.45, 0.5);
   cuboid.size = Eigen::Vector3d(1.0, 0.8, 1.0);
@@ -856,9 +853,6 @@ std::string passing_walker_frames(double movers) {
   c.scene.boxes.push_back(cuboid);
   c.mover = synth::person({4.0 + 4.0 * walker_speed, 0.25}, {-walker_speed, 0.0}, 1);
   c.scene.boxes.push_back(c.mover);
-  c.path.p0 = Eigen::Vector3d(0.0, 0.0, 1.5);
-  c.scan.points_per_frame = 12000;
-  c.scan.range_noise = 0.02;
   PipelineConfig cfg;
   cfg.method = Method::Dynobs;
   cfg.split.movers_speed = movers;
@@ -883,10 +877,10 @@ TEST(Dynobs, AWalkerPassingAMovingCuboidKeepsItsTrack) {
   // boxes (split.movers_speed), and the walker stays reported while they pass.
   const std::string split = passing_walker_frames(1.2);
   EXPECT_EQ(split, std::string(16, 'D')) << split << " / " << passing_walker_frames(0.0);
-  // Without the rule the cuboid's track takes the joint cluster and the walker is lost for 5
+  // Without the rule the cuboid's track takes the joint cluster and the walker is lost for 4
   // of the 16 frames.
   const std::string joint = passing_walker_frames(0.0);
-  EXPECT_EQ(joint, "DDD...DDDD..DDDD");
+  EXPECT_EQ(joint, "DDDD..DDDD..DDDD");
   // Tracks closer in velocity than split.movers_speed are kept joint, like two tracks on one
   // object: with the bound above their 2 m/s, as without the rule.
   EXPECT_EQ(passing_walker_frames(2.5), joint);

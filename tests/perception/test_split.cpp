@@ -48,6 +48,10 @@ struct Fused {
     walker = fill(points, walker_c, walker_s);
     cuboid = fill(points, cuboid_c, cuboid_s);
   }
+  /// The two tracks' boxes, both reported moving, the cuboid's at velocity vc, the walker's at vw.
+  std::vector<SplitBox> movers(const Eigen::Vector3d& vc, const Eigen::Vector3d& vw) const {
+    return {box(cuboid_c, cuboid_s, true, vc), box(walker_c, walker_s, true, vw)};
+  }
   std::vector<std::vector<int>> split(const std::vector<SplitBox>& boxes,
                                       const SplitConfig& config) const {
     std::vector<int> all = walker;
@@ -64,9 +68,8 @@ TEST(SplitByBoxes, TwoMoversGoingDifferentWaysAreSplitApart) {
   SplitConfig config;
   config.movers_speed = 1.2;
   // The cuboid goes +x at 1 m/s, the walker -x at 0.8 m/s: 1.8 m/s apart.
-  const std::vector<SplitBox> boxes = {
-      box(f.cuboid_c, f.cuboid_s, true, Eigen::Vector3d(1.0, 0.0, 0.0)),
-      box(f.walker_c, f.walker_s, true, Eigen::Vector3d(-0.8, 0.0, 0.0))};
+  const std::vector<SplitBox> boxes =
+      f.movers(Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(-0.8, 0.0, 0.0));
   const auto parts = f.split(boxes, config);
   ASSERT_EQ(parts.size(), 2u);
   std::vector<int> walker = f.walker, cuboid = f.cuboid;
@@ -83,23 +86,20 @@ TEST(SplitByBoxes, TwoMoversGoingTheSameWayStayOneCluster) {
   SplitConfig config;
   config.movers_speed = 1.2;
   // Two tracks 0.5 m/s apart: often one object seen twice (a cuboid's two faces), kept whole.
-  const std::vector<SplitBox> same = {
-      box(f.cuboid_c, f.cuboid_s, true, Eigen::Vector3d(1.0, 0.0, 0.0)),
-      box(f.walker_c, f.walker_s, true, Eigen::Vector3d(0.6, 0.3, 0.0))};
+  const std::vector<SplitBox> same =
+      f.movers(Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.6, 0.3, 0.0));
   EXPECT_EQ(f.split(same, config).size(), 1u);
   // Going different ways, they are kept whole too with split.movers_speed 0 (the rule off) ...
-  const std::vector<SplitBox> apart = {
-      box(f.cuboid_c, f.cuboid_s, true, Eigen::Vector3d(1.0, 0.0, 0.0)),
-      box(f.walker_c, f.walker_s, true, Eigen::Vector3d(-0.8, 0.0, 0.0))};
+  const std::vector<SplitBox> apart =
+      f.movers(Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(-0.8, 0.0, 0.0));
   config.movers_speed = 0.0;
   EXPECT_EQ(f.split(apart, config).size(), 1u);
   config.movers_speed = 1.2;
   ASSERT_EQ(f.split(apart, config).size(), 2u);
   // ... nor when one of them does not move (split.movers_min_speed): a track reported dynamic on
   // a static box it took with a mover ...
-  const std::vector<SplitBox> one_still = {
-      box(f.cuboid_c, f.cuboid_s, true, Eigen::Vector3d(0.1, 0.0, 0.0)),
-      box(f.walker_c, f.walker_s, true, Eigen::Vector3d(-1.4, 0.0, 0.0))};
+  const std::vector<SplitBox> one_still =
+      f.movers(Eigen::Vector3d(0.1, 0.0, 0.0), Eigen::Vector3d(-1.4, 0.0, 0.0));
   config.movers_speed = 1.2;
   EXPECT_EQ(f.split(one_still, config).size(), 1u);
   config.movers_min_speed = 0.05;
@@ -108,9 +108,8 @@ TEST(SplitByBoxes, TwoMoversGoingTheSameWayStayOneCluster) {
   // ... and a vertical speed difference does not count (a track's v_z is clamped, not motion).
   config.movers_speed = 1.2;
   config.movers_min_speed = 0.0;
-  const std::vector<SplitBox> vertical = {
-      box(f.cuboid_c, f.cuboid_s, true, Eigen::Vector3d(0.0, 0.0, 1.0)),
-      box(f.walker_c, f.walker_s, true, Eigen::Vector3d(0.0, 0.0, -1.0))};
+  const std::vector<SplitBox> vertical =
+      f.movers(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(0.0, 0.0, -1.0));
   EXPECT_EQ(f.split(vertical, config).size(), 1u);
 }
 
