@@ -1,5 +1,6 @@
 #include "dynobs/sim/world.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynobs/sim/clearance.hpp"
 #include "dynobs/util/file.hpp"
 
 namespace dynobs::sim {
@@ -28,6 +30,26 @@ const char* shape_name(BodyPart::Shape s) {
 
 std::string part_body_name(int actor_id, const std::string& part) {
   return "actor" + std::to_string(actor_id) + "_" + part;
+}
+
+/// Throws std::invalid_argument for the first actor whose route goes into a fixed geom.
+void check_clearance(const SimConfig& config, const std::vector<Actor>& actors,
+                     const std::vector<StaticObstacle>& fixed) {
+  for (std::size_t i = 0; i < actors.size(); ++i) {
+    const auto clash = first_clash(actors[i], fixed, config.duration);
+    if (!clash) continue;
+    const ActorSpec& a = actors[i].spec();
+    char where[160];
+    std::snprintf(where, sizeof where,
+                  "at t = %.2f s, centred at (%.2f, %.2f), it is %.2f m inside", clash->t,
+                  clash->position.x(), clash->position.y(), clash->depth);
+    throw std::invalid_argument(
+        (config.name.empty() ? std::string() : config.name + ": ") + "actors[" + std::to_string(i) +
+        "] (id " + std::to_string(a.id) + ", " + a.kind + "): " + where + " the fixed geom '" +
+        clash->geom + "' of " + config.scene +
+        ": expected a route clear of the scene's obstacles (actors are moved kinematically, so "
+        "nothing else stops them)");
+  }
 }
 
 }  // namespace
@@ -140,9 +162,16 @@ World::World(const SimConfig& config) : config_(config), path_(config.drone) {
   model_ = load_mjcf_string(world_mjcf(config_, actors_), config.scene);
   // Random walks go round the scene's static obstacles, which are known only now; the actors'
   // bodies do not depend on their routes, so the routes are simply drawn again.
-  const std::vector<Footprint> obstacles = static_footprints(model_);
-  for (std::size_t i = 0; i < config.actors.size(); ++i)
-    actors_[i] = Actor(config.actors[i], config.duration + 1.0, actor_seed(i), obstacles);
+  try {
+    const std::vector<Footprint> obstacles = static_footprints(model_);
+    for (std::size_t i = 0; i < config.actors.size(); ++i)
+      actors_[i] = Actor(config.actors[i], config.duration + 1.0, actor_seed(i), obstacles);
+    check_clearance(config, actors_, static_obstacles(model_));
+  } catch (...) {
+    mj_deleteModel(model_);  // the destructor does not run for a constructor that throws
+    model_ = nullptr;
+    throw;
+  }
   data_ = mj_makeData(model_);
   params_ = QuadrotorParams::from(config.drone);
   controller_ = std::make_unique<QuadController>(params_, path_.initial_yaw());

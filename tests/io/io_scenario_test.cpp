@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "dynobs/io/scenario.hpp"
+#include "dynobs/sim/world.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -60,6 +61,20 @@ TEST(IoScenario, ShippedScenariosLoad) {
     ++n;
   }
   EXPECT_GE(n, 5);
+}
+
+TEST(IoScenario, ShippedScenariosKeepTheirActorsOutOfTheScenesObstacles) {
+  // The world refuses an actor whose route enters a fixed geom (test_clearance.cpp); random walks
+  // depend on the seed, so each scenario is built for the tuning, report and held-out seeds.
+  for (const auto& e : fs::directory_iterator(kRoot + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    auto s = load_scenario(e.path().string());
+    for (int seed = 1; seed <= 15; ++seed) {
+      SCOPED_TRACE(e.path().filename().string() + " seed " + std::to_string(seed));
+      s.sim.seed = static_cast<std::uint64_t>(seed);
+      EXPECT_NO_THROW(dynobs::sim::World world(s.sim));
+    }
+  }
 }
 
 TEST(IoScenario, GoodFileParsesValues) {

@@ -139,7 +139,7 @@ TEST(WorldSimulation, EachRaySeesActorsWhereTheyAreAtItsOwnTime) {
   s.actors[0].face_motion = false;
   s.actors[0].motion = MotionSpec{};
   s.actors[0].motion.type = MotionSpec::Type::ConstantVelocity;
-  s.actors[0].motion.start = {-2.0, -3.0};
+  s.actors[0].motion.start = {-2.5, -3.0};  // 0.1 m clear of box4
   s.actors[0].motion.velocity = {0.0, 4.0};
   s.drone.path = {{-6, 0, 1.5}};
   s.lidar.range_noise_sigma = 0;

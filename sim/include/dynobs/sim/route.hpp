@@ -103,7 +103,8 @@ constexpr std::size_t kMaxRouteLegs = 1000000;
 /// Waypoint loops are stored as one repeated cycle, so any duration (and identical or very close
 /// points) costs one cycle of memory; std::invalid_argument if a route needs > kMaxRouteLegs.
 /// A random walk draws its points and legs clear of `obstacles` (by kWalkerClearance): people walk
-/// round boxes, not through them. Waypoint and constant-velocity routes are taken as given.
+/// round boxes, not through them. Waypoint and constant-velocity routes are taken as given (the
+/// world refuses one that enters a fixed geom: clearance.hpp).
 Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed,
                   const std::vector<Footprint>& obstacles = {});
 
