@@ -31,4 +31,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in.
 regression:
-  {duration: 10, seed: 1, mota_min: 0.63, min_matches: 125, dynobs: {mota_min: 0.82, min_matches: 155}}
+  {duration: 10, seed: 1, mota_min: 0.70, min_matches: 150, dynobs: {mota_min: 0.88, min_matches: 180}}
