@@ -380,6 +380,26 @@ TEST(Cli, BadScenarioNamesFileLineAndKey) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+TEST(Cli, AnActorRouteThroughAPillarIsRefusedNamingTheFileTheActorAndTheGeom) {
+  const fs::path d = tmp("clash_scenario");
+  fs::create_directories(d);
+  // cuboid_world.xml's pillar1 stands at (8.5, 2.5) with a 0.25 m radius: a 1 m wide cuboid
+  // going along x = 9 runs into it.
+  std::ofstream(d / "s.yaml") << "scene: " << DYNOBS_SOURCE_DIR << "/scenes/cuboid_world.xml\n"
+                              << "duration: 8\ndrone:\n  path: [[-11, 0], [8, 0]]\n"
+                              << "actors:\n  - id: 3\n    type: cuboid\n    size: [1.5, 1.0, 0.9]\n"
+                              << "    motion: {type: waypoints, points: [[9, 8], [9, -6]]}\n";
+  for (const char* cmd : {"sim", "run"}) {
+    const auto r =
+        sh(std::string(cmd) + " " + (d / "s.yaml").string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.code, 1) << cmd;
+    EXPECT_NE(r.out.find((d / "s.yaml").string() + ": "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("actors[0] (id 3, cuboid)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("'pillar1'"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(d / "out")) << cmd;
+  }
+}
+
 TEST(Cli, SweepRunsJobsAndResumes) {
   const fs::path d = tmp("sweep");
   const std::string cmd =

@@ -31,7 +31,7 @@ struct Recorded {
 
 Recorded simulate(const io::Scenario& s) {
   Recorded rec;
-  sim::Simulation simulation(s.sim);
+  sim::Simulation simulation = open_simulation(s);
   while (!simulation.done()) {
     if (!simulation.step()) continue;
     rec.frames.push_back(simulation.take_frame());

@@ -14,7 +14,7 @@ namespace dynobs::app {
 RecordResult record_scenario(const io::Scenario& scenario, const RecordOptions& options) {
   if (options.out_dir.empty()) throw std::invalid_argument("sim: no recording directory to write");
   scenario_inputs(scenario).directory("--out", options.out_dir).prepare(options.force);
-  sim::Simulation simulation(scenario.sim, options.threads);
+  sim::Simulation simulation = open_simulation(scenario, options.threads);
   StagedDirectory stage(options.out_dir);  // renamed into place when complete
   io::RecordingWriter writer(stage.path());
   std::vector<io::GtRow> gt;

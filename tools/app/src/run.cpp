@@ -167,7 +167,7 @@ void finish_progress(Progress& progress, const RunResult& result) {
 RunResult run_scenario(const io::Scenario& scenario, const RunOptions& options) {
   run_outputs(scenario, options).prepare(options.force);
   MethodRun run(scenario, options, options.method);
-  sim::Simulation simulation(scenario.sim, options.threads);
+  sim::Simulation simulation = open_simulation(scenario, options.threads);
   run.reserve(expected_frames(scenario, simulation));
 
   std::unique_ptr<io::RecordingWriter> writer;
@@ -234,7 +234,7 @@ std::vector<RunResult> run_scenario_methods(const io::Scenario& scenario, const 
   run_outputs(scenario, options).prepare(options.force);
   std::vector<std::unique_ptr<MethodRun>> runs;
   for (const auto& m : methods) runs.push_back(std::make_unique<MethodRun>(scenario, options, m));
-  sim::Simulation simulation(scenario.sim, options.threads);
+  sim::Simulation simulation = open_simulation(scenario, options.threads);
   for (auto& run : runs) run->reserve(expected_frames(scenario, simulation));
 
   Progress progress(scenario.name() + " [" + std::to_string(methods.size()) + " methods, seed " +

@@ -21,6 +21,15 @@ std::string find_scenario(const std::string& arg) {
                         (searched.empty() ? std::string("any scenario directory") : searched));
 }
 
+sim::Simulation open_simulation(const io::Scenario& scenario, int threads) {
+  try {
+    return sim::Simulation(scenario.sim, threads);  // guaranteed elision: no copy or move
+  } catch (const std::invalid_argument& e) {
+    if (scenario.file.empty()) throw;
+    throw io::ConfigError(scenario.file + ": " + e.what());
+  }
+}
+
 OutputPlan scenario_inputs(const io::Scenario& scenario) {
   OutputPlan plan;
   plan.input("SCENARIO", scenario.file)
