@@ -42,6 +42,22 @@ bool is_ground_name(const std::string& n) {
 
 }  // namespace
 
+bool round_extent(int type, const mjtNum* size, Footprint& f, double& half_height) {
+  if (type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE) {
+    f.disc = true;
+    f.half = {size[0], 0.0};
+    half_height = size[1] + (type == mjGEOM_CAPSULE ? size[0] : 0.0);
+    return true;
+  }
+  if (type == mjGEOM_SPHERE || type == mjGEOM_ELLIPSOID) {
+    f.disc = true;
+    f.half = {std::max(size[0], type == mjGEOM_ELLIPSOID ? size[1] : size[0]), 0.0};
+    half_height = type == mjGEOM_ELLIPSOID ? size[2] : size[0];
+    return true;
+  }
+  return false;
+}
+
 std::vector<StaticObstacle> static_obstacles(const mjModel* m) {
   std::vector<StaticObstacle> out;
   for (int g = 0; g < m->ngeom; ++g) {
@@ -69,15 +85,7 @@ std::vector<StaticObstacle> static_obstacles(const mjModel* m) {
       const Eigen::Vector3d reach = rz.cwiseAbs() * h;
       f.half = {reach.x(), reach.y()};
       half_height = reach.z();
-    } else if (type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE) {
-      f.disc = true;
-      f.half = {size[0], 0.0};
-      half_height = size[1] + (type == mjGEOM_CAPSULE ? size[0] : 0.0);
-    } else if (type == mjGEOM_SPHERE || type == mjGEOM_ELLIPSOID) {
-      f.disc = true;
-      f.half = {std::max(size[0], type == mjGEOM_ELLIPSOID ? size[1] : size[0]), 0.0};
-      half_height = type == mjGEOM_ELLIPSOID ? size[2] : size[0];
-    } else {
+    } else if (!round_extent(type, size, f, half_height)) {
       continue;
     }
     o.z_lo = pos[2] - half_height;

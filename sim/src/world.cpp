@@ -116,15 +116,7 @@ std::vector<Footprint> static_footprints(const mjModel* m) {
       f.yaw =
           std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
       half_height = size[2];
-    } else if (type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE) {
-      f.disc = true;
-      f.half = {size[0], 0.0};
-      half_height = size[1] + (type == mjGEOM_CAPSULE ? size[0] : 0.0);
-    } else if (type == mjGEOM_SPHERE || type == mjGEOM_ELLIPSOID) {
-      f.disc = true;
-      f.half = {std::max(size[0], type == mjGEOM_ELLIPSOID ? size[1] : size[0]), 0.0};
-      half_height = type == mjGEOM_ELLIPSOID ? size[2] : size[0];
-    } else {
+    } else if (!round_extent(type, size, f, half_height)) {
       continue;  // planes are the ground; meshes and height fields are not walked round
     }
     // Only what stands in a walker's way: between ankle and head height.

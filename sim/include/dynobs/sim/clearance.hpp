@@ -23,6 +23,10 @@ struct StaticObstacle {
   double z_lo = 0.0, z_hi = 0.0;
 };
 
+/// For a cylinder, capsule, sphere or ellipsoid geom of MuJoCo `size`: its ground disc (f.disc,
+/// f.half.x() the radius) and its half height, and true; false for any other type.
+bool round_extent(int type, const mjtNum* size, Footprint& f, double& half_height);
+
 /// The world body's box, cylinder, capsule, sphere and ellipsoid geoms, except those named
 /// ground* or floor* (walkable ground: ramps, steps, terraces). Planes, meshes and height fields
 /// are not included.
