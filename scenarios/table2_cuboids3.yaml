@@ -29,6 +29,7 @@ scoring:
   max_dist: 1.0
   min_visible_points: 5
 # ctest regression (tests/regression): this seed and duration must stay at or above these
-# figures, set just below what the code reached when they were checked in.
+# figures, set just below what the code reached when they were checked in. 14 s takes in cuboid 3
+# passing behind pillar1 (10-13 s), where dynobs needs shadow_merge (88.1 % without it).
 regression:
-  {duration: 10, seed: 1, mota_min: 0.70, min_matches: 150, dynobs: {mota_min: 0.88, min_matches: 180}}
+  {duration: 14, seed: 1, mota_min: 0.72, min_matches: 220, dynobs: {mota_min: 0.90, min_matches: 260}}

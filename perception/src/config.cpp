@@ -137,6 +137,11 @@ ParamTable table(PipelineConfig& c) {
   integer(t, "split.head_min_points", c.split.head_min_points, 1, 1e9);
   real(t, "split.head_min_height", c.split.head_min_height, 0.0, 100.0);
   real(t, "split.head_max_extent", c.split.head_max_extent, 0.0, 1000.0);
+  real(t, "shadow_merge.max_gap", c.shadow_merge.max_gap, 0.0, 100.0);
+  real(t, "shadow_merge.max_extent", c.shadow_merge.max_extent, 0.0, 1000.0);
+  real(t, "shadow_merge.step", c.shadow_merge.step, 0.01, 10.0);
+  real(t, "shadow_merge.min_shadowed", c.shadow_merge.min_shadowed, 0.0, 1.0);
+  real(t, "shadow_merge.box_margin", c.shadow_merge.box_margin, 0.0, 10.0);
   t.boolean("free_space.enabled", c.free_space.enabled);
   real(t, "free_space.min_age", c.free_space.min_age, 0.0, 10.0);
   real(t, "free_space.max_age", c.free_space.max_age, 0.0, 10.0);

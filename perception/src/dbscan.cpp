@@ -198,7 +198,16 @@ int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConf
       ++merges;
     }
   }
-  if (merges == 0) return 0;
+  if (merges > 0) relabel_merged(parent, result);
+  return merges;
+}
+
+void relabel_merged(std::vector<int>& parent, DbscanResult& result) {
+  const int nc = result.num_clusters;
+  auto find = [&](int c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
   std::vector<int> remap(nc, -1);
   int next = 0;
   for (int c = 0; c < nc; ++c) {
@@ -210,7 +219,6 @@ int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConf
     if (c >= 0) c = remap[c];
   }
   result.num_clusters = next;
-  return merges;
 }
 
 }  // namespace dynobs

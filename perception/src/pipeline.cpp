@@ -13,6 +13,7 @@
 #include "dynobs/perception/gather.hpp"
 #include "dynobs/perception/head_split.hpp"
 #include "dynobs/perception/obb.hpp"
+#include "dynobs/perception/shadow_merge.hpp"
 #include "dynobs/perception/split.hpp"
 #include "dynobs/perception/voxel_filter.hpp"
 
@@ -81,7 +82,8 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   out.timings.voxel = ms_since(tick);
   segment_ground(out);  // §2.2 (dynobs: local ground model)
   out.timings.ground = ms_since(tick);
-  cluster(out);  // §3.1, Algorithm 1
+  frame_image_.reset();
+  cluster(t, poses, out);  // §3.1, Algorithm 1
   tracker_.predict(t);
   if (dynobs() && config_.split.enabled) split_clusters(t, out);  // fused objects apart
   out.timings.cluster = ms_since(tick);
@@ -175,7 +177,7 @@ void Pipeline::segment_ground(FrameResult& out) {
   }
 }
 
-void Pipeline::cluster(FrameResult& out) {
+void Pipeline::cluster(double t, const Trajectory& poses, FrameResult& out) {
   const std::size_t m = out.cloud.size();
   std::vector<int> obstacle;
   obstacle.reserve(m);
@@ -186,6 +188,9 @@ void Pipeline::cluster(FrameResult& out) {
   for (std::size_t k = 0; k < obstacle.size(); ++k) obstacle_points[k] = out.cloud[obstacle[k]];
   DbscanResult db = dbscan(obstacle_points, config_.dbscan);
   merge_fragments(obstacle_points, config_.dbscan, db);
+  if (dynobs() && config_.free_space.enabled && config_.shadow_merge.max_gap > 0.0)
+    merge_shadowed(obstacle_points, frame_image(t, poses),
+                   tracker_.last_boxes(t, config_.split.max_age), config_.shadow_merge, db);
   out.cluster_id.assign(m, -1);
   out.clusters.resize(static_cast<std::size_t>(db.num_clusters));
   for (std::size_t k = 0; k < obstacle.size(); ++k) {
@@ -538,17 +543,25 @@ void Pipeline::remember(double t, const Pose& sensor, const Trajectory& poses,
                         const FrameResult& out) {
   history_.add(t, sensor, out.cloud);
   if (dynobs() && config_.free_space.enabled) {
+    frame_image(t, poses);
+    free_space_.add(std::move(frame_image_));
+  }
+}
+
+const DepthImage& Pipeline::frame_image(double t, const Trajectory& poses) {
+  if (!frame_image_) {
     // The frame's rays left from poses over (t - Δt, t]: project from the middle of the window.
     const double mid =
         std::clamp(t - 0.5 * config_.accumulation.window, poses.begin(), poses.end());
     const Pose centre = poses.at(mid);
     const double t0 = std::clamp(t - config_.accumulation.window, poses.begin(), poses.end());
     const double parallax =
-        std::max((poses.at(t0).p - centre.p).norm(), (sensor.p - centre.p).norm());
-    free_space_.add(std::make_shared<const DepthImage>(
-        t, centre, acc_, config_.motion.fov_h_deg, config_.motion.fov_v_deg, parallax,
-        config_.free_space, config_.motion.max_range));
+        std::max((poses.at(t0).p - centre.p).norm(), (poses.at(t).p - centre.p).norm());
+    frame_image_ = std::make_shared<const DepthImage>(t, centre, acc_, config_.motion.fov_h_deg,
+                                                      config_.motion.fov_v_deg, parallax,
+                                                      config_.free_space, config_.motion.max_range);
   }
+  return *frame_image_;
 }
 
 }  // namespace dynobs

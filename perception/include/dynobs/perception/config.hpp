@@ -88,6 +88,29 @@ struct DbscanConfig {
   double merge_max_xy = 1.0;     ///< m: largest x or y extent of a merged cluster
 };
 
+/// dynobs method: clusters cut apart by a nearer object's shadow are merged (shadow_merge.hpp).
+/// Uses the free-space stage's depth image of the frame (off without free_space.enabled) and the
+/// tracks' last boxes (split.max_age). A cuboid passing behind a pillar at 11 m (table2_cuboids3,
+/// cuboid 3 behind pillar1) showed its front face on one side of the pillar's 0.56 m shadow and
+/// its side face on the other; DBSCAN kept them apart, each piece started a track, and two or three
+/// tracks stayed on the cuboid for some 30 frames. Two pieces are merged when one is a moving
+/// track's, neither is a static track's, their nearest points are at most max_gap apart with the
+/// gap between them in the shadow of something nearer than both, and the merged extent stays small.
+/// Set on seeds 1-5: table2_cuboids3 87.99 -> 90.71 % (max_gap 0.8 and 1.0: 90.22, 1.5: 90.59,
+/// 0.6: -0.06; min_shadowed 0.3 cost the crowd 0.27, 0.8 gained nothing), every other scenario
+/// byte-identical. Held out: seeds 6-10 cuboids3 +1.49 (every seed but 7, unchanged, gained),
+/// 11-15 +1.67, avia +0.80, 3 m +1.10, 1.5 m/s +3.06, mixed_diag (seeds 6-10) +0.62; the rest of
+/// those runs, hover_walkers, table3 and 2 m/s byte-identical. Without the track condition, a
+/// walker coming out from behind a box merged with the box (crossing_stop_go seed 3 -2.3); without
+/// "nearer than both", a walker merged with the walker it hid.
+struct ShadowMergeConfig {
+  double max_gap = 1.2;       ///< m: nearest points of the two clusters at most this far (0: off)
+  double max_extent = 2.0;    ///< m: largest x or y extent of a merged cluster
+  double step = 0.1;          ///< m: the gap is sampled this often
+  double min_shadowed = 0.5;  ///< fraction of the gap's samples that must lie in shadow
+  double box_margin = 0.15;   ///< m: a track's last box, moved to now, grown by this
+};
+
 /// dynobs method: clusters shared by tracked objects are split between them (split.hpp).
 struct SplitConfig {
   bool enabled = true;
@@ -835,9 +858,10 @@ struct PipelineConfig {
   MotionConfig motion;
   ObbConfig obb;
   TrackerConfig tracker;
-  SplitConfig split;           ///< dynobs method only
-  FreeSpaceConfig free_space;  ///< dynobs method only
-  DecisionConfig decision;     ///< dynobs method only
+  SplitConfig split;               ///< dynobs method only
+  ShadowMergeConfig shadow_merge;  ///< dynobs method only
+  FreeSpaceConfig free_space;      ///< dynobs method only
+  DecisionConfig decision;         ///< dynobs method only
 };
 
 /// Name used in files and on the command line: "paper", "baseline-nn", "baseline-centroid-kf",

@@ -28,4 +28,8 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& points, const DbscanConf
 int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config,
                     DbscanResult& result);
 
+/// Renumbers result's clusters after merges: `parent` is a union-find forest over the cluster ids
+/// (parent[c] == c at a root); every group takes the rank of its smallest id.
+void relabel_merged(std::vector<int>& parent, DbscanResult& result);
+
 }  // namespace dynobs

@@ -49,6 +49,8 @@ class DepthImage {
              double max_range = 0.0);
   /// Time of the frame (end of its accumulation window).
   double time() const { return time_; }
+  /// World-frame position the image is projected from.
+  const Eigen::Vector3f& origin() const { return origin_; }
   /// The test for a world-frame point p. Free needs returns on all four sides of p's cell (so a
   /// point at the silhouette of an object whose side was not sampled is Unseen, not Free) and the
   /// nearest of them farther than |p| + margin + margin_per_m |p|.

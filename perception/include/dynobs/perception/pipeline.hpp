@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dynobs/perception/accumulation.hpp"
@@ -91,7 +92,7 @@ class Pipeline {
   void accumulate(const Scan& scan, const Trajectory& poses, double t, FrameResult& out);
   void filter_voxels(FrameResult& out);
   void segment_ground(FrameResult& out);
-  void cluster(FrameResult& out);
+  void cluster(double t, const Trajectory& poses, FrameResult& out);
   void split_clusters(double t, FrameResult& out);
   void fit_boxes(FrameResult& out);
   std::vector<int> associate(double t, FrameResult& out);
@@ -105,6 +106,8 @@ class Pipeline {
                            const std::vector<int>& indices, const Eigen::Vector3d& sensor) const;
   void label_points(FrameResult& out);
   void remember(double t, const Pose& sensor, const Trajectory& poses, const FrameResult& out);
+  /// dynobs: the depth image of the frame's own returns (built once, kept by remember()).
+  const DepthImage& frame_image(double t, const Trajectory& poses);
   bool dynobs() const { return config_.method == Method::Dynobs; }
 
   PipelineConfig config_;
@@ -116,6 +119,7 @@ class Pipeline {
   ConsistencyFilter consistency_;
   Tracker tracker_;
   std::vector<Eigen::Vector3f> acc_;  // the accumulated cloud of the frame being processed
+  std::shared_ptr<const DepthImage> frame_image_;  // acc_'s depth image, once built
   std::vector<std::int32_t> acc_label_;
   bool started_ = false;
   double last_stamp_ = 0.0;
