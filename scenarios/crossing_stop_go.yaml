@@ -1,5 +1,7 @@
 # Not one of the paper's experiments: two walkers whose paths cross in front of the drone, and a
 # third who walks to and fro and stops three times (a stopped walker is not a moving obstacle).
+# Walker 2 sets off 0.8 s after walker 1: starting together, they walked through each other where
+# their paths cross (the world refuses routes that do).
 name: crossing_stop_go
 scene: ../scenes/table2_world.xml
 duration: 20.0
@@ -20,7 +22,7 @@ actors:
   - id: 2
     type: pedestrian
     height: 1.81
-    motion: {type: waypoints, points: [[7, -4], [-1, 3], [7, -4]], speed: 1.6, mode: loop}
+    motion: {type: waypoints, points: [[7, -4], [-1, 3], [7, -4]], speed: 1.6, mode: loop, pauses: [[0, 0.8]]}
   - id: 3
     type: pedestrian
     height: 1.68

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dynobs/sim/clearance.hpp"
+
 namespace dynobs::sim {
 
 namespace {
@@ -99,9 +101,10 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
 namespace {
 /// The actor's route; a motion it cannot build is an error naming the actor.
 Route actor_route(const ActorSpec& spec, double duration, std::uint64_t seed,
-                  const std::vector<Footprint>& obstacles) {
+                  const std::vector<Footprint>& obstacles,
+                  const std::vector<MovingObstacle>& movers) {
   try {
-    return build_route(spec.motion, duration, seed, obstacles);
+    return build_route(spec.motion, duration, seed, obstacles, movers, ground_radius(spec));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("actor " + std::to_string(spec.id) + ": motion: " + e.what());
   }
@@ -109,8 +112,8 @@ Route actor_route(const ActorSpec& spec, double duration, std::uint64_t seed,
 }  // namespace
 
 Actor::Actor(const ActorSpec& spec, double duration, std::uint64_t seed,
-             const std::vector<Footprint>& obstacles)
-    : spec_(spec), route_(actor_route(spec, duration, seed, obstacles)) {}
+             const std::vector<Footprint>& obstacles, const std::vector<MovingObstacle>& movers)
+    : spec_(spec), route_(actor_route(spec, duration, seed, obstacles, movers)) {}
 
 double Actor::stride_amount(double t) const {
   // Mean speed over the last 0.4 s, relative to a normal walking pace: the gait fades in and out

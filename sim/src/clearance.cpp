@@ -113,6 +113,11 @@ StaticObstacle actor_extent(const ActorSpec& spec, const RouteState& s) {
   return e;
 }
 
+double ground_radius(const ActorSpec& spec) {
+  if (spec.kind == "pedestrian") return 0.25 * spec.height / 1.75;
+  return 0.5 * std::hypot(spec.size.x(), spec.size.y());
+}
+
 double overlap_depth(const Footprint& a, const Footprint& b) {
   if (a.disc && b.disc)
     return std::max(0.0, a.half.x() + b.half.x() - (a.center - b.center).norm());
@@ -136,20 +141,51 @@ double overlap_depth(const Footprint& a, const Footprint& b) {
   return std::max(0.0, depth);
 }
 
+namespace {
+
+/// How deep two extents overlap, or 0 when they are apart on the ground or in height.
+double clash_depth(const StaticObstacle& e, const StaticObstacle& o) {
+  if (std::min(e.z_hi, o.z_hi) - std::max(e.z_lo, o.z_lo) <= kClashTolerance) return 0.0;
+  return overlap_depth(e.footprint, o.footprint);
+}
+
+/// The sample times of [0, duration], every kClashStep s and the end.
+template <typename F>
+void for_each_sample(double duration, F&& f) {
+  const long samples = static_cast<long>(std::floor(duration / kClashStep + 1e-9));
+  for (long i = 0; i <= samples + 1; ++i)
+    if (f(std::min(duration, static_cast<double>(i) * kClashStep))) return;
+}
+
+}  // namespace
+
 std::optional<Clash> first_clash(const Actor& actor, const std::vector<StaticObstacle>& obstacles,
                                  double duration) {
-  if (obstacles.empty()) return std::nullopt;
-  const long samples = static_cast<long>(std::floor(duration / kClashStep + 1e-9));
-  for (long i = 0; i <= samples + 1; ++i) {
-    const double t = std::min(duration, static_cast<double>(i) * kClashStep);
+  std::optional<Clash> out;
+  if (obstacles.empty()) return out;
+  for_each_sample(duration, [&](double t) {
     const StaticObstacle e = actor_extent(actor.spec(), actor.route().at(t));
     for (const StaticObstacle& o : obstacles) {
-      if (std::min(e.z_hi, o.z_hi) - std::max(e.z_lo, o.z_lo) <= kClashTolerance) continue;
-      const double depth = overlap_depth(e.footprint, o.footprint);
-      if (depth > kClashTolerance) return Clash{o.name, t, e.footprint.center, depth};
+      const double depth = clash_depth(e, o);
+      if (depth > kClashTolerance) {
+        out = Clash{o.name, t, e.footprint.center, depth};
+        return true;
+      }
     }
-  }
-  return std::nullopt;
+    return false;
+  });
+  return out;
+}
+
+std::optional<ActorClash> first_clash(const Actor& a, const Actor& b, double duration) {
+  std::optional<ActorClash> out;
+  for_each_sample(duration, [&](double t) {
+    const StaticObstacle ea = actor_extent(a.spec(), a.route().at(t));
+    const double depth = clash_depth(ea, actor_extent(b.spec(), b.route().at(t)));
+    if (depth > kClashTolerance) out = ActorClash{t, ea.footprint.center, depth};
+    return out.has_value();
+  });
+  return out;
 }
 
 }  // namespace dynobs::sim

@@ -145,7 +145,8 @@ Route waypoints_route(const MotionSpec& m) {
 }
 
 Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed,
-                        const std::vector<Footprint>& obstacles) {
+                        const std::vector<Footprint>& obstacles,
+                        const std::vector<MovingObstacle>& movers, double radius) {
   rng::SplitMix64 rng(seed);
   const Eigen::Vector2d lo = m.region_min, hi = m.region_max;
   auto draw = [&]() {
@@ -161,12 +162,33 @@ Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed
       if (f.blocks(a, b, kWalkerClearance)) return false;
     return true;
   };
+  // Whether the walker, at p at time t, would stand in another actor's way.
+  auto meets = [&](const Eigen::Vector2d& p, double t) {
+    for (const MovingObstacle& o : movers)
+      if ((o.route->at(t).position - p).norm() < radius + o.radius + kActorSeparation) return true;
+    return false;
+  };
+  // ... anywhere on the leg a -> b at `speed` from t0, or in the `wait` at b after it.
+  auto leg_meets = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t0, double speed,
+                       double wait) {
+    if (movers.empty()) return false;
+    const double t1 = t0 + (b - a).norm() / speed;
+    const int n = static_cast<int>(std::ceil((t1 + wait - t0) / kMoverStep));
+    for (int k = 0; k <= n; ++k) {
+      const double t = std::min(t0 + k * kMoverStep, t1 + wait);
+      const Eigen::Vector2d p = t < t1 ? Eigen::Vector2d(a + (b - a) * ((t - t0) / (t1 - t0))) : b;
+      if (meets(p, t)) return true;
+    }
+    return false;
+  };
   Eigen::Vector2d start = m.has_start ? m.start : draw();
-  for (int k = 0; k < 256 && !m.has_start && !clear(start); ++k) start = draw();
+  for (int k = 0; k < 256 && !m.has_start && (!clear(start) || meets(start, 0.0)); ++k)
+    start = draw();
   Route r(start, m.yaw);
   const double diag = (hi - lo).norm();
   const double min_leg = std::min(m.min_leg, 0.5 * diag);
   std::size_t guard = 0;
+  int met = 0;  // legs drawn in a row that met another actor
   while (r.end_time() <= duration) {
     if (++guard > kMaxRouteLegs) too_many_legs("random_walk", r.end_time(), duration);
     // A point clear of the obstacles, reached by a straight leg clear of them, at least min_leg
@@ -186,8 +208,19 @@ Route random_walk_route(const MotionSpec& m, double duration, std::uint64_t seed
       r.wait(0.5);
       continue;
     }
-    r.move_to(target, rng.uniform(m.speed_min, m.speed_max));
-    if (m.dwell_max > 0) r.wait(rng.uniform(m.dwell_min, m.dwell_max));
+    const double speed = rng.uniform(m.speed_min, m.speed_max);
+    const double dwell = m.dwell_max > 0 ? rng.uniform(m.dwell_min, m.dwell_max) : 0.0;
+    // A leg into another actor's way is drawn again; after 64 such legs in a row the walker
+    // stands for half a second where it is.
+    if (leg_meets(r.end_position(), target, r.end_time(), speed, dwell)) {
+      if (++met < 64) continue;
+      met = 0;
+      r.wait(0.5);
+      continue;
+    }
+    met = 0;
+    r.move_to(target, speed);
+    if (m.dwell_max > 0) r.wait(dwell);
   }
   return r;
 }
@@ -224,7 +257,8 @@ Route constant_velocity_route(const MotionSpec& m, double duration) {
 }  // namespace
 
 Route build_route(const MotionSpec& m, double duration, std::uint64_t seed,
-                  const std::vector<Footprint>& obstacles) {
+                  const std::vector<Footprint>& obstacles,
+                  const std::vector<MovingObstacle>& movers, double radius) {
   Route r;
   switch (m.type) {
     case MotionSpec::Type::Static:
@@ -234,7 +268,7 @@ Route build_route(const MotionSpec& m, double duration, std::uint64_t seed,
       r = waypoints_route(m);
       break;
     case MotionSpec::Type::RandomWalk:
-      r = random_walk_route(m, duration, seed, obstacles);
+      r = random_walk_route(m, duration, seed, obstacles, movers, radius);
       break;
     case MotionSpec::Type::ConstantVelocity:
       r = constant_velocity_route(m, duration);

@@ -50,6 +50,29 @@ void check_clearance(const SimConfig& config, const std::vector<Actor>& actors,
         ": expected a route clear of the scene's obstacles (actors are moved kinematically, so "
         "nothing else stops them)");
   }
+  // Two routes given as they are must not run through each other (random walks keep clear).
+  for (std::size_t i = 0; i < actors.size(); ++i) {
+    for (std::size_t j = i + 1; j < actors.size(); ++j) {
+      const ActorSpec& a = actors[i].spec();
+      const ActorSpec& b = actors[j].spec();
+      if (a.motion.type == MotionSpec::Type::RandomWalk ||
+          b.motion.type == MotionSpec::Type::RandomWalk)
+        continue;
+      const auto clash = first_clash(actors[i], actors[j], config.duration);
+      if (!clash) continue;
+      char where[160];
+      std::snprintf(where, sizeof where,
+                    "at t = %.2f s, with actors[%zu] centred at (%.2f, %.2f), they overlap by "
+                    "%.2f m",
+                    clash->t, i, clash->position.x(), clash->position.y(), clash->depth);
+      throw std::invalid_argument(
+          (config.name.empty() ? std::string() : config.name + ": ") + "actors[" +
+          std::to_string(i) + "] (id " + std::to_string(a.id) + ", " + a.kind + ") and actors[" +
+          std::to_string(j) + "] (id " + std::to_string(b.id) + ", " + b.kind + "): " + where +
+          ": expected routes that keep the two apart (actors are moved kinematically, so nothing "
+          "else stops them)");
+    }
+  }
 }
 
 }  // namespace
@@ -154,10 +177,20 @@ World::World(const SimConfig& config) : config_(config), path_(config.drone) {
   model_ = load_mjcf_string(world_mjcf(config_, actors_), config.scene);
   // Random walks go round the scene's static obstacles, which are known only now; the actors'
   // bodies do not depend on their routes, so the routes are simply drawn again.
+  // They also keep out of each other's way: the routes given as they are first, then each random
+  // walk, in the scenario's order, round every route built before it.
   try {
     const std::vector<Footprint> obstacles = static_footprints(model_);
-    for (std::size_t i = 0; i < config.actors.size(); ++i)
-      actors_[i] = Actor(config.actors[i], config.duration + 1.0, actor_seed(i), obstacles);
+    std::vector<std::size_t> order;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t i = 0; i < config.actors.size(); ++i)
+        if ((config.actors[i].motion.type == MotionSpec::Type::RandomWalk) == (pass == 1))
+          order.push_back(i);
+    std::vector<MovingObstacle> movers;
+    for (std::size_t i : order) {
+      actors_[i] = Actor(config.actors[i], config.duration + 1.0, actor_seed(i), obstacles, movers);
+      movers.push_back(MovingObstacle{&actors_[i].route(), ground_radius(config.actors[i])});
+    }
     check_clearance(config, actors_, static_obstacles(model_));
   } catch (...) {
     mj_deleteModel(model_);  // the destructor does not run for a constructor that throws

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "dynobs/io/scenario.hpp"
+#include "dynobs/sim/clearance.hpp"
 #include "dynobs/sim/world.hpp"
 #include "temp_dir.hpp"
 
@@ -75,6 +76,33 @@ TEST(IoScenario, ShippedScenariosKeepTheirActorsOutOfTheScenesObstacles) {
       EXPECT_NO_THROW(dynobs::sim::World world(s.sim));
     }
   }
+}
+
+TEST(IoScenario, ShippedScenariosKeepTheirActorsApart) {
+  // Routes given as they are may not run through each other (the world refuses them, tested in
+  // test_clearance.cpp); random walks keep out of the way of every route built before them. On
+  // seeds 1-15 of every shipped scenario no two actors ever overlap (crowd seed 8 had 54 frames of
+  // walkers inside each other before random walks kept apart).
+  int pairs = 0;
+  for (const auto& e : fs::directory_iterator(kRoot + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    auto s = load_scenario(e.path().string());
+    for (int seed = 1; seed <= 15; ++seed) {
+      SCOPED_TRACE(e.path().filename().string() + " seed " + std::to_string(seed));
+      s.sim.seed = static_cast<std::uint64_t>(seed);
+      const dynobs::sim::World world(s.sim);
+      const auto& actors = world.actors();
+      for (std::size_t i = 0; i < actors.size(); ++i) {
+        for (std::size_t j = i + 1; j < actors.size(); ++j) {
+          ++pairs;
+          const auto clash = dynobs::sim::first_clash(actors[i], actors[j], s.sim.duration);
+          EXPECT_FALSE(clash.has_value()) << "actors " << actors[i].spec().id << " and "
+                                          << actors[j].spec().id << " at t = " << clash->t;
+        }
+      }
+    }
+  }
+  EXPECT_GT(pairs, 500);
 }
 
 TEST(IoScenario, GoodFileParsesValues) {

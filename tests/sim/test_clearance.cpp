@@ -111,3 +111,80 @@ TEST(Clearance, OnlyWhatTheActorCanReachCounts) {
     EXPECT_EQ(world_error(walk).empty(), x > 9.0) << x;
   }
 }
+
+namespace {
+
+/// A walker of `height` on `motion`.
+ActorSpec walker(int id, const MotionSpec& motion, double height = 1.75) {
+  ActorSpec a;
+  a.id = id;
+  a.kind = "pedestrian";
+  a.height = height;
+  a.motion = motion;
+  return a;
+}
+
+MotionSpec line(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double speed) {
+  MotionSpec m;
+  m.type = MotionSpec::Type::Waypoints;
+  m.points = {from, to};
+  m.speed = speed;
+  m.mode = "once";
+  return m;
+}
+
+}  // namespace
+
+TEST(Clearance, TheWorldRefusesTwoGivenRoutesThatRunThroughEachOther) {
+  // cuboid_world.xml's open middle: two walkers at 1 m/s meeting head-on near (3, 0).
+  SimConfig c = cuboid_on({{9.7, 8}, {9.7, 7}});
+  c.actors.clear();
+  c.actors.push_back(walker(1, line({1, 0}, {5, 0}, 1.0)));
+  c.actors.push_back(walker(2, line({5.01, 0}, {1.01, 0}, 1.0)));
+  const std::string e = world_error(c);
+  // Their 0.30 m deep torsos first overlap by more than 2 cm once under 0.28 m apart: 4.01 - 2t <
+  // 0.28 after t = 1.865 s, so at the 1.88 s sample (0.25 m apart, 0.05 m deep).
+  EXPECT_NE(e.find("clear: actors[0] (id 1, pedestrian) and actors[1] (id 2, pedestrian)"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("at t = 1.88 s, with actors[0] centred at (2.88, 0.00), they overlap by 0.05 m"),
+            std::string::npos)
+      << e;
+  // One of them 0.55 m to the side: they pass shoulder to shoulder, 5 cm apart. Accepted.
+  c.actors[1].motion = line({5.01, 0.55}, {1.01, 0.55}, 1.0);
+  EXPECT_EQ(world_error(c), "");
+}
+
+TEST(Clearance, ARandomWalkKeepsOutOfTheWayOfTheRoutesBuiltBeforeIt) {
+  // A walker pacing to and fro across the middle of a small region, and a random walk in it.
+  MotionSpec pace = line({0, 0}, {4, 0}, 1.2);
+  pace.mode = "back_and_forth";
+  const Route pacer = build_route(pace, 30.0, 1);
+  MotionSpec walk;
+  walk.type = MotionSpec::Type::RandomWalk;
+  walk.region_min = {0, -2};
+  walk.region_max = {4, 2};
+  walk.speed_min = 0.8;
+  walk.speed_max = 1.4;
+  const double r = 0.25;  // both walkers' ground radius (1.75 m tall)
+  int met_alone = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Route alone = build_route(walk, 30.0, seed);
+    const Route apart = build_route(walk, 30.0, seed, {}, {MovingObstacle{&pacer, r}}, r);
+    bool met = false;
+    for (double t = 0.0; t <= 30.0; t += kMoverStep) {
+      met |= (alone.at(t).position - pacer.at(t).position).norm() < 2 * r;
+      // Every sample of the legs and waits clear by the separation (the samples are the leg's
+      // own; these are the route's, so allow what a walker covers between two of them).
+      ASSERT_GE((apart.at(t).position - pacer.at(t).position).norm(),
+                2 * r + kActorSeparation - 1.4 * kMoverStep)
+          << "seed " << seed << " t " << t;
+    }
+    met_alone += met;
+    // An actor far away changes nothing: the walk draws the same legs.
+    const Route far = build_route(walk, 30.0, seed, {}, {MovingObstacle{&pacer, -100.0}}, r);
+    for (double t = 0.0; t <= 30.0; t += 0.5)
+      ASSERT_EQ(far.at(t).position, alone.at(t).position) << "seed " << seed << " t " << t;
+  }
+  EXPECT_GE(met_alone, 10);  // without the pacer as an obstacle, most walks run into it
+}

@@ -31,9 +31,11 @@ std::vector<BodyPart> pedestrian_parts(double height, const RouteState& s, doubl
 /// An actor: its spec and its compiled route.
 class Actor {
  public:
-  /// A random walk keeps clear of `obstacles` (build_route).
+  /// A random walk keeps clear of `obstacles` and of the actors `movers` (build_route, with this
+  /// actor's ground_radius).
   Actor(const ActorSpec& spec, double duration, std::uint64_t seed,
-        const std::vector<Footprint>& obstacles = {});
+        const std::vector<Footprint>& obstacles = {},
+        const std::vector<MovingObstacle>& movers = {});
   const ActorSpec& spec() const { return spec_; }
   const Route& route() const { return route_; }
   /// The actor's parts at time t (same count and shapes at every t).

@@ -36,6 +36,10 @@ std::vector<StaticObstacle> static_obstacles(const mjModel* model);
 /// shoulders (0.30 m deep, 0.50 m wide for a 1.75 m person, scaled with its height).
 StaticObstacle actor_extent(const ActorSpec& spec, const RouteState& s);
 
+/// The radius of the actor's disc on the ground (m), about its footprint: a walker's half shoulder
+/// width (0.25 m at 1.75 m), a cuboid's half diagonal. Random walks keep these discs apart.
+double ground_radius(const ActorSpec& spec);
+
 /// How far two footprints overlap (m): the least push along any separating axis that would part
 /// them; 0 when they are apart or just touch.
 double overlap_depth(const Footprint& a, const Footprint& b);
@@ -57,5 +61,16 @@ constexpr double kClashStep = 0.02;
 /// `obstacles` by more than kClashTolerance, or nothing.
 std::optional<Clash> first_clash(const Actor& actor, const std::vector<StaticObstacle>& obstacles,
                                  double duration);
+
+/// Where two actors first overlap: the time, and the first actor's centre then.
+struct ActorClash {
+  double t = 0.0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double depth = 0.0;  ///< m, the ground overlap of their extents (actor_extent)
+};
+
+/// The first time in [0, duration] (sampled every kClashStep s) at which the extents of `a` and
+/// `b` overlap by more than kClashTolerance on the ground and in height, or nothing.
+std::optional<ActorClash> first_clash(const Actor& a, const Actor& b, double duration);
 
 }  // namespace dynobs::sim

@@ -99,13 +99,29 @@ constexpr double kWalkerClearance = 0.45;
 /// duration; beyond it build_route() refuses the motion (its region or legs are too small).
 constexpr std::size_t kMaxRouteLegs = 1000000;
 
+/// Another actor that a random walk keeps away from: its route and the radius of its disc on the
+/// ground (m).
+struct MovingObstacle {
+  const Route* route = nullptr;
+  double radius = 0.0;
+};
+
+/// Room (m) a random walk keeps between its own disc and another actor's.
+constexpr double kActorSeparation = 0.1;
+/// Time between the checked samples of a random walk's leg against other actors (s).
+constexpr double kMoverStep = 0.05;
+
 /// Builds the route of `spec` covering at least [0, duration]; `seed` drives the random walk.
 /// Waypoint loops are stored as one repeated cycle, so any duration (and identical or very close
 /// points) costs one cycle of memory; std::invalid_argument if a route needs > kMaxRouteLegs.
 /// A random walk draws its points and legs clear of `obstacles` (by kWalkerClearance): people walk
 /// round boxes, not through them. Waypoint and constant-velocity routes are taken as given (the
-/// world refuses one that enters a fixed geom: clearance.hpp).
+/// world refuses one that enters a fixed geom: clearance.hpp). It also keeps its disc of
+/// `radius` kActorSeparation clear of every actor of `movers`, at the same times, over each leg and
+/// the wait after it: a leg that would meet one is drawn again, and the draws are the same as
+/// without `movers` until one would. The walk's own timed pauses are not allowed for.
 Route build_route(const MotionSpec& spec, double duration, std::uint64_t seed,
-                  const std::vector<Footprint>& obstacles = {});
+                  const std::vector<Footprint>& obstacles = {},
+                  const std::vector<MovingObstacle>& movers = {}, double radius = 0.0);
 
 }  // namespace dynobs::sim
