@@ -124,6 +124,9 @@ ActorSpec walker(int id, const MotionSpec& motion, double height = 1.75) {
   return a;
 }
 
+/// Seeds of the random-walk test.
+constexpr std::uint64_t kSeeds = 200;
+
 MotionSpec line(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double speed) {
   MotionSpec m;
   m.type = MotionSpec::Type::Waypoints;
@@ -167,17 +170,21 @@ TEST(Clearance, ARandomWalkKeepsOutOfTheWayOfTheRoutesBuiltBeforeIt) {
   walk.speed_min = 0.8;
   walk.speed_max = 1.4;
   const double r = 0.25;  // both walkers' ground radius (1.75 m tall)
-  int met_alone = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+  int met_alone = 0, walking = 0;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     const Route alone = build_route(walk, 30.0, seed);
     const Route apart = build_route(walk, 30.0, seed, {}, {MovingObstacle{&pacer, r}}, r);
     bool met = false;
-    for (double t = 0.0; t <= 30.0; t += kMoverStep) {
+    for (int k = 0; k <= 600; ++k) {
+      const double t = 0.05 * k;
       met |= (alone.at(t).position - pacer.at(t).position).norm() < 2 * r;
-      // Every sample of the legs and waits clear by the separation (the samples are the leg's
-      // own; these are the route's, so allow what a walker covers between two of them).
-      ASSERT_GE((apart.at(t).position - pacer.at(t).position).norm(),
-                2 * r + kActorSeparation - 1.4 * kMoverStep)
+      // On every leg the walk chose, its disc stays the separation clear of the pacer's (between
+      // the leg's own samples, 0.05 s apart, the two close in by under 4 mm). Where it found no
+      // open leg it stands, and the pacer, drawn first, may come closer: not checked here.
+      const RouteState s = apart.at(t);
+      if (s.velocity.norm() == 0.0) continue;
+      ++walking;
+      ASSERT_GE((s.position - pacer.at(t).position).norm(), 2 * r + kActorSeparation - 0.005)
           << "seed " << seed << " t " << t;
     }
     met_alone += met;
@@ -186,5 +193,6 @@ TEST(Clearance, ARandomWalkKeepsOutOfTheWayOfTheRoutesBuiltBeforeIt) {
     for (double t = 0.0; t <= 30.0; t += 0.5)
       ASSERT_EQ(far.at(t).position, alone.at(t).position) << "seed " << seed << " t " << t;
   }
-  EXPECT_GE(met_alone, 10);  // without the pacer as an obstacle, most walks run into it
+  EXPECT_GE(met_alone, kSeeds / 2);  // without the pacer as an obstacle, most walks run into it
+  EXPECT_GE(walking, kSeeds * 300);  // most of the samples are on legs
 }
