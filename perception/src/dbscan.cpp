@@ -170,10 +170,7 @@ int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConf
   }
   std::vector<int> parent(nc);
   for (int c = 0; c < nc; ++c) parent[c] = c;
-  auto find = [&](int c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-  };
+  auto find = [&](int c) { return merge_root(parent, c); };
   const float m = static_cast<float>(config.merge_xy_margin);
   const float gz = static_cast<float>(config.merge_z_gap);
   const float mx = static_cast<float>(config.merge_max_xy);
@@ -202,12 +199,14 @@ int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConf
   return merges;
 }
 
+int merge_root(std::vector<int>& parent, int c) {
+  while (parent[c] != c) c = parent[c] = parent[parent[c]];
+  return c;
+}
+
 void relabel_merged(std::vector<int>& parent, DbscanResult& result) {
   const int nc = result.num_clusters;
-  auto find = [&](int c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-  };
+  auto find = [&](int c) { return merge_root(parent, c); };
   std::vector<int> remap(nc, -1);
   int next = 0;
   for (int c = 0; c < nc; ++c) {

@@ -129,10 +129,7 @@ int merge_shadowed(const std::vector<Eigen::Vector3f>& points, const DepthImage&
   // Union-find over the pairs in order; each group's box (and moving flag) kept at its root.
   std::vector<int> parent(nc);
   for (int c = 0; c < nc; ++c) parent[c] = c;
-  auto find = [&](int c) {
-    while (parent[c] != c) c = parent[c] = parent[parent[c]];
-    return c;
-  };
+  auto find = [&](int c) { return merge_root(parent, c); };
   std::vector<Eigen::Vector3f> group_lo = lo, group_hi = hi;
   int merges = 0;
   for (const auto& [a, b] : pairs) {

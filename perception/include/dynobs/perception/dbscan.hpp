@@ -28,6 +28,10 @@ DbscanResult dbscan(const std::vector<Eigen::Vector3f>& points, const DbscanConf
 int merge_fragments(const std::vector<Eigen::Vector3f>& points, const DbscanConfig& config,
                     DbscanResult& result);
 
+/// The root of cluster c in the union-find forest `parent` (parent[c] == c at a root), halving
+/// the path on the way.
+int merge_root(std::vector<int>& parent, int c);
+
 /// Renumbers result's clusters after merges: `parent` is a union-find forest over the cluster ids
 /// (parent[c] == c at a root); every group takes the rank of its smallest id.
 void relabel_merged(std::vector<int>& parent, DbscanResult& result);
