@@ -176,6 +176,11 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.evidence_on", c.decision.evidence_on, -1000.0, 1000.0);
   real(t, "decision.evidence_off", c.decision.evidence_off, -1000.0, 1000.0);
   real(t, "decision.evidence_min", c.decision.evidence_min, -1000.0, 0.0);
+  real(t, "decision.stopped_floor", c.decision.stopped_floor, -1000.0, 1000.0);
+  real(t, "decision.stopped_min_dynamic", c.decision.stopped_min_dynamic, 0.0, 1000.0);
+  real(t, "decision.stopped_life", c.decision.stopped_life, 0.0, 1000.0);
+  t.boolean("decision.stop_by_box", c.decision.stop_by_box);
+  real(t, "decision.stop_by_box_points", c.decision.stop_by_box_points, 0.0, 100.0);
   real(t, "decision.evidence_max", c.decision.evidence_max, 0.0, 1000.0);
   real(t, "decision.spawn_score", c.decision.spawn_score, -1000.0, 1000.0);
   t.boolean("decision.track_all", c.decision.track_all);
@@ -277,6 +282,11 @@ void validate(const PipelineConfig& config) {
   if (config.decision.evidence_off > config.decision.evidence_on) {
     throw std::invalid_argument(
         "PipelineConfig: field 'decision.evidence_off' must be at most 'decision.evidence_on'");
+  }
+  if (config.decision.stopped_floor >= config.decision.evidence_off) {
+    // A stopped mover could never be let go.
+    throw std::invalid_argument(
+        "PipelineConfig: field 'decision.stopped_floor' must be below 'decision.evidence_off'");
   }
   if (!(config.decision.plane_p_moving > config.decision.plane_p_static &&
         config.decision.free_p_moving > config.decision.free_p_static)) {

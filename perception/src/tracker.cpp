@@ -246,6 +246,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
   k.size = m.box.size;
   k.label = m.label;
   k.t_state = k.t_birth = k.t_last_update = k.t_last_fitted = k.t_last_moving = t;
+  k.t_dynamic_since = t;
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
@@ -256,7 +257,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
     k.dynamic = k.evidence >= decision_.evidence_on;
     k.last_range_limit = m.range_limit;
     if (m.range_limit) take_ghost(m, t, k.ghost_v);
-    k.observed.push_back({t, m.box, sensor});
+    k.observed.push_back({t, m.box, sensor, m.points});
     k.cp = k.first_centroid = m.centroid;
     k.cv.setZero();
     const double sp = config_.sigma_position, sv = config_.init_sigma_velocity;
@@ -391,14 +392,11 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     // It joins no kinematic window, gives no kinematic evidence and cannot drain the evidence
     // faster than negative_clamp a frame; its points' own tests count, but the last frame score
     // (the stop rule's) stays the last fitted box's.
-    const double score = std::max(m.score, -decision_.negative_clamp);
-    k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
+    add_evidence(k, std::max(m.score, -decision_.negative_clamp), t);
     if (m.evidence == Evidence::Moving) {
       k.t_last_moving = t;
       ++k.hits;
     }
-    if (k.evidence >= decision_.evidence_on) k.dynamic = true;
-    if (k.evidence < decision_.evidence_off) k.dynamic = false;
     k.lost = false;
     k.last_range_limit = m.range_limit;
     return;
@@ -406,7 +404,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   if (decide_) k.t_last_fitted = t;
   if (decide_) {
     // Kinematic evidence against the oldest observation within the window.
-    k.observed.push_back({t, m.box, sensor});
+    k.observed.push_back({t, m.box, sensor, m.points});
     // The window's old end keeps no kFrameTimeSlack on purpose: with it the window held 0.5 s
     // instead of 0.4-0.5 s and cost terrain and crossing_stop_go (README, "Tried on 2026-12-23").
     while (k.observed.size() > 1 && t - k.observed.front().t > decision_.kin_window + 1e-6)
@@ -432,6 +430,16 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
     const bool stationary = still_span >= 0.2 - kFrameTimeSlack &&
                             (m.box.center - still_from->box.center).head<2>().norm() <
                                 decision_.stationary_speed * still_span;
+    // ... and for the stop rule (decision.stop_by_box), not shrinking: a walker going behind an
+    // occluder leaves a box pinned at the occluder's edge.
+    // Every box of the window, not only its first, lies that close to this one: a walker turning
+    // round goes out and comes back.
+    bool settled = stationary && m.points >= decision_.stop_by_box_points * still_from->points;
+    for (const Observation& o : k.observed)
+      if (settled && o.t >= still_from->t)
+        settled = (m.box.center - o.box.center).head<2>().norm() <
+                  decision_.stationary_speed * still_span;
+    k.still = settled;
     // A part of a settled static object (decision.inside_static_margin) that shows no motion.
     if (inside_static && score < 0.0) score = -decision_.frame_clamp;
     if (!stationary && !beside_mover && !inside_static)
@@ -507,7 +515,7 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         score = std::max(score, decision_.evidence_on);
       k.ghost_v.setZero();
     }
-    k.evidence = std::clamp(k.evidence + score, decision_.evidence_min, decision_.evidence_max);
+    add_evidence(k, score, t);
     k.last_score = score;
     k.turning = was_dynamic && box_keeps_moving(k.observed, decision_);
     if (k.v.head<2>().norm() >= decision_.turn_recent_speed) k.t_fast = t;
@@ -515,8 +523,6 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
       k.t_last_moving = t;
       ++k.hits;
     }
-    if (k.evidence >= decision_.evidence_on) k.dynamic = true;
-    if (k.evidence < decision_.evidence_off) k.dynamic = false;
   } else {
     if (m.label != ObjectLabel::Static) {
       k.t_last_moving = t;
@@ -526,6 +532,25 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
   }
   k.lost = false;
   k.last_range_limit = m.range_limit;
+}
+
+void Tracker::add_evidence(KalmanTrack& k, double score, double t) const {
+  // A mover that stopped keeps a higher floor for a while (decision.stopped_floor): it will
+  // likely walk on, and its evidence should not have to climb back from evidence_min.
+  const bool stopped = t - k.t_stopped <= decision_.stopped_life + kFrameTimeSlack;
+  const double floor =
+      stopped ? std::max(decision_.evidence_min, decision_.stopped_floor) : decision_.evidence_min;
+  k.evidence = std::clamp(k.evidence + score, floor, decision_.evidence_max);
+  const bool was = k.dynamic;
+  if (k.evidence >= decision_.evidence_on) k.dynamic = true;
+  if (k.evidence < decision_.evidence_off) k.dynamic = false;
+  if (k.dynamic && !was) k.t_dynamic_since = t;
+  // Stopped: let go while its walker-sized box stands still, after a while reported dynamic.
+  if (was && !k.dynamic && k.still &&
+      t - k.t_dynamic_since >= decision_.stopped_min_dynamic - kFrameTimeSlack &&
+      upright_compact(box_of(k), decision_.kin_range_upright_height,
+                      decision_.kin_range_upright_footprint))
+    k.t_stopped = t;
 }
 
 std::vector<int> Tracker::associate(const std::vector<TrackMeasurement>& measurements) const {
@@ -685,8 +710,16 @@ ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
                               t - k.t_fast <= decision_.turn_recent_window + kFrameTimeSlack &&
                               upright_compact(box_of(k), decision_.kin_range_upright_height,
                                               decision_.kin_range_upright_footprint);
-  if (t - k.t_birth >= decision_.stop_age && k.v.head<2>().norm() < decision_.stop_speed &&
-      k.last_score < decision_.evidence_on && !k.turning && !walker_turning)
+  // A mover that stopped a moment ago (decision.stopped_floor) and whose points move again walks
+  // on: its filter's velocity lags the restart.
+  const bool restarting = decision_.stopped_floor > decision_.evidence_min && k.last_score > 0.0 &&
+                          t - k.t_stopped <= decision_.stopped_life + kFrameTimeSlack;
+  const bool slow = k.v.head<2>().norm() < decision_.stop_speed ||
+                    (decision_.stop_by_box && k.still &&
+                     upright_compact(box_of(k), decision_.kin_range_upright_height,
+                                     decision_.kin_range_upright_footprint));
+  if (t - k.t_birth >= decision_.stop_age && slow && k.last_score < decision_.evidence_on &&
+      !k.turning && !walker_turning && !restarting)
     return ObjectLabel::Uncertain;
   return ObjectLabel::Dynamic;
 }

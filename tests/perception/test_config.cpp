@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "dynobs/perception/config.hpp"
 #include "dynobs/perception/pipeline.hpp"
@@ -85,6 +86,17 @@ TEST(PerceptionConfig, PipelineRejectsInvalidConfig) {
   PipelineConfig r;
   r.motion.min_range = 20.0;
   EXPECT_THROW(Pipeline p(r), std::invalid_argument);
+  // A stopped walker's evidence floor at evidence_off would never let it go.
+  PipelineConfig f;
+  f.decision.stopped_floor = f.decision.evidence_off;
+  try {
+    Pipeline p(f);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("decision.stopped_floor"), std::string::npos) << e.what();
+  }
+  f.decision.stopped_floor = f.decision.evidence_min;  // off
+  EXPECT_NO_THROW(Pipeline p(f));
 }
 
 }  // namespace

@@ -1454,6 +1454,74 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoOnceItsBoxStandsStill) {
   EXPECT_LE(recent, 3);  // let go within 0.3 s of the stop
 }
 
+/// What a walker who stops and walks on shows the tracker (crossing_stop_go's walker 3): its box
+/// moves along x at 1.2 m/s for 2 s (frame score +2), stands for 1.5 s, 2 cm of jitter frame to
+/// frame, and walks on. For the first 0.4 s of the stand its legs still close, so its points pass
+/// the motion test (+1); then they show none (-2). Walking on, its points show motion at once (+1,
+/// then +2 from the third frame). With `hiding`, it is going out of sight instead, its box pinned
+/// at an occluder's edge: its 150 points fall to 60 % each frame of the stand.
+struct StopAndGo {
+  int dynamic_while_standing = 0;  ///< frames reported dynamic in the stand's first 0.5 s
+  int missed_walking_on = 0;       ///< frames not reported dynamic in the 0.5 s after it
+};
+
+StopAndGo stop_and_go(const DecisionConfig& dc, bool hiding = false) {
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  StopAndGo out;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.1 * k;
+    const bool walking = t <= 2.0 + 1e-9, standing = !walking && t <= 3.5 + 1e-9;
+    const double x = walking    ? 1.2 * t
+                     : standing ? 2.4 + (k % 2 == 0 ? 0.02 : 0.0)
+                                : 2.4 + 1.2 * (t - 3.5);
+    double score = 2.0;
+    if (standing) score = t <= 2.4 + 1e-9 ? 1.0 : -2.0;
+    if (!walking && !standing && t <= 3.7 + 1e-9) score = 1.0;
+    std::vector<TrackMeasurement> m(1, box_at(x, Eigen::Vector3d(0.5, 0.4, 1.7), score));
+    m[0].centroid = m[0].box.center;
+    m[0].points = standing && hiding ? static_cast<int>(150 * std::pow(0.6, k - 20)) : 150;
+    m[0].judged = 1.0;
+    m[0].evidence = score > 0.0 ? Evidence::Moving : Evidence::Static;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
+    const std::vector<Track> tracks = tracker.tracks(t);
+    const bool dynamic = !tracks.empty() && tracks[0].label == ObjectLabel::Dynamic;
+    if (standing && t <= 2.5 + 1e-9) out.dynamic_while_standing += dynamic;
+    if (!walking && !standing && t <= 4.0 + 1e-9) out.missed_walking_on += !dynamic;
+  }
+  return out;
+}
+
+TEST(Dynobs, AWalkerWhoStopsIsLetGoWhileItsLegsSettleAndReportedAgainWhenItWalksOn) {
+  DecisionConfig off;
+  off.stop_by_box = false;
+  off.stopped_floor = off.evidence_min;
+  off.turn_recent_window = 0.0;
+  const StopAndGo before = stop_and_go(off);
+  // Without the rules the settling legs keep it dynamic while they move, and walking on,
+  // its evidence climbs back from evidence_min.
+  EXPECT_GE(before.dynamic_while_standing, 4);
+  EXPECT_GE(before.missed_walking_on, 2);
+  // decision.stop_by_box: its box stood still for stationary_window, so its filtered velocity,
+  // still decaying, no longer counts: let go 0.2 s after the stop.
+  // (The turning rule, decision.turn_recent_window, keeps a walker whose points move and who was
+  // fast a moment ago: off in `off`, so that this rule is what is tested.)
+  DecisionConfig by_box = off;
+  by_box.stop_by_box = true;
+  EXPECT_LE(stop_and_go(by_box).dynamic_while_standing, 2);
+  // ... but not when its box stands still because it is going out of sight.
+  EXPECT_EQ(stop_and_go(by_box, true).dynamic_while_standing,
+            stop_and_go(off, true).dynamic_while_standing);
+  // decision.stopped_floor: walking on, its first frame of motion reports it again.
+  DecisionConfig floor = off;
+  floor.stopped_floor = 0.4;
+  EXPECT_EQ(stop_and_go(floor).missed_walking_on, 1);
+  // The defaults: the floor, not the stop by box (config.hpp says why).
+  const DecisionConfig defaults;
+  EXPECT_FALSE(defaults.stop_by_box);
+  EXPECT_EQ(stop_and_go(defaults).missed_walking_on, 1);
+}
+
 TEST(Dynobs, EndsFollowABoxThatMovesNotOneThatShrinksAtOneEnd) {
   Obb before;
   before.center = Eigen::Vector3d(1.0, 0.0, 0.5);

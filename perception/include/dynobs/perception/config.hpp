@@ -419,6 +419,23 @@ struct DecisionConfig {
   double evidence_on = 1.5;
   double evidence_off = 0.5;
   double evidence_min = -2.0;
+  /// A track reported dynamic for at least stopped_min_dynamic (s) that turns static keeps its
+  /// evidence at or above stopped_floor for stopped_life (s), and is not held back by the stop rule
+  /// (stop_speed) while its frame score is positive: a walker who stops usually walks on, and then
+  /// its evidence climbed back from evidence_min (+3.5 to report it) while its filter's velocity
+  /// still said it stood: crossing_stop_go's walker 3 was missed for 3 frames each time it walked
+  /// on. Only a walker-sized track let go while its box stood still (stationary_window) counts as
+  /// stopped: a false track beside table2_cuboid's cuboid (seed 10) otherwise came back and took
+  /// the cuboid's identity (-8 points). Below evidence_off, so a stopped walker is still let go.
+  /// Set on seeds 1-5 (0.0 cost table2_cuboid 0.20; 0.4 and 0.45 the same): crossing_stop_go
+  /// 91.21 -> 91.95 %, crowd +0.11, the rest byte-identical. Held out: seeds 6-10 crossing +0.74,
+  /// crowd +0.07; seeds 11-15 +0.81, +0.10; avia +0.67, +0.21; flown at 3 m +1.00, +0.07; 2 m/s
+  /// crowd +0.06; 1.5 m/s, mixed_diag and hover_walkers byte-identical; nothing lower and no new
+  /// false report.
+  /// stopped_floor <= evidence_min disables it.
+  double stopped_floor = 0.4;
+  double stopped_min_dynamic = 1.0;
+  double stopped_life = 3.0;
   double evidence_max = 4.0;  ///< bounds how long a stopped object stays dynamic
   double spawn_score = 0.5;   ///< a cluster with this frame score starts a track ...
   /// ... or every cluster does: every object then has a history before it first shows motion (a
@@ -591,6 +608,23 @@ struct DecisionConfig {
   /// not reported dynamic (it stopped: the ground truth calls an object moving above 0.2 m/s).
   double stop_speed = 0.25;
   double stop_age = 0.5;
+  /// ... nor is a walker-sized one (kin_range_upright_height, kin_range_upright_footprint) whose
+  /// box stood still over stationary_window and still holds stop_by_box_points of the points it
+  /// had then: the filter's velocity takes 0.5-0.8 s to decay after a stop, and a walker's legs
+  /// keep moving for 0.4 s as its stride closes, so its points still pass the motion tests
+  /// (crossing_stop_go's walker 3 was reported for 4 and 8 frames after two of its stops). A walker
+  /// going out of sight leaves a box pinned at the occluder's edge too, but loses its points as it
+  /// goes (table2_pedestrians seed 5: 237 -> 50 points in 0.2 s, a miss without the point test).
+  /// Boxes that are not walker-sized are left out: the 0.3 m/s cuboid of cuboids_fast_slow moves
+  /// about as far in 0.2 s as a standing walker's box jitters (-2.4 points with them).
+  /// Every box of the window must lie that close, so that a walker turning round (out and back)
+  /// is not stopped. Measured with stopped_floor 0.4, seeds 1-5: crossing_stop_go +1.07 and crowd
+  /// +0.24 against the floor's +0.74 / +0.11 alone; held out crossing
+  /// +1.1-1.6 everywhere, but a walker at 0.7 m/s turning round stands as still for 0.2 s as one
+  /// that stops (table2_pedestrians seeds 6-10 -0.08, at 1.5 m/s -0.14: one frame each). Off, so
+  /// nothing the floor gains is paid for elsewhere; on for scenes of walkers who stop and go.
+  bool stop_by_box = false;
+  double stop_by_box_points = 0.5;
   /// ... unless the track was reported dynamic and its observed box kept moving over the last
   /// turn_window (s): at turn_speed (m/s) or faster, every frame of the way in that direction, with
   /// both of its ends (decision.hpp ends_follow). A walker turning round reverses at once, while

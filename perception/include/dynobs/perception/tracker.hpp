@@ -46,6 +46,7 @@ struct Observation {
   double t = 0.0;
   Obb box;
   Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
+  int points = 0;  ///< the cluster's point count
 };
 
 /// Internal state of one filter. The orientation error is a world-frame rotation vector δθ with
@@ -72,6 +73,11 @@ struct KalmanTrack {
   bool dynamic = false;     ///< object-decision mode: the decision (hysteresis on the score)
   double last_score = 0.0;  ///< object-decision mode: the last frame's score
   bool turning = false;     ///< object-decision mode: reported dynamic, and its box still moves
+  /// object-decision mode: when it last turned dynamic, and when it last turned static after being
+  /// dynamic for decision.stopped_min_dynamic (decision.stopped_floor)
+  double t_dynamic_since = 0.0;
+  bool still = false;  ///< object-decision mode: its box stood still (decision.stationary_window)
+  double t_stopped = -std::numeric_limits<double>::infinity();
   /// object-decision mode: last time its filtered horizontal speed reached
   /// decision.turn_recent_speed
   double t_fast = -std::numeric_limits<double>::infinity();
@@ -158,6 +164,8 @@ class Tracker {
   /// decision.lost_gate_growth: unmatched measurements (filter_of -1) to lost walker-sized dynamic
   /// tracks within their grown gates; d holds the centre distances (filters x measurements).
   void reach_lost_walkers(const Eigen::MatrixXd& d, std::vector<int>& filter_of) const;
+  /// Adds a frame's score to k's evidence and updates its decision (decision.stopped_*).
+  void add_evidence(KalmanTrack& k, double score, double t) const;
   ObjectLabel decided_label(const KalmanTrack& k, double t) const;
   /// How long the track may stay lost before deletion: tracker.t_d, or for a dynamic
   /// walker-sized track decision.walker_lost_life.
