@@ -24,4 +24,4 @@ scoring:
 # sliver of the static box it hides behind for 4 frames), then 0.83 -> 0.88 with
 # decision.stationary_window, which lets that sliver's track go sooner (dynobs reaches 0.901).
 regression:
-  {duration: 10, seed: 1, mota_min: 0.53, min_matches: 48, dynobs: {mota_min: 0.88, min_matches: 70}}
+  {duration: 10, seed: 1, mota_min: 0.53, min_matches: 48, dynobs: {mota_min: 0.91, min_matches: 70}}

@@ -32,4 +32,4 @@ scoring:
 # figures, set just below what the code reached when they were checked in. 14 s takes in cuboid 3
 # passing behind pillar1 (10-13 s), where dynobs needs shadow_merge (88.1 % without it).
 regression:
-  {duration: 14, seed: 1, mota_min: 0.72, min_matches: 220, dynobs: {mota_min: 0.90, min_matches: 260}}
+  {duration: 14, seed: 1, mota_min: 0.72, min_matches: 220, dynobs: {mota_min: 0.92, min_matches: 260}}

@@ -124,6 +124,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "split.absorb_fraction", c.split.absorb_fraction, 0.0, 1.0);
   real(t, "split.absorb_whole_height", c.split.absorb_whole_height, 0.0, 100.0);
   real(t, "split.absorb_whole_depth", c.split.absorb_whole_depth, 0.0, 100.0);
+  real(t, "split.absorb_behind", c.split.absorb_behind, 0.0, 100.0);
+  real(t, "split.absorb_young", c.split.absorb_young, 0.0, 100.0);
   real(t, "split.movers_speed", c.split.movers_speed, 0.0, 100.0);
   real(t, "split.movers_min_speed", c.split.movers_min_speed, 0.0, 100.0);
   real(t, "split.gather_margin", c.split.gather_margin, -1.0, 10.0);

@@ -19,6 +19,25 @@ bool contains(const Obb& box, const Eigen::Vector3d& p, double margin) {
   return (q.cwiseAbs().array() <= (0.5 * box.size.array() + margin)).all();
 }
 
+bool segment_meets(const Obb& box, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                   double margin) {
+  const Eigen::Vector3d q = box.axes.transpose() * (p - box.center);
+  const Eigen::Vector3d e = box.axes.transpose() * d;
+  double lo = 0.0, hi = 1.0;
+  for (int j = 0; j < 3; ++j) {
+    const double h = 0.5 * box.size(j) + margin;
+    if (std::abs(e(j)) < 1e-12) {
+      if (std::abs(q(j)) > h) return false;
+      continue;
+    }
+    const double a = (-h - q(j)) / e(j), b = (h - q(j)) / e(j);
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 Obb fit_obb(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx,
             const ObbConfig& config) {
   Obb box;

@@ -88,7 +88,7 @@ FrameResult Pipeline::process(const Scan& scan, const Trajectory& poses) {
   if (dynobs() && config_.split.enabled) split_clusters(t, out);  // fused objects apart
   out.timings.cluster = ms_since(tick);
   fit_boxes(out);  // §3.3 OBBs, needed before the motion test to find each cluster's track
-  const std::vector<int> track_of = associate(t, out);  // the one association step
+  const std::vector<int> track_of = associate(t, sensor.p, out);  // the one association step
   out.timings.obb = ms_since(tick);
   classify_motion(t, track_of, out);  // §3.2, Algorithm 2 (dynobs: + free-space evidence)
   decide(t, sensor, track_of, out);   // cluster labels: Is_consistent (paper) or evidence (dynobs)
@@ -234,7 +234,7 @@ void Pipeline::fit_boxes(FrameResult& out) {
   }
 }
 
-std::vector<int> Pipeline::associate(double t, FrameResult& out) {
+std::vector<int> Pipeline::associate(double t, const Eigen::Vector3d& sensor, FrameResult& out) {
   if (dynobs()) {
     // The tracker's own assignment, used for the occlusion exception, the evidence and the update.
     std::vector<TrackMeasurement> meas(out.clusters.size());
@@ -243,7 +243,7 @@ std::vector<int> Pipeline::associate(double t, FrameResult& out) {
       meas[c].centroid = out.clusters[c].centroid;
     }
     std::vector<int> track_of = tracker_.associate(meas);
-    if (config_.split.absorb_margin >= 0.0) absorb_fragments(t, out, track_of);
+    if (config_.split.absorb_margin >= 0.0) absorb_fragments(t, sensor, out, track_of);
     if (config_.split.enabled && config_.split.gather_margin >= 0.0)
       gather_sparse(t, out, track_of);
     return track_of;
@@ -306,7 +306,8 @@ void Pipeline::gather_sparse(double t, FrameResult& out, std::vector<int>& track
   }
 }
 
-void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of) {
+void Pipeline::absorb_fragments(double t, const Eigen::Vector3d& sensor, FrameResult& out,
+                                std::vector<int>& track_of) {
   // An unmatched cluster lying inside the box of a moving track that is matched to another cluster
   // is a fragment of that object (a leg, an arm, a second face): it joins that cluster instead of
   // starting a track of its own.
@@ -324,20 +325,50 @@ void Pipeline::absorb_fragments(double t, FrameResult& out, std::vector<int>& tr
            upright_body(c.box, sc.absorb_whole_height, config_.decision.kin_range_upright_footprint,
                         sc.absorb_whole_depth);
   };
+  // Boxes of static tracks: nothing in one is absorbed from behind (an occluder the mover passes).
+  std::vector<Obb> still;
+  if (sc.absorb_behind > 0.0)
+    for (const SplitBox& b : tracker_.last_boxes(t, sc.max_age))
+      if (!b.moving) still.push_back(b.box);
   for (std::size_t c = 0; c < out.clusters.size(); ++c) {
-    if (track_of[c] >= 0) continue;
+    // With split.absorb_behind, a cluster of a young track never reported dynamic too: a fragment
+    // that started a track of its own a frame ago.
+    if (track_of[c] >= 0) {
+      const KalmanTrack& own = filters[static_cast<std::size_t>(track_of[c])];
+      if (!(sc.absorb_behind > 0.0 && !own.dynamic &&
+            own.evidence <= config_.decision.evidence_off &&
+            t - own.t_birth <= sc.absorb_young + kFrameTimeSlack))
+        continue;
+    }
     const Cluster& cl = out.clusters[c];
     const bool cl_whole = whole(cl);
+    bool in_still = false;
+    for (const Obb& b : still) {
+      std::size_t inside = 0;
+      for (int i : cl.indices) inside += contains(b, out.cloud[i].cast<double>(), sc.absorb_margin);
+      in_still = in_still || 2 * inside >= cl.indices.size();
+    }
     for (std::size_t f = 0; f < filters.size(); ++f) {
       const KalmanTrack& k = filters[f];
       if (!k.dynamic || cluster_of_track[f] < 0 || k.observed.empty()) continue;
       if (cl_whole && whole(out.clusters[static_cast<std::size_t>(cluster_of_track[f])])) continue;
       Obb box = k.observed.back().box;  // its last observed box, moved to now
       box.center += k.v * (t - k.observed.back().t);
+      // ... or behind it, seen from the sensor (split.absorb_behind): the far part of a box-like
+      // mover, sampled sparsely at a grazing angle.
+      const bool behind = sc.absorb_behind > 0.0 && !cl_whole && !in_still &&
+                          !upright_compact(box, config_.decision.kin_range_upright_height,
+                                           config_.decision.kin_range_upright_footprint);
+      Eigen::Vector3d back = box.center - sensor;
+      back.z() = 0.0;
+      if (behind) back = -sc.absorb_behind * back.normalized();
       int inside = 0;
-      for (int i : cl.indices)
-        inside += contains(box, out.cloud[i].cast<double>(), config_.split.absorb_margin);
-      if (inside >= config_.split.absorb_fraction * static_cast<double>(cl.indices.size())) {
+      for (int i : cl.indices) {
+        const Eigen::Vector3d p = out.cloud[i].cast<double>();
+        inside += contains(box, p, sc.absorb_margin) ||
+                  (behind && segment_meets(box, p, back, sc.absorb_margin));
+      }
+      if (inside >= sc.absorb_fraction * static_cast<double>(cl.indices.size())) {
         into[c] = cluster_of_track[f];
         any = true;
         break;

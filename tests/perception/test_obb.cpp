@@ -93,5 +93,50 @@ TEST(PerceptionObb, AlignBoxResolvesSignAndPermutation) {
   EXPECT_NEAR(a.size(2), 3.0, 1e-12);
 }
 
+TEST(PerceptionObb, SegmentMeetsAgreesWithSamplingTheSegment) {
+  // A rotated, tilted box; random segments; the reference samples each segment densely with
+  // contains(). The slab test may only disagree where a segment grazes the box (no sample close
+  // enough to tell).
+  Obb box;
+  box.center = Eigen::Vector3d(1.0, -2.0, 0.5);
+  box.size = Eigen::Vector3d(1.5, 1.0, 0.9);
+  box.axes = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+             Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int meets = 0, graze = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d p = box.center + 0.6 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d d(u(rng), u(rng), 0.3 * u(rng));
+    bool sampled = false, near = false;
+    for (int j = 0; j <= 4000; ++j) {
+      const Eigen::Vector3d q = p + (j / 4000.0) * d;
+      sampled = sampled || contains(box, q, 0.1);
+      near = near || (contains(box, q, 0.11) && !contains(box, q, 0.09));
+    }
+    if (segment_meets(box, p, d, 0.1) != sampled) {
+      EXPECT_TRUE(near) << k;
+      ++graze;
+    }
+    meets += sampled;
+  }
+  EXPECT_GT(meets, 200);  // both answers occur often
+  EXPECT_LT(meets, 1800);
+  EXPECT_LT(graze, 20);
+  // A point behind a box, seen from a sensor in front of it, slides back into it.
+  Obb face;
+  face.center = Eigen::Vector3d(9.0, 2.0, 0.45);
+  face.size = Eigen::Vector3d(0.1, 1.0, 0.9);
+  EXPECT_TRUE(
+      segment_meets(face, Eigen::Vector3d(9.5, 2.0, 0.8), Eigen::Vector3d(-0.5, 0, 0), 0.0));
+  EXPECT_FALSE(
+      segment_meets(face, Eigen::Vector3d(9.5, 2.0, 1.2), Eigen::Vector3d(-0.5, 0, 0), 0.0));
+  EXPECT_FALSE(
+      segment_meets(face, Eigen::Vector3d(9.7, 2.0, 0.8), Eigen::Vector3d(-0.5, 0, 0), 0.0));
+  // A zero-length segment is the point itself.
+  EXPECT_TRUE(segment_meets(face, face.center, Eigen::Vector3d::Zero(), 0.0));
+  EXPECT_FALSE(segment_meets(face, Eigen::Vector3d(9.5, 2.0, 0.8), Eigen::Vector3d::Zero(), 0.0));
+}
+
 }  // namespace
 }  // namespace dynobs

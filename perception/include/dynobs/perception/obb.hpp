@@ -29,6 +29,10 @@ Obb fit_upright_box(const std::vector<Eigen::Vector3f>& points, const std::vecto
 /// True if p lies inside `box` grown by `margin` on every side.
 bool contains(const Obb& box, const Eigen::Vector3d& p, double margin = 0.0);
 
+/// Whether the segment from p to p + d meets `box` grown by margin on every side (slab test).
+bool segment_meets(const Obb& box, const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                   double margin);
+
 /// Centroid C = (1/N) Σ p_i of points[idx] (zero when idx is empty).
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& idx);
 

@@ -95,9 +95,10 @@ class Pipeline {
   void cluster(double t, const Trajectory& poses, FrameResult& out);
   void split_clusters(double t, FrameResult& out);
   void fit_boxes(FrameResult& out);
-  std::vector<int> associate(double t, FrameResult& out);
+  std::vector<int> associate(double t, const Eigen::Vector3d& sensor, FrameResult& out);
   void gather_sparse(double t, FrameResult& out, std::vector<int>& track_of);
-  void absorb_fragments(double t, FrameResult& out, std::vector<int>& track_of);
+  void absorb_fragments(double t, const Eigen::Vector3d& sensor, FrameResult& out,
+                        std::vector<int>& track_of);
   void classify_motion(double t, const std::vector<int>& track_of, FrameResult& out);
   void decide(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
   void track(double t, const Pose& sensor, const std::vector<int>& track_of, FrameResult& out);
