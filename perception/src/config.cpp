@@ -126,6 +126,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "split.absorb_whole_depth", c.split.absorb_whole_depth, 0.0, 100.0);
   real(t, "split.absorb_behind", c.split.absorb_behind, 0.0, 100.0);
   real(t, "split.absorb_young", c.split.absorb_young, 0.0, 100.0);
+  real(t, "split.absorb_min_travel", c.split.absorb_min_travel, 0.0, 1000.0);
   real(t, "split.movers_speed", c.split.movers_speed, 0.0, 100.0);
   real(t, "split.movers_min_speed", c.split.movers_min_speed, 0.0, 100.0);
   real(t, "split.gather_margin", c.split.gather_margin, -1.0, 10.0);
@@ -180,6 +181,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.evidence_min", c.decision.evidence_min, -1000.0, 0.0);
   real(t, "decision.stopped_floor", c.decision.stopped_floor, -1000.0, 1000.0);
   real(t, "decision.stopped_min_dynamic", c.decision.stopped_min_dynamic, 0.0, 1000.0);
+  real(t, "decision.stopped_min_travel", c.decision.stopped_min_travel, 0.0, 1000.0);
   real(t, "decision.stopped_life", c.decision.stopped_life, 0.0, 1000.0);
   t.boolean("decision.stop_by_box", c.decision.stop_by_box);
   real(t, "decision.stop_by_box_points", c.decision.stop_by_box_points, 0.0, 100.0);

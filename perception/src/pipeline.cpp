@@ -357,6 +357,7 @@ void Pipeline::absorb_fragments(double t, const Eigen::Vector3d& sensor, FrameRe
       // ... or behind it, seen from the sensor (split.absorb_behind): the far part of a box-like
       // mover, sampled sparsely at a grazing angle.
       const bool behind = sc.absorb_behind > 0.0 && !cl_whole && !in_still &&
+                          (k.p - k.first_center).head<2>().norm() >= sc.absorb_min_travel &&
                           !upright_compact(box, config_.decision.kin_range_upright_height,
                                            config_.decision.kin_range_upright_footprint);
       Eigen::Vector3d back = box.center - sensor;

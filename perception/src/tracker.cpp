@@ -247,6 +247,7 @@ KalmanTrack Tracker::spawn(const TrackMeasurement& m, double t, const Eigen::Vec
   k.label = m.label;
   k.t_state = k.t_birth = k.t_last_update = k.t_last_fitted = k.t_last_moving = t;
   k.t_dynamic_since = t;
+  k.dynamic_from = k.p;
   k.hits = 1;
   if (m.label == ObjectLabel::Dynamic) k.t_last_dynamic = t;
   if (decide_) {
@@ -544,10 +545,14 @@ void Tracker::add_evidence(KalmanTrack& k, double score, double t) const {
   const bool was = k.dynamic;
   if (k.evidence >= decision_.evidence_on) k.dynamic = true;
   if (k.evidence < decision_.evidence_off) k.dynamic = false;
-  if (k.dynamic && !was) k.t_dynamic_since = t;
+  if (k.dynamic && !was) {
+    k.t_dynamic_since = t;
+    k.dynamic_from = k.p;
+  }
   // Stopped: let go while its walker-sized box stands still, after a while reported dynamic.
   if (was && !k.dynamic && k.still &&
       t - k.t_dynamic_since >= decision_.stopped_min_dynamic - kFrameTimeSlack &&
+      (k.p - k.dynamic_from).head<2>().norm() >= decision_.stopped_min_travel &&
       upright_compact(box_of(k), decision_.kin_range_upright_height,
                       decision_.kin_range_upright_footprint))
     k.t_stopped = t;

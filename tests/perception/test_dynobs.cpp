@@ -1522,6 +1522,36 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoWhileItsLegsSettleAndReportedAgainWhenItWalks
   EXPECT_EQ(stop_and_go(defaults).missed_walking_on, 1);
 }
 
+/// A walker-sized box reported dynamic for 1.5 s (score +2), let go while it stands (-2 for
+/// 0.5 s), then one frame of +1.2: whether that frame reports it again. It moves at `speed` along x
+/// while reported.
+bool reported_again_after_one_frame(double speed) {
+  DecisionConfig dc;
+  Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
+  bool reported = false;
+  for (int k = 0; k <= 21; ++k) {
+    const double t = 0.1 * k;
+    const double score = t <= 1.5 + 1e-9 ? 2.0 : t <= 2.0 + 1e-9 ? -2.0 : 1.2;
+    std::vector<TrackMeasurement> m(
+        1, box_at(speed * std::min(t, 1.5), Eigen::Vector3d(0.5, 0.4, 1.7), score));
+    m[0].centroid = m[0].box.center;
+    m[0].points = 150;
+    m[0].judged = 1.0;
+    m[0].evidence = score > 0.0 ? Evidence::Moving : Evidence::Static;
+    tracker.predict(t);
+    tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
+    const std::vector<Track> tracks = tracker.tracks(t);
+    reported = !tracks.empty() && tracks[0].label == ObjectLabel::Dynamic;
+  }
+  return reported;
+}
+
+TEST(Dynobs, OnlyAMoverThatWentSomewhereKeepsTheStoppedFloor) {
+  EXPECT_TRUE(reported_again_after_one_frame(1.2));  // walked 1.8 m, stopped, walks on
+  // A static pillar falsely reported (pose noise) went nowhere (decision.stopped_min_travel).
+  EXPECT_FALSE(reported_again_after_one_frame(0.0));
+}
+
 TEST(Dynobs, EndsFollowABoxThatMovesNotOneThatShrinksAtOneEnd) {
   Obb before;
   before.center = Eigen::Vector3d(1.0, 0.0, 0.5);

@@ -151,7 +151,8 @@ struct SplitConfig {
   /// their tracks before the face's track is reported. Set on seeds 1-5: table2_cuboid 92.12 ->
   /// 93.13 %, cuboids3 90.71 -> 91.70 %, crossing_stop_go +0.07, the rest byte-identical (0.4
   /// and 0.6 m the same; 0.8 m cuboids3 +0.74, 1.0 m +0.74). Held out: seeds 6-10 cuboid +1.82,
-  /// cuboids3 +1.18 (90.34 %); 11-15 cuboid +2.63; avia cuboids3 +0.62, crossing +0.13; at 3 m
+  /// cuboids3 +1.18 (90.34 %); 11-15 cuboid +2.63; avia byte-identical (+0.62 on cuboids3 before
+  /// absorb_min_travel); at 3 m
   /// cuboids3 +2.14; 2 m/s, mixed_diag, hover_walkers byte-identical; at 1.5 m/s cuboids3 -0.27
   /// (seed 4: the cuboid's own trailing end, seen past an occluder, now joins its track and pulls
   /// its box back, so the front coming out beyond the occluder starts a new track: 7 frames). The
@@ -159,6 +160,10 @@ struct SplitConfig {
   /// alone cost cuboids3 0.43). 0 disables it.
   double absorb_behind = 0.5;
   double absorb_young = 0.3;
+  /// m: ... and only behind a track whose position went at least this far since its birth: under
+  /// 5 cm of pose noise, false tracks on static boxes absorbed what lay behind them (fault study
+  /// 19.5 -> 8.6 % without it; byte-identical on the shipped scenarios).
+  double absorb_min_travel = 1.0;
   /// Two moving objects fused are split too (split_by_boxes): when two tracks reported dynamic,
   /// each of whose last boxes holds min_points of the cluster, go at least movers_speed (m/s)
   /// apart horizontally and each at least movers_min_speed (m/s). Two tracks on one object (a
@@ -455,6 +460,10 @@ struct DecisionConfig {
   /// stopped_floor <= evidence_min disables it.
   double stopped_floor = 0.4;
   double stopped_min_dynamic = 1.0;
+  /// m: ... and whose position went at least this far meanwhile: under 5 cm of pose noise a
+  /// static pillar reported for a second came back again and again (dynobs fault study, seeds
+  /// 6-8: 19.5 -> 12.1 % without it; byte-identical on the shipped scenarios).
+  double stopped_min_travel = 1.0;
   double stopped_life = 3.0;
   double evidence_max = 4.0;  ///< bounds how long a stopped object stays dynamic
   double spawn_score = 0.5;   ///< a cluster with this frame score starts a track ...

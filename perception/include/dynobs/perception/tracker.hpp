@@ -76,6 +76,7 @@ struct KalmanTrack {
   /// object-decision mode: when it last turned dynamic, and when it last turned static after being
   /// dynamic for decision.stopped_min_dynamic (decision.stopped_floor)
   double t_dynamic_since = 0.0;
+  Eigen::Vector3d dynamic_from = Eigen::Vector3d::Zero();  ///< its position then
   bool still = false;  ///< object-decision mode: its box stood still (decision.stationary_window)
   double t_stopped = -std::numeric_limits<double>::infinity();
   /// object-decision mode: last time its filtered horizontal speed reached
