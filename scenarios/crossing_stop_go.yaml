@@ -38,4 +38,4 @@ scoring:
 # ctest regression (tests/regression): this seed and duration must stay at or above these
 # figures, set just below what the code reached when they were checked in (paper, then dynobs).
 regression:
-  {duration: 10, seed: 1, mota_min: 0.78, dynobs: {mota_min: 0.80}}
+  {duration: 10, seed: 1, mota_min: 0.78, dynobs: {mota_min: 0.91}}

@@ -185,6 +185,8 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.stopped_life", c.decision.stopped_life, 0.0, 1000.0);
   t.boolean("decision.stop_by_box", c.decision.stop_by_box);
   real(t, "decision.stop_by_box_points", c.decision.stop_by_box_points, 0.0, 100.0);
+  real(t, "decision.stop_by_box_speed", c.decision.stop_by_box_speed, 0.0, 100.0);
+  real(t, "decision.stop_by_box_step", c.decision.stop_by_box_step, 0.0, 100.0);
   real(t, "decision.evidence_max", c.decision.evidence_max, 0.0, 1000.0);
   real(t, "decision.spawn_score", c.decision.spawn_score, -1000.0, 1000.0);
   t.boolean("decision.track_all", c.decision.track_all);

@@ -38,6 +38,50 @@ bool box_keeps_moving(const std::deque<Observation>& observed, const DecisionCon
   return true;
 }
 
+/// decision.stop_by_box, over the last two stationary_windows: whether the box's horizontal speed
+/// between the median centre of the older window's observations and that of the newer one's (they
+/// share the observation between them) is below stop_by_box_speed; whether its last step was
+/// shorter than stop_by_box_step; and whether the newer window's median point count holds
+/// stop_by_box_points of the older one's. Medians, because a walker's legs swing its box by up to
+/// 0.1 m in the frames around a stop (crossing_stop_go walker 3), which the every-box test of
+/// `settled` never let pass.
+struct BoxStop {
+  bool still = false, step = false, points = false;
+};
+
+BoxStop box_stop_test(const std::deque<Observation>& observed, double t, const DecisionConfig& d) {
+  BoxStop out;
+  const double w = d.stationary_window;
+  if (!(w > 0.0) || observed.size() < 2 || t - observed.front().t < 2.0 * w - kFrameTimeSlack)
+    return out;
+  std::vector<double> xs[2], ys[2], pts[2];
+  for (const Observation& o : observed) {
+    const double age = t - o.t;
+    for (int g = 0; g < 2; ++g) {
+      if (age >= g * w - kFrameTimeSlack && age <= (g + 1) * w + kFrameTimeSlack) {
+        xs[g].push_back(o.box.center.x());
+        ys[g].push_back(o.box.center.y());
+        pts[g].push_back(o.points);
+      }
+    }
+  }
+  for (int g = 0; g < 2; ++g)
+    if (xs[g].size() < 3) return out;  // a gap in the observations: no judgement
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const Eigen::Vector2d moved(median(xs[0]) - median(xs[1]), median(ys[0]) - median(ys[1]));
+  out.still = moved.norm() < d.stop_by_box_speed * w;
+  // A walker turning round at v has its two medians within v * 0.1 s of each other in the frames
+  // around the turn, but steps at v.
+  const Observation& now = observed.back();
+  const Observation& before = observed[observed.size() - 2];
+  out.step = (now.box.center - before.box.center).head<2>().norm() < d.stop_by_box_step;
+  out.points = median(pts[0]) >= d.stop_by_box_points * median(pts[1]);
+  return out;
+}
+
 /// decision.kin_entry: the box now, walker-sized at the range limit, against each older box of
 /// the window at least kin_early_span old, oldest first, allowing the trailing end to lag.
 bool entry_translation(const std::deque<Observation>& observed, const TrackMeasurement& m,
@@ -441,6 +485,12 @@ void Tracker::correct(KalmanTrack& k, const TrackMeasurement& m, const Eigen::Ve
         settled = (m.box.center - o.box.center).head<2>().norm() <
                   decision_.stationary_speed * still_span;
     k.still = settled;
+    // decision.stop_by_box: stopped once all three hold, and while the medians stay put (the
+    // points of a walker who stopped behind a passing walker fall and come back).
+    if (decision_.stop_by_box) {
+      const BoxStop stop = box_stop_test(k.observed, t, decision_);
+      k.box_stopped = stop.still && (k.box_stopped || (stop.step && stop.points));
+    }
     // A part of a settled static object (decision.inside_static_margin) that shows no motion.
     if (inside_static && score < 0.0) score = -decision_.frame_clamp;
     if (!stationary && !beside_mover && !inside_static)
@@ -719,12 +769,15 @@ ObjectLabel Tracker::decided_label(const KalmanTrack& k, double t) const {
   // on: its filter's velocity lags the restart.
   const bool restarting = decision_.stopped_floor > decision_.evidence_min && k.last_score > 0.0 &&
                           t - k.t_stopped <= decision_.stopped_life + kFrameTimeSlack;
-  const bool slow = k.v.head<2>().norm() < decision_.stop_speed ||
-                    (decision_.stop_by_box && k.still &&
-                     upright_compact(box_of(k), decision_.kin_range_upright_height,
-                                     decision_.kin_range_upright_footprint));
-  if (t - k.t_birth >= decision_.stop_age && slow && k.last_score < decision_.evidence_on &&
-      !k.turning && !walker_turning && !restarting)
+  // decision.stop_by_box: a walker-sized box whose median centre stopped, whatever the lagging
+  // filter's velocity and the settling legs' points say. walker_turning does not hold it back: the
+  // box's last step already tells a walker turning round (box_stop_test).
+  const bool box_stop =
+      k.box_stopped && upright_compact(box_of(k), decision_.kin_range_upright_height,
+                                       decision_.kin_range_upright_footprint);
+  const bool slow = k.v.head<2>().norm() < decision_.stop_speed && !walker_turning;
+  if (t - k.t_birth >= decision_.stop_age && (slow || box_stop) &&
+      k.last_score < decision_.evidence_on && !k.turning && !restarting)
     return ObjectLabel::Uncertain;
   return ObjectLabel::Dynamic;
 }

@@ -1192,6 +1192,9 @@ TEST(Dynobs, AnUprightBodyHasDepthAndABoxFaceHasNot) {
 int hidden_mover_frames_dynamic(double sliver_x, double margin) {
   DecisionConfig dc;
   dc.inside_static_margin = margin;
+  // The still sliver, walker-sized in the track's box, would also be let go by the stop rule
+  // (decision.stop_by_box) from its fourth frame: off, so that the margin is what is tested.
+  dc.stop_by_box = false;
   return frames_reported_dynamic(dc, 8, 1, [&](int k, double t) {
     const TrackMeasurement box =
         scored_box(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 1.0, 2.0), 300,
@@ -1393,9 +1396,10 @@ TEST(Dynobs, AWalkerTurningRoundStaysDynamicWhileItsFilterCatchesUp) {
 /// swings by 0.3 m every other frame pair, as a walker's legs do, so its ends do not both follow
 /// the box over turn_window (0.2 s).
 int frames_stopped_after_a_turn(double turn_recent_window, const Eigen::Vector3d& size,
-                                double speed) {
+                                double speed, bool stop_by_box = false) {
   DecisionConfig dc;
   dc.turn_recent_window = turn_recent_window;
+  dc.stop_by_box = stop_by_box;
   return frames_not_dynamic_after_2s(dc, [&](int k, double t) {
     TrackMeasurement m = box_at(speed * (t <= 2.0 + 1e-9 ? t : 4.0 - t), size, 1.0);
     m.box.size.x() += (k / 2) % 2 == 0 ? 0.0 : 0.3;
@@ -1417,6 +1421,15 @@ TEST(Dynobs, AWalkerWhosePointsStillMoveIsTurningNotStopped) {
   const int sliver_stopped = frames_stopped_after_a_turn(0.0, sliver, 1.0);
   EXPECT_GT(sliver_stopped, 0);
   EXPECT_EQ(frames_stopped_after_a_turn(0.5, sliver, 1.0), sliver_stopped);
+  // decision.stop_by_box does not take a walker turning round for one who stops, down to the
+  // slowest walkers of the shipped scenes (0.5 m/s; the filter's speed stops that one anyway, as
+  // turn_recent_speed is above it).
+  for (double v : {0.5, 0.7, 1.0, 1.5}) {
+    EXPECT_EQ(frames_stopped_after_a_turn(0.5, walker, v, true),
+              frames_stopped_after_a_turn(0.5, walker, v, false))
+        << v << " m/s";
+  }
+  EXPECT_EQ(frames_stopped_after_a_turn(0.5, walker, 0.7, true), 0);
 }
 
 /// A walker's box moves along x at 1.2 m/s for 2 s, its points showing motion (frame score +1),
@@ -1458,14 +1471,19 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoOnceItsBoxStandsStill) {
 /// moves along x at 1.2 m/s for 2 s (frame score +2), stands for 1.5 s, 2 cm of jitter frame to
 /// frame, and walks on. For the first 0.4 s of the stand its legs still close, so its points pass
 /// the motion test (+1); then they show none (-2). Walking on, its points show motion at once (+1,
-/// then +2 from the third frame). With `hiding`, it is going out of sight instead, its box pinned
-/// at an occluder's edge: its 150 points fall to 60 % each frame of the stand.
+/// then +2 from the third frame). With Stand::Hiding, it is going out of sight instead, its box
+/// pinned at an occluder's edge: its 150 points fall to 60 % each frame of the stand. With
+/// Stand::Passed, another walker passes in front of it 0.4-0.6 s into the stand: 60 of its points
+/// are seen, and they show the passer's motion (+1).
+enum class Stand { Still, Hiding, Passed };
+
 struct StopAndGo {
-  int dynamic_while_standing = 0;  ///< frames reported dynamic in the stand's first 0.5 s
+  int dynamic_while_standing = 0;  ///< frames reported dynamic in the stand's first 0.7 s
   int missed_walking_on = 0;       ///< frames not reported dynamic in the 0.5 s after it
 };
 
-StopAndGo stop_and_go(const DecisionConfig& dc, bool hiding = false) {
+StopAndGo stop_and_go(const DecisionConfig& dc, Stand stand = Stand::Still) {
+  const bool hiding = stand == Stand::Hiding;
   Tracker tracker(TrackerConfig{}, Tracker::Model::RigidBody, &dc);
   StopAndGo out;
   for (int k = 0; k <= 40; ++k) {
@@ -1477,16 +1495,19 @@ StopAndGo stop_and_go(const DecisionConfig& dc, bool hiding = false) {
     double score = 2.0;
     if (standing) score = t <= 2.4 + 1e-9 ? 1.0 : -2.0;
     if (!walking && !standing && t <= 3.7 + 1e-9) score = 1.0;
+    const bool passed = stand == Stand::Passed && k >= 24 && k <= 26;
+    if (passed) score = 1.0;
     std::vector<TrackMeasurement> m(1, box_at(x, Eigen::Vector3d(0.5, 0.4, 1.7), score));
     m[0].centroid = m[0].box.center;
     m[0].points = standing && hiding ? static_cast<int>(150 * std::pow(0.6, k - 20)) : 150;
+    if (passed) m[0].points = 60;
     m[0].judged = 1.0;
     m[0].evidence = score > 0.0 ? Evidence::Moving : Evidence::Static;
     tracker.predict(t);
     tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
     const std::vector<Track> tracks = tracker.tracks(t);
     const bool dynamic = !tracks.empty() && tracks[0].label == ObjectLabel::Dynamic;
-    if (standing && t <= 2.5 + 1e-9) out.dynamic_while_standing += dynamic;
+    if (standing && t <= 2.7 + 1e-9) out.dynamic_while_standing += dynamic;
     if (!walking && !standing && t <= 4.0 + 1e-9) out.missed_walking_on += !dynamic;
   }
   return out;
@@ -1502,23 +1523,32 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoWhileItsLegsSettleAndReportedAgainWhenItWalks
   // its evidence climbs back from evidence_min.
   EXPECT_GE(before.dynamic_while_standing, 4);
   EXPECT_GE(before.missed_walking_on, 2);
-  // decision.stop_by_box: its box stood still for stationary_window, so its filtered velocity,
-  // still decaying, no longer counts: let go 0.2 s after the stop.
-  // (The turning rule, decision.turn_recent_window, keeps a walker whose points move and who was
-  // fast a moment ago: off in `off`, so that this rule is what is tested.)
+  // decision.stop_by_box: its median box stood still over two stationary_windows, so its filtered
+  // velocity, still decaying, no longer counts: let go 0.2 s after the stop.
   DecisionConfig by_box = off;
   by_box.stop_by_box = true;
-  EXPECT_LE(stop_and_go(by_box).dynamic_while_standing, 2);
+  const int by_box_standing = stop_and_go(by_box).dynamic_while_standing;
+  EXPECT_LE(by_box_standing, 2);
+  // ... also while a walker passing in front hides most of it and lends it motion: once stopped,
+  // it stays stopped while its box does.
+  EXPECT_EQ(stop_and_go(by_box, Stand::Passed).dynamic_while_standing, by_box_standing);
   // ... but not when its box stands still because it is going out of sight.
-  EXPECT_EQ(stop_and_go(by_box, true).dynamic_while_standing,
-            stop_and_go(off, true).dynamic_while_standing);
+  EXPECT_EQ(stop_and_go(by_box, Stand::Hiding).dynamic_while_standing,
+            stop_and_go(off, Stand::Hiding).dynamic_while_standing);
+  // The turning rule (decision.turn_recent_window: a walker whose points move and who was fast a
+  // moment ago) does not hold back the stop by box; it holds back the filter's stop.
+  DecisionConfig turning = off;
+  turning.turn_recent_window = 0.5;
+  EXPECT_GT(stop_and_go(turning).dynamic_while_standing, by_box_standing);
+  turning.stop_by_box = true;
+  EXPECT_EQ(stop_and_go(turning).dynamic_while_standing, by_box_standing);
   // decision.stopped_floor: walking on, its first frame of motion reports it again.
   DecisionConfig floor = off;
   floor.stopped_floor = 0.4;
   EXPECT_EQ(stop_and_go(floor).missed_walking_on, 1);
-  // The defaults: the floor, not the stop by box (config.hpp says why).
+  // The defaults: both.
   const DecisionConfig defaults;
-  EXPECT_FALSE(defaults.stop_by_box);
+  EXPECT_EQ(stop_and_go(defaults).dynamic_while_standing, by_box_standing);
   EXPECT_EQ(stop_and_go(defaults).missed_walking_on, 1);
 }
 

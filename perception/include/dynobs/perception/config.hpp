@@ -638,22 +638,37 @@ struct DecisionConfig {
   double stop_speed = 0.25;
   double stop_age = 0.5;
   /// ... nor is a walker-sized one (kin_range_upright_height, kin_range_upright_footprint) whose
-  /// box stood still over stationary_window and still holds stop_by_box_points of the points it
-  /// had then: the filter's velocity takes 0.5-0.8 s to decay after a stop, and a walker's legs
+  /// box stopped: the filter's velocity takes 0.5-0.8 s to decay after a stop, and a walker's legs
   /// keep moving for 0.4 s as its stride closes, so its points still pass the motion tests
-  /// (crossing_stop_go's walker 3 was reported for 4 and 8 frames after two of its stops). A walker
-  /// going out of sight leaves a box pinned at the occluder's edge too, but loses its points as it
-  /// goes (table2_pedestrians seed 5: 237 -> 50 points in 0.2 s, a miss without the point test).
+  /// (crossing_stop_go's walker 3 was reported for 4 and 8 frames after two of its stops, 12 false
+  /// frames of the 27 errors of its seed 1). The box stopped when the median of its centres over
+  /// the last stationary_window lies within stop_by_box_speed (m/s) x stationary_window of the
+  /// median over the window before (medians: the swinging legs move the box by up to 0.1 m frame to
+  /// frame around a stop), its last step was shorter than stop_by_box_step (m) (a walker turning
+  /// round at v has its two medians within v x 0.1 s of each other around the turn, but steps at v:
+  /// 0.04 m keeps a margin below the slowest shipped walkers, 0.5 m/s; 0.05 m gained 0.13 more on
+  /// crossing_stop_go), and the newer window's median point count holds stop_by_box_points of the
+  /// older one's (a walker going out of sight leaves a box pinned at the occluder's edge too, but
+  /// loses its points: table2_pedestrians seed 1, 48 -> 17 points in 0.3 s; 0.5 and 0.8 measured
+  /// the same on seeds 1-5, but without the step test 0.5 let that walker go, and seed 5's at
+  /// 1.5 m/s). It then stays stopped while the medians
+  /// do (a walker passing in front of a stopped one hides most of it for a few frames: without the
+  /// hold, crossing_stop_go +0.88 instead of +1.54 on seeds 1-5). The turning rule
+  /// (turn_recent_window) does not hold it back: the settling legs look like a walker turning.
   /// Boxes that are not walker-sized are left out: the 0.3 m/s cuboid of cuboids_fast_slow moves
-  /// about as far in 0.2 s as a standing walker's box jitters (-2.4 points with them).
-  /// Every box of the window must lie that close, so that a walker turning round (out and back)
-  /// is not stopped. Measured with stopped_floor 0.4, seeds 1-5: crossing_stop_go +1.07 and crowd
-  /// +0.24 against the floor's +0.74 / +0.11 alone; held out crossing
-  /// +1.1-1.6 everywhere, but a walker at 0.7 m/s turning round stands as still for 0.2 s as one
-  /// that stops (table2_pedestrians seeds 6-10 -0.08, at 1.5 m/s -0.14: one frame each). Off, so
-  /// nothing the floor gains is paid for elsewhere; on for scenes of walkers who stop and go.
-  bool stop_by_box = false;
-  double stop_by_box_points = 0.5;
+  /// about as far in 0.2 s as a standing walker's box jitters. Set on seeds 1-5:
+  /// crossing_stop_go 92.01 -> 93.56 % (every seed), crowd +0.14, the rest byte-identical (speed
+  /// 0.3: terrain -0.09; step 0.03: +1.28). The sixteenth session's version replaced one, off by
+  /// default, that asked every box of the window to lie within stationary_speed x 0.2 s of the
+  /// last: it let go a walker at 0.7 m/s turning round (table2_pedestrians seeds 6-10 -0.08, 1.5
+  /// m/s -0.14) and, as the swinging legs rarely let every box pass, gained less. Held out: seeds
+  /// 6-10 crossing +1.54 and crowd +0.30, 11-15 +1.54 / +0.13, avia preset +1.00 / +0.11, flown at
+  /// 3 m +2.14 / +0.11, 1.5 m/s +1.14 / +0.02; 2 m/s, mixed_diag and hover_walkers byte-identical;
+  /// nothing lower and no new false report. false disables it.
+  bool stop_by_box = true;
+  double stop_by_box_points = 0.8;
+  double stop_by_box_speed = 0.25;  ///< m/s
+  double stop_by_box_step = 0.04;   ///< m
   /// ... unless the track was reported dynamic and its observed box kept moving over the last
   /// turn_window (s): at turn_speed (m/s) or faster, every frame of the way in that direction, with
   /// both of its ends (decision.hpp ends_follow). A walker turning round reverses at once, while

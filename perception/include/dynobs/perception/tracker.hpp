@@ -78,6 +78,8 @@ struct KalmanTrack {
   double t_dynamic_since = 0.0;
   Eigen::Vector3d dynamic_from = Eigen::Vector3d::Zero();  ///< its position then
   bool still = false;  ///< object-decision mode: its box stood still (decision.stationary_window)
+  bool box_stopped =
+      false;  ///< object-decision mode: its median box stopped (decision.stop_by_box)
   double t_stopped = -std::numeric_limits<double>::infinity();
   /// object-decision mode: last time its filtered horizontal speed reached
   /// decision.turn_recent_speed
