@@ -180,6 +180,7 @@ ParamTable table(PipelineConfig& c) {
   real(t, "decision.evidence_off", c.decision.evidence_off, -1000.0, 1000.0);
   real(t, "decision.evidence_min", c.decision.evidence_min, -1000.0, 0.0);
   real(t, "decision.stopped_floor", c.decision.stopped_floor, -1000.0, 1000.0);
+  real(t, "decision.stopped_on", c.decision.stopped_on, -1000.0, 1000.0);
   real(t, "decision.stopped_min_dynamic", c.decision.stopped_min_dynamic, 0.0, 1000.0);
   real(t, "decision.stopped_min_travel", c.decision.stopped_min_travel, 0.0, 1000.0);
   real(t, "decision.stopped_life", c.decision.stopped_life, 0.0, 1000.0);
@@ -293,6 +294,11 @@ void validate(const PipelineConfig& config) {
     // A stopped mover could never be let go.
     throw std::invalid_argument(
         "PipelineConfig: field 'decision.stopped_floor' must be below 'decision.evidence_off'");
+  }
+  if (config.decision.stopped_on < config.decision.evidence_off) {
+    // A stopped mover reported again below evidence_off would be let go in the same frame.
+    throw std::invalid_argument(
+        "PipelineConfig: field 'decision.stopped_on' must be at least 'decision.evidence_off'");
   }
   if (!(config.decision.plane_p_moving > config.decision.plane_p_static &&
         config.decision.free_p_moving > config.decision.free_p_static)) {

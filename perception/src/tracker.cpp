@@ -593,7 +593,16 @@ void Tracker::add_evidence(KalmanTrack& k, double score, double t) const {
       stopped ? std::max(decision_.evidence_min, decision_.stopped_floor) : decision_.evidence_min;
   k.evidence = std::clamp(k.evidence + score, floor, decision_.evidence_max);
   const bool was = k.dynamic;
-  if (k.evidence >= decision_.evidence_on) k.dynamic = true;
+  // ... and is reported again from stopped_on, as its first frame of motion scores +1 at most,
+  // when its box stepped too (a walker about to walk on swings its legs before it moves).
+  const std::size_t n = k.observed.size();
+  const bool stepped =
+      n >= 2 && (k.observed[n - 1].box.center - k.observed[n - 2].box.center).head<2>().norm() >=
+                    decision_.stop_by_box_step;
+  const double on = stopped && score > 0.0 && stepped
+                        ? std::min(decision_.evidence_on, decision_.stopped_on)
+                        : decision_.evidence_on;
+  if (k.evidence >= on) k.dynamic = true;
   if (k.evidence < decision_.evidence_off) k.dynamic = false;
   if (k.dynamic && !was) {
     k.t_dynamic_since = t;

@@ -97,6 +97,17 @@ TEST(PerceptionConfig, PipelineRejectsInvalidConfig) {
   }
   f.decision.stopped_floor = f.decision.evidence_min;  // off
   EXPECT_NO_THROW(Pipeline p(f));
+  // Reported again below evidence_off, it would be let go in the same frame.
+  PipelineConfig o;
+  o.decision.stopped_on = 0.5 * o.decision.evidence_off;
+  try {
+    Pipeline p(o);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("decision.stopped_on"), std::string::npos) << e.what();
+  }
+  o.decision.stopped_on = o.decision.evidence_off;
+  EXPECT_NO_THROW(Pipeline p(o));
 }
 
 }  // namespace

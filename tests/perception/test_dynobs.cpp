@@ -1474,11 +1474,13 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoOnceItsBoxStandsStill) {
 /// then +2 from the third frame). With Stand::Hiding, it is going out of sight instead, its box
 /// pinned at an occluder's edge: its 150 points fall to 60 % each frame of the stand. With
 /// Stand::Passed, another walker passes in front of it 0.4-0.6 s into the stand: 60 of its points
-/// are seen, and they show the passer's motion (+1).
-enum class Stand { Still, Hiding, Passed };
+/// are seen, and they show the passer's motion (+1). With Stand::Fidgets, its legs swing once
+/// 0.9 s into the stand (+1), its box staying where it is.
+enum class Stand { Still, Hiding, Passed, Fidgets };
 
 struct StopAndGo {
   int dynamic_while_standing = 0;  ///< frames reported dynamic in the stand's first 0.7 s
+  int dynamic_late = 0;            ///< ... and in the rest of it
   int missed_walking_on = 0;       ///< frames not reported dynamic in the 0.5 s after it
 };
 
@@ -1496,7 +1498,7 @@ StopAndGo stop_and_go(const DecisionConfig& dc, Stand stand = Stand::Still) {
     if (standing) score = t <= 2.4 + 1e-9 ? 1.0 : -2.0;
     if (!walking && !standing && t <= 3.7 + 1e-9) score = 1.0;
     const bool passed = stand == Stand::Passed && k >= 24 && k <= 26;
-    if (passed) score = 1.0;
+    if (passed || (stand == Stand::Fidgets && k == 29)) score = 1.0;
     std::vector<TrackMeasurement> m(1, box_at(x, Eigen::Vector3d(0.5, 0.4, 1.7), score));
     m[0].centroid = m[0].box.center;
     m[0].points = standing && hiding ? static_cast<int>(150 * std::pow(0.6, k - 20)) : 150;
@@ -1507,7 +1509,7 @@ StopAndGo stop_and_go(const DecisionConfig& dc, Stand stand = Stand::Still) {
     tracker.update(t, m, Eigen::Vector3d(0.0, 0.0, 2.0));
     const std::vector<Track> tracks = tracker.tracks(t);
     const bool dynamic = !tracks.empty() && tracks[0].label == ObjectLabel::Dynamic;
-    if (standing && t <= 2.7 + 1e-9) out.dynamic_while_standing += dynamic;
+    if (standing) (t <= 2.7 + 1e-9 ? out.dynamic_while_standing : out.dynamic_late) += dynamic;
     if (!walking && !standing && t <= 4.0 + 1e-9) out.missed_walking_on += !dynamic;
   }
   return out;
@@ -1542,14 +1544,23 @@ TEST(Dynobs, AWalkerWhoStopsIsLetGoWhileItsLegsSettleAndReportedAgainWhenItWalks
   EXPECT_GT(stop_and_go(turning).dynamic_while_standing, by_box_standing);
   turning.stop_by_box = true;
   EXPECT_EQ(stop_and_go(turning).dynamic_while_standing, by_box_standing);
-  // decision.stopped_floor: walking on, its first frame of motion reports it again.
+  // decision.stopped_floor: walking on, its second frame of motion reports it again (0.4 + 1 + 1
+  // reaches evidence_on) ...
   DecisionConfig floor = off;
   floor.stopped_floor = 0.4;
+  floor.stopped_on = floor.evidence_on;
   EXPECT_EQ(stop_and_go(floor).missed_walking_on, 1);
-  // The defaults: both.
+  // ... and with decision.stopped_on its first (0.4 + 1), as its box steps ...
+  floor.stopped_on = 1.4;
+  EXPECT_EQ(stop_and_go(floor).missed_walking_on, 0);
+  // ... but not a frame of swinging legs while its box stays.
+  EXPECT_EQ(stop_and_go(floor, Stand::Fidgets).dynamic_late, 0);
+  floor.stop_by_box_step = 0.0;  // (every step counts: the fidget reports it)
+  EXPECT_EQ(stop_and_go(floor, Stand::Fidgets).dynamic_late, 1);
+  // The defaults: all three.
   const DecisionConfig defaults;
   EXPECT_EQ(stop_and_go(defaults).dynamic_while_standing, by_box_standing);
-  EXPECT_EQ(stop_and_go(defaults).missed_walking_on, 1);
+  EXPECT_EQ(stop_and_go(defaults).missed_walking_on, 0);
 }
 
 /// A walker-sized box reported dynamic for 1.5 s (score +2), let go while it stands (-2 for

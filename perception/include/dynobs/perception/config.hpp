@@ -465,6 +465,18 @@ struct DecisionConfig {
   /// 6-8: 19.5 -> 12.1 % without it; byte-identical on the shipped scenarios).
   double stopped_min_travel = 1.0;
   double stopped_life = 3.0;
+  /// ... and while so stopped, a frame of positive score in which its box stepped at least
+  /// stop_by_box_step reports it again once its evidence reaches stopped_on rather than
+  /// evidence_on: the first frame of a walker walking on scores +1 at most (it has moved 0.1 m),
+  /// and the floor plus +1 stayed below evidence_on, so crossing_stop_go's walker 3 was missed for
+  /// two frames each time it walked on, the first of them unavoidable (it had barely moved).
+  /// Without the step, a dwelling crowd walker flown over at 3 m (seed 3) that swung its legs a
+  /// frame before it set off was reported then. At least evidence_off. Set on seeds 1-5:
+  /// crossing_stop_go 93.56 -> 94.23 %, the rest byte-identical (1.0 and 1.2 the same; 1.4 takes
+  /// the floor and one frame of +1). Held out: crossing seeds 6-10 +0.60, 11-15 +0.54 (crowd
+  /// +0.03), avia preset +0.27, flown at 3 m +0.28; 1.5 and 2 m/s, mixed_diag and hover_walkers
+  /// byte-identical; nothing lower and no new false report. evidence_on disables it.
+  double stopped_on = 1.4;
   double evidence_max = 4.0;  ///< bounds how long a stopped object stays dynamic
   double spawn_score = 0.5;   ///< a cluster with this frame score starts a track ...
   /// ... or every cluster does: every object then has a history before it first shows motion (a
