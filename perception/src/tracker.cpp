@@ -38,6 +38,12 @@ bool box_keeps_moving(const std::deque<Observation>& observed, const DecisionCon
   return true;
 }
 
+/// The horizontal length of the box's last step (0 with fewer than two observations).
+double last_step(const std::deque<Observation>& observed) {
+  const std::size_t n = observed.size();
+  return n < 2 ? 0.0 : (observed[n - 1].box.center - observed[n - 2].box.center).head<2>().norm();
+}
+
 /// decision.stop_by_box, over the last two stationary_windows: whether the box's horizontal speed
 /// between the median centre of the older window's observations and that of the newer one's (they
 /// share the observation between them) is below stop_by_box_speed; whether its last step was
@@ -75,9 +81,7 @@ BoxStop box_stop_test(const std::deque<Observation>& observed, double t, const D
   out.still = moved.norm() < d.stop_by_box_speed * w;
   // A walker turning round at v has its two medians within v * 0.1 s of each other in the frames
   // around the turn, but steps at v.
-  const Observation& now = observed.back();
-  const Observation& before = observed[observed.size() - 2];
-  out.step = (now.box.center - before.box.center).head<2>().norm() < d.stop_by_box_step;
+  out.step = last_step(observed) < d.stop_by_box_step;
   out.points = median(pts[0]) >= d.stop_by_box_points * median(pts[1]);
   return out;
 }
@@ -595,10 +599,8 @@ void Tracker::add_evidence(KalmanTrack& k, double score, double t) const {
   const bool was = k.dynamic;
   // ... and is reported again from stopped_on, as its first frame of motion scores +1 at most,
   // when its box stepped too (a walker about to walk on swings its legs before it moves).
-  const std::size_t n = k.observed.size();
   const bool stepped =
-      n >= 2 && (k.observed[n - 1].box.center - k.observed[n - 2].box.center).head<2>().norm() >=
-                    decision_.stop_by_box_step;
+      k.observed.size() >= 2 && last_step(k.observed) >= decision_.stop_by_box_step;
   const double on = stopped && score > 0.0 && stepped
                         ? std::min(decision_.evidence_on, decision_.stopped_on)
                         : decision_.evidence_on;
